@@ -1,0 +1,295 @@
+//! naga: legalized GLSL (or WGSL) → validated naga Module → WGSL, SPIR-V and, on request, GLSL,
+//! MSL and HLSL. The WGSL written is parsed and validated again, so what the runtime is fed is
+//! known to be valid WGSL, not only a valid module.
+//!
+//! Consumes one stage's source text; produces the [`Module`] with its info and the target
+//! outputs. naga's errors become [`Diagnostic`]s; their spans are into the legalized text, and
+//! [`show::Printed::origin`] maps them back to the user's line.
+
+use naga::back::spv::WriterFlags as SpvFlags;
+use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
+use naga::Module;
+
+use crate::diag::{Diagnostic, Sources, Span};
+use crate::glsl::analyze::Stage;
+use crate::glsl::show::Printed;
+
+/// Which outputs to write besides the bundle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Targets {
+    pub wgsl: bool,
+    pub spirv: bool,
+    pub glsl: bool,
+    pub msl: bool,
+    pub hlsl: bool,
+}
+
+impl Default for Targets {
+    fn default() -> Self {
+        Targets {
+            wgsl: true,
+            spirv: true,
+            glsl: false,
+            msl: false,
+            hlsl: false,
+        }
+    }
+}
+
+impl Targets {
+    /// Parses `wgsl,spirv,glsl,msl,hlsl`.
+    pub fn parse(list: &str) -> Result<Targets, String> {
+        let mut t = Targets {
+            wgsl: false,
+            spirv: false,
+            glsl: false,
+            msl: false,
+            hlsl: false,
+        };
+        for item in list.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+            match item {
+                "wgsl" => t.wgsl = true,
+                "spirv" | "spv" => t.spirv = true,
+                "glsl" => t.glsl = true,
+                "msl" | "metal" => t.msl = true,
+                "hlsl" => t.hlsl = true,
+                other => {
+                    return Err(format!(
+                        "unknown target `{other}` (expected wgsl, spirv, glsl, msl or hlsl)"
+                    ));
+                }
+            }
+        }
+        Ok(t)
+    }
+}
+
+/// A stage compiled by naga.
+pub struct Compiled {
+    pub module: Module,
+    pub info: ModuleInfo,
+    pub wgsl: String,
+    pub spirv: Vec<u32>,
+    /// Extra targets: (file extension, text).
+    pub extra: Vec<(&'static str, String)>,
+}
+
+/// The capabilities WebGPU offers a shader.
+fn capabilities() -> Capabilities {
+    Capabilities::empty()
+}
+
+fn validator() -> Validator {
+    Validator::new(ValidationFlags::all(), capabilities())
+}
+
+/// SPIR-V for wgpu: no coordinate-space adjustment (wgpu's Vulkan backend already flips Y; with
+/// naga's flag the frame comes out upside down), and no debug info (so debug and release builds
+/// of effectc write the same bytes).
+pub fn spirv_options() -> naga::back::spv::Options<'static> {
+    naga::back::spv::Options {
+        flags: SpvFlags::LABEL_VARYINGS | SpvFlags::CLAMP_FRAG_DEPTH,
+        ..naga::back::spv::Options::default()
+    }
+}
+
+/// Parses legalized GLSL with naga.
+pub fn parse_glsl(
+    printed: &Printed,
+    stage: Stage,
+    legalized_file: usize,
+    sources: &Sources,
+) -> Result<Module, Vec<Diagnostic>> {
+    let mut frontend = naga::front::glsl::Frontend::default();
+    frontend
+        .parse(&naga::front::glsl::Options::from(stage.naga()), &printed.text)
+        .map_err(|errors| {
+            errors
+                .errors
+                .iter()
+                .map(|e| {
+                    let range = e.meta.to_range();
+                    located(
+                        Diagnostic::error("E0300", format!("GLSL error: {}", e.kind)),
+                        range,
+                        printed,
+                        legalized_file,
+                        sources,
+                    )
+                })
+                .collect()
+        })
+}
+
+/// Parses a WGSL stage.
+pub fn parse_wgsl(text: &str, file: usize) -> Result<Module, Vec<Diagnostic>> {
+    naga::front::wgsl::parse_str(text).map_err(|e| {
+        let mut d = Diagnostic::error("E0300", format!("WGSL error: {}", e.message()));
+        for (span, label) in e.labels() {
+            if let Some(r) = span.to_range() {
+                d = d.with_primary(Some(Span::new(file, r)), label.to_string());
+            }
+        }
+        vec![d]
+    })
+}
+
+/// Attaches a label at the user's line for a span into the legalized text, and shows the
+/// legalized line as a secondary label.
+fn located(
+    mut d: Diagnostic,
+    range: Option<std::ops::Range<usize>>,
+    printed: &Printed,
+    legalized_file: usize,
+    sources: &Sources,
+) -> Diagnostic {
+    let Some(range) = range else { return d };
+    match printed.origin(range.start) {
+        Some(origin) => {
+            let _ = sources;
+            d = d
+                .with_primary(Some(origin), "in this code")
+                .with_secondary(
+                    Some(Span::new(legalized_file, range)),
+                    "naga reported this in the legalized GLSL",
+                );
+        }
+        None => {
+            d = d.with_primary(Some(Span::new(legalized_file, range)), "here");
+        }
+    }
+    d
+}
+
+/// Validates a module and writes the requested targets.
+pub fn compile(
+    module: Module,
+    stage: Stage,
+    targets: Targets,
+    printed: Option<&Printed>,
+    file: usize,
+    sources: &Sources,
+) -> Result<Compiled, Vec<Diagnostic>> {
+    let info = validator().validate(&module).map_err(|e| {
+        let message = error_chain(e.as_inner());
+        let span = e.spans().next().and_then(|(s, _)| s.to_range());
+        let d = Diagnostic::error("E0301", format!("validation failed: {message}"));
+        vec![match printed {
+            Some(p) => located(d, span, p, file, sources),
+            None => d.with_primary(span.map(|r| Span::new(file, r)), "here"),
+        }]
+    })?;
+
+    let internal = |what: &str, e: &dyn std::fmt::Display| {
+        vec![Diagnostic::error(
+            "E0900",
+            format!("internal error: naga could not write {what}: {e}"),
+        )]
+    };
+
+    let wgsl = naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
+        .map_err(|e| internal("WGSL", &e))?;
+    // Round trip: the WGSL must itself parse and validate.
+    match naga::front::wgsl::parse_str(&wgsl) {
+        Ok(m) => {
+            if let Err(e) = validator().validate(&m) {
+                return Err(vec![Diagnostic::error(
+                    "E0302",
+                    format!(
+                        "the WGSL written for the {} stage does not validate: {}",
+                        stage.short(),
+                        error_chain(e.as_inner())
+                    ),
+                )]);
+            }
+        }
+        Err(e) => {
+            return Err(vec![Diagnostic::error(
+                "E0302",
+                format!(
+                    "the WGSL written for the {} stage does not parse: {}",
+                    stage.short(),
+                    e.message()
+                ),
+            )]);
+        }
+    }
+
+    let pipeline = naga::back::spv::PipelineOptions {
+        shader_stage: stage.naga(),
+        entry_point: "main".into(),
+    };
+    let spirv = naga::back::spv::write_vec(&module, &info, &spirv_options(), Some(&pipeline))
+        .map_err(|e| internal("SPIR-V", &e))?;
+
+    let mut extra = Vec::new();
+    if targets.glsl {
+        for (ext, version) in [
+            ("es300.glsl", naga::back::glsl::Version::Embedded { version: 300, is_webgl: true }),
+            ("330.glsl", naga::back::glsl::Version::Desktop(330)),
+        ] {
+            let mut out = String::new();
+            let options = naga::back::glsl::Options {
+                version,
+                ..naga::back::glsl::Options::default()
+            };
+            let pipeline = naga::back::glsl::PipelineOptions {
+                shader_stage: stage.naga(),
+                entry_point: "main".into(),
+                multiview: None,
+            };
+            let mut w = naga::back::glsl::Writer::new(
+                &mut out,
+                &module,
+                &info,
+                &options,
+                &pipeline,
+                naga::proc::BoundsCheckPolicies::default(),
+            )
+            .map_err(|e| internal("GLSL", &e))?;
+            w.write().map_err(|e| internal("GLSL", &e))?;
+            extra.push((ext, out));
+        }
+    }
+    if targets.msl {
+        let pipeline = naga::back::msl::PipelineOptions {
+            entry_point: Some((stage.naga(), "main".into())),
+            ..Default::default()
+        };
+        let (text, _) =
+            naga::back::msl::write_string(&module, &info, &naga::back::msl::Options::default(), &pipeline)
+                .map_err(|e| internal("MSL", &e))?;
+        extra.push(("metal", text));
+    }
+    if targets.hlsl {
+        let mut out = String::new();
+        let options = naga::back::hlsl::Options::default();
+        let pipeline = naga::back::hlsl::PipelineOptions {
+            entry_point: Some((stage.naga(), "main".into())),
+            ..Default::default()
+        };
+        let mut w = naga::back::hlsl::Writer::new(&mut out, &options, &pipeline);
+        w.write(&module, &info, None).map_err(|e| internal("HLSL", &e))?;
+        extra.push(("hlsl", out));
+    }
+
+    Ok(Compiled {
+        module,
+        info,
+        wgsl,
+        spirv,
+        extra,
+    })
+}
+
+/// An error and its sources, as one sentence.
+fn error_chain(e: &dyn std::error::Error) -> String {
+    let mut s = e.to_string();
+    let mut source = e.source();
+    while let Some(inner) = source {
+        s.push_str(": ");
+        s.push_str(&inner.to_string());
+        source = inner.source();
+    }
+    s
+}

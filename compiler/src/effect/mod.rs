@@ -1,0 +1,392 @@
+//! The effect file: what an effect declares besides its GLSL — texture units and sampler state,
+//! uniform defaults and semantics, vertex attribute semantics, render state and view mode.
+//!
+//! Consumes the RON text of `NAME.ron`; produces an [`Effect`] plus a [`Locator`] that finds the
+//! byte span of any declared entry, so later stages can point their diagnostics into the file.
+//! Unknown or misspelled fields are errors with line and column (`deny_unknown_fields`).
+
+mod locate;
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+pub use locate::Locator;
+
+use crate::diag::{Diagnostic, FileId, Span};
+
+/// A whole effect file.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Effect {
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+    pub vertex: StageSource,
+    pub fragment: StageSource,
+    /// Keyed by the sampler uniform's name (`"material.diffuse"` for a sampler in a struct).
+    #[serde(default)]
+    pub textures: BTreeMap<String, TextureDecl>,
+    #[serde(default)]
+    pub uniforms: BTreeMap<String, UniformDecl>,
+    /// Vertex input name → semantic.
+    #[serde(default)]
+    pub attributes: BTreeMap<String, AttributeSemantic>,
+    #[serde(default)]
+    pub render: RenderState,
+    #[serde(default)]
+    pub view: ViewMode,
+    /// Optional features: name → description. An enabled feature is `#define NAME 1`.
+    #[serde(default)]
+    pub features: BTreeMap<String, String>,
+}
+
+/// Where a stage's source comes from.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+pub enum StageSource {
+    /// A file relative to the effect file; `.wgsl` files are WGSL, anything else GLSL.
+    File(String),
+    /// Inline GLSL.
+    Glsl(String),
+    /// Inline WGSL.
+    Wgsl(String),
+}
+
+/// The shading language of a stage.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Language {
+    Glsl,
+    Wgsl,
+}
+
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TextureDecl {
+    /// The texture unit, as given to `glUniform1i`.
+    pub unit: u32,
+    #[serde(default)]
+    pub kind: TextureKind,
+    /// Whether the bound texture has a full mip chain.
+    #[serde(default = "yes")]
+    pub mipmaps: bool,
+    #[serde(default)]
+    pub sampler: SamplerState,
+    /// Present only in variants with this feature enabled (`"!NAME"`: disabled).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub feature: Option<String>,
+}
+
+/// Whether an entry tagged `feature` (`"NAME"` or `"!NAME"`) is present with these features.
+pub fn feature_active(feature: &Option<String>, enabled: &std::collections::BTreeSet<String>) -> bool {
+    match feature.as_deref() {
+        None => true,
+        Some(f) => match f.strip_prefix('!') {
+            Some(name) => !enabled.contains(name),
+            None => enabled.contains(f),
+        },
+    }
+}
+
+/// The feature name of a tag, without its `!`.
+pub fn feature_name(feature: &str) -> &str {
+    feature.strip_prefix('!').unwrap_or(feature)
+}
+
+fn yes() -> bool {
+    true
+}
+
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+pub enum TextureKind {
+    #[default]
+    Tex2D,
+    Cube,
+}
+
+impl TextureKind {
+    /// The GLSL sampler type that samples this kind.
+    pub fn glsl_sampler(self) -> &'static str {
+        match self {
+            TextureKind::Tex2D => "sampler2D",
+            TextureKind::Cube => "samplerCube",
+        }
+    }
+}
+
+/// OpenGL sampler state (glTexParameter).
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct SamplerState {
+    pub wrap: Wrap,
+    pub mag: MagFilter,
+    pub min: MinFilter,
+    /// Maximum anisotropy, 1 (off) to 16.
+    pub anisotropy: u32,
+    pub lod: LodClamp,
+}
+
+impl Default for SamplerState {
+    fn default() -> Self {
+        SamplerState {
+            wrap: Wrap::default(),
+            mag: MagFilter::Linear,
+            min: MinFilter::LinearMipmapLinear,
+            anisotropy: 1,
+            lod: LodClamp::default(),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Wrap {
+    pub s: WrapMode,
+    pub t: WrapMode,
+    pub r: WrapMode,
+}
+
+impl Wrap {
+    pub fn all(self, mode: WrapMode) -> bool {
+        self.s == mode && self.t == mode && self.r == mode
+    }
+    pub fn any(self, mode: WrapMode) -> bool {
+        self.s == mode || self.t == mode || self.r == mode
+    }
+}
+
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+pub enum WrapMode {
+    #[default]
+    Repeat,
+    MirroredRepeat,
+    ClampToEdge,
+}
+
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+pub enum MagFilter {
+    Nearest,
+    #[default]
+    Linear,
+}
+
+/// The six GL minification filters.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+pub enum MinFilter {
+    Nearest,
+    Linear,
+    NearestMipmapNearest,
+    LinearMipmapNearest,
+    NearestMipmapLinear,
+    #[default]
+    LinearMipmapLinear,
+}
+
+impl MinFilter {
+    /// Whether the filter reads mip levels other than the base.
+    pub fn uses_mipmaps(self) -> bool {
+        !matches!(self, MinFilter::Nearest | MinFilter::Linear)
+    }
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct LodClamp {
+    pub min: f32,
+    pub max: f32,
+}
+
+impl Default for LodClamp {
+    fn default() -> Self {
+        // GL's defaults are -1000 and 1000; WebGPU clamps to [0, 32].
+        LodClamp { min: 0.0, max: 32.0 }
+    }
+}
+
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct UniformDecl {
+    /// The runtime fills the uniform from the scene (camera, model, lights).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub semantic: Option<UniformSemantic>,
+    /// The value the uniform starts with.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub default: Option<Value>,
+    /// Present only in variants with this feature enabled (`"!NAME"`: disabled).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub feature: Option<String>,
+}
+
+/// What the runtime fills a uniform with.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, PartialOrd, Ord)]
+pub enum UniformSemantic {
+    ModelToWorld,
+    WorldToView,
+    ViewToClip,
+    ModelToView,
+    ModelToClip,
+    /// mat3: inverse transpose of the model-to-world rotation part.
+    NormalMatrix,
+    CameraPosition,
+    LightPosition(u32),
+    LightColor(u32),
+    Time,
+    Viewport,
+}
+
+impl UniformSemantic {
+    /// The GLSL type the semantic fills.
+    pub fn glsl_type(self) -> &'static str {
+        use UniformSemantic::*;
+        match self {
+            ModelToWorld | WorldToView | ViewToClip | ModelToView | ModelToClip => "mat4",
+            NormalMatrix => "mat3",
+            CameraPosition | LightPosition(_) | LightColor(_) => "vec3",
+            Time => "float",
+            Viewport => "vec2",
+        }
+    }
+
+    pub fn is_lighting(self) -> bool {
+        matches!(
+            self,
+            UniformSemantic::LightPosition(_) | UniformSemantic::LightColor(_)
+        )
+    }
+}
+
+/// A typed uniform value.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+pub enum Value {
+    Float(f32),
+    Int(i32),
+    UInt(u32),
+    Bool(bool),
+    Vec2((f32, f32)),
+    Vec3((f32, f32, f32)),
+    Vec4((f32, f32, f32, f32)),
+    Mat3([f32; 9]),
+    Mat4([f32; 16]),
+}
+
+impl Value {
+    pub fn glsl_type(&self) -> &'static str {
+        match self {
+            Value::Float(_) => "float",
+            Value::Int(_) => "int",
+            Value::UInt(_) => "uint",
+            Value::Bool(_) => "bool",
+            Value::Vec2(_) => "vec2",
+            Value::Vec3(_) => "vec3",
+            Value::Vec4(_) => "vec4",
+            Value::Mat3(_) => "mat3",
+            Value::Mat4(_) => "mat4",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, PartialOrd, Ord)]
+pub enum AttributeSemantic {
+    Position,
+    Normal,
+    TexCoord,
+    TexCoord1,
+    Tangent,
+    Color,
+}
+
+impl AttributeSemantic {
+    pub fn is_lighting(self) -> bool {
+        matches!(self, AttributeSemantic::Normal | AttributeSemantic::Tangent)
+    }
+}
+
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct RenderState {
+    pub depth_test: bool,
+    pub depth_compare: CompareFunction,
+    pub depth_write: bool,
+    pub cull: CullMode,
+    pub blend: BlendMode,
+}
+
+impl Default for RenderState {
+    fn default() -> Self {
+        RenderState {
+            depth_test: true,
+            depth_compare: CompareFunction::Less,
+            depth_write: true,
+            cull: CullMode::Back,
+            blend: BlendMode::Opaque,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+pub enum CompareFunction {
+    Never,
+    #[default]
+    Less,
+    Equal,
+    LessEqual,
+    Greater,
+    NotEqual,
+    GreaterEqual,
+    Always,
+}
+
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+pub enum CullMode {
+    None,
+    Front,
+    #[default]
+    Back,
+}
+
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+pub enum BlendMode {
+    #[default]
+    Opaque,
+    Alpha,
+    Additive,
+    Premultiplied,
+}
+
+/// How the runtime builds the world-to-view matrix for this effect.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+pub enum ViewMode {
+    #[default]
+    Normal,
+    /// The translation of world-to-view is zeroed (skyboxes: the sky never comes closer).
+    RotationOnly,
+}
+
+/// Parses an effect file. `file` is the id of `text` in the diagnostics' sources.
+///
+/// # Errors
+/// A RON syntax error, an unknown field or a wrong value type, with its position.
+pub fn parse(text: &str, file: FileId) -> Result<Effect, Diagnostic> {
+    // `implicit_some`: `semantic: WorldToView` rather than `semantic: Some(WorldToView)`.
+    ron::Options::default()
+        .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+        .from_str::<Effect>(text)
+        .map_err(|e| {
+            let offset = offset_of(text, e.position.line, e.position.col);
+            let end = offset + 1;
+            Diagnostic::error("E0001", format!("invalid effect file: {}", e.code))
+                .with_primary(Some(Span::new(file, offset..end.min(text.len()))), "here")
+        })
+}
+
+/// Byte offset of a 1-based line and column (columns count characters).
+fn offset_of(text: &str, line: usize, col: usize) -> usize {
+    let mut offset = 0;
+    for (i, l) in text.split_inclusive('\n').enumerate() {
+        if i + 1 == line {
+            let within: usize = l.chars().take(col.saturating_sub(1)).map(char::len_utf8).sum();
+            return offset + within;
+        }
+        offset += l.len();
+    }
+    text.len()
+}

@@ -1,0 +1,489 @@
+//! effectc's compiler: classic OpenGL GLSL effects in, validated WGSL and SPIR-V plus a bundle
+//! for the runtime out.
+//!
+//! The pipeline, one module per arrow:
+//! effect file ([`effect`]) → each stage parsed ([`glsl::parse`]) and analyzed
+//! ([`glsl::analyze`]) → effect-level plan and validation ([`plan`]) → legalized GLSL 450
+//! ([`glsl::rewrite`], [`glsl::show`]) → naga module, validation and targets ([`backend`]) →
+//! [`bundle::Bundle`] and output files. Every failure is a [`diag::Diagnostic`] rendered from
+//! [`diag::Sources`].
+//!
+//! The entry points are [`compile_effect`] and [`compile_shader`].
+#![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+pub mod backend;
+pub mod bundle;
+pub mod diag;
+pub mod effect;
+pub mod glsl;
+pub mod limits;
+pub mod plan;
+mod reflect;
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+use sha2::{Digest, Sha256};
+
+pub use backend::Targets;
+pub use bundle::Bundle;
+pub use diag::{Diagnostic, Severity, Sources};
+pub use glsl::analyze::Stage;
+
+use effect::{Effect, Language, Locator, StageSource};
+use glsl::analyze::StageInfo;
+use glsl::parse::{Input, Parsed};
+
+/// The compiler's version as recorded in bundles.
+pub const COMPILER_VERSION: &str = concat!("effectc ", env!("CARGO_PKG_VERSION"), " (naga 30)");
+
+/// What to compile and how.
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    pub targets: Targets,
+    /// Features to enable (`#define NAME 1`).
+    pub features: Vec<String>,
+    /// Treat warnings as errors.
+    pub deny_warnings: bool,
+}
+
+/// A successful compile: the files to write and what they describe.
+#[derive(Debug)]
+pub struct Output {
+    /// `skybox` for `skybox.ron`; the whole file name for a single shader.
+    pub name: String,
+    /// File name → bytes, in a fixed order.
+    pub files: Vec<(String, Vec<u8>)>,
+    pub bundle: Bundle,
+    /// The GLSL 450 handed to naga, per stage.
+    pub legalized: Vec<(Stage, String)>,
+    pub warnings: Vec<Diagnostic>,
+    pub sources: Sources,
+}
+
+/// A failed compile: nothing is to be written.
+#[derive(Debug)]
+pub struct Failure {
+    pub diagnostics: Vec<Diagnostic>,
+    pub sources: Sources,
+}
+
+impl Failure {
+    fn one(d: Diagnostic, sources: Sources) -> Failure {
+        Failure {
+            diagnostics: vec![d],
+            sources,
+        }
+    }
+}
+
+/// Compiles an effect file (`NAME.ron`).
+///
+/// # Errors
+/// Every diagnostic of the first failing step (all of a step's errors are reported together).
+pub fn compile_effect(path: &Path, options: &Options) -> Result<Output, Failure> {
+    let owned = path.to_path_buf();
+    let options = options.clone();
+    guarded(path, move || compile_effect_inner(&owned, &options))
+}
+
+/// Compiles one shader file on its own; the stage comes from the extension unless given.
+///
+/// # Errors
+/// As [`compile_effect`]; also an extension that names no stage WebGPU has.
+pub fn compile_shader(path: &Path, stage: Option<Stage>, options: &Options) -> Result<Output, Failure> {
+    let owned = path.to_path_buf();
+    let options = options.clone();
+    guarded(path, move || compile_shader_inner(&owned, stage, &options))
+}
+
+/// The stage a shader file name implies.
+///
+/// # Errors
+/// A geometry, tessellation or compute extension (unsupported by WebGPU's render pipelines), or
+/// an extension that names no stage.
+pub fn stage_from_path(path: &Path) -> Result<Stage, Diagnostic> {
+    let name = path.file_name().map(|n| n.to_string_lossy().to_lowercase()).unwrap_or_default();
+    let ext = |e: &str| name.ends_with(e);
+    if ext(".vert") || ext(".vs") || ext(".vertexshader") || ext(".vert.glsl") || ext(".vsh") {
+        Ok(Stage::Vertex)
+    } else if ext(".frag") || ext(".fs") || ext(".fragmentshader") || ext(".frag.glsl") || ext(".fsh") {
+        Ok(Stage::Fragment)
+    } else if ext(".geom") || ext(".gs") || ext(".tesc") || ext(".tese") || ext(".geometryshader") {
+        Err(Diagnostic::error(
+            "E0004",
+            format!("{}: geometry and tessellation shaders are not supported by WebGPU", path.display()),
+        )
+        .with_note("WebGPU render pipelines have only vertex and fragment stages"))
+    } else if ext(".comp") {
+        Err(Diagnostic::error(
+            "E0004",
+            format!("{}: compute shaders are not effect stages", path.display()),
+        ))
+    } else {
+        Err(Diagnostic::error(
+            "E0003",
+            format!("{}: cannot tell the stage from the file name", path.display()),
+        )
+        .with_note("use .vert/.vs or .frag/.fs, or pass --stage vert|frag"))
+    }
+}
+
+/// Runs a compile on a thread with a large stack (deeply nested input recurses in the parsers)
+/// and turns a panic inside a dependency into an internal-error diagnostic naming the file.
+fn guarded(path: &Path, f: impl FnOnce() -> Result<Output, Failure> + Send + 'static) -> Result<Output, Failure> {
+    let shown = path.display().to_string();
+    let handle = std::thread::Builder::new()
+        .name("effectc-compile".into())
+        .stack_size(limits::STACK_BYTES)
+        .spawn(move || std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)));
+    let internal = |what: String| {
+        Failure::one(
+            Diagnostic::error("E0901", format!("internal error while compiling `{shown}`: {what}"))
+                .with_note("this is a bug in effectc or one of its dependencies; please report it with the file"),
+            Sources::new(),
+        )
+    };
+    match handle {
+        Err(e) => Err(internal(format!("cannot start the compiler thread: {e}"))),
+        Ok(h) => match h.join() {
+            Ok(Ok(result)) => result,
+            Ok(Err(panic)) | Err(panic) => {
+                let msg = panic
+                    .downcast_ref::<&str>()
+                    .map(|s| s.to_string())
+                    .or_else(|| panic.downcast_ref::<String>().cloned())
+                    .unwrap_or_else(|| "a dependency panicked".into());
+                Err(internal(format!("a dependency panicked: {msg}")))
+            }
+        },
+    }
+}
+
+fn read_text(path: &Path, limit: usize) -> Result<String, Diagnostic> {
+    let meta = std::fs::metadata(path)
+        .map_err(|e| Diagnostic::error("E0002", format!("cannot read `{}`: {e}", path.display())))?;
+    if meta.len() > limit as u64 {
+        return Err(Diagnostic::error(
+            "E0011",
+            format!(
+                "`{}` is {} bytes; the limit is {limit} bytes",
+                path.display(),
+                meta.len()
+            ),
+        ));
+    }
+    let bytes = std::fs::read(path)
+        .map_err(|e| Diagnostic::error("E0002", format!("cannot read `{}`: {e}", path.display())))?;
+    String::from_utf8(bytes)
+        .map_err(|_| Diagnostic::error("E0002", format!("`{}` is not valid UTF-8", path.display())))
+}
+
+/// One stage's source, ready for parsing.
+enum StageInput {
+    Glsl(Parsed),
+    Wgsl { text: String, file: usize, inputs: Vec<(PathBuf, String)> },
+}
+
+fn load_stage(
+    source: &StageSource,
+    dir: &Path,
+    effect_name: &str,
+    stage: Stage,
+    defines: &[String],
+    sources: &mut Sources,
+) -> Result<StageInput, Diagnostic> {
+    let (lang, path) = match source {
+        StageSource::File(rel) => {
+            let p = dir.join(rel);
+            let lang = if rel.ends_with(".wgsl") { Language::Wgsl } else { Language::Glsl };
+            (lang, Some(p))
+        }
+        StageSource::Glsl(_) => (Language::Glsl, None),
+        StageSource::Wgsl(_) => (Language::Wgsl, None),
+    };
+    let inline_name = format!("{effect_name}.ron ({} stage)", stage.short());
+    match (lang, &path, source) {
+        (Language::Glsl, Some(p), _) => glsl::parse::parse(Input::File(p), defines, sources).map(StageInput::Glsl),
+        (Language::Glsl, None, StageSource::Glsl(text)) => glsl::parse::parse(
+            Input::Inline { text, dir, name: &inline_name },
+            defines,
+            sources,
+        )
+        .map(StageInput::Glsl),
+        (Language::Wgsl, Some(p), _) => {
+            let text = read_text(p, limits::MAX_SOURCE_BYTES)?;
+            let file = sources.add(p.display().to_string(), text.clone());
+            Ok(StageInput::Wgsl { inputs: vec![(p.clone(), text.clone())], text, file })
+        }
+        (_, _, StageSource::Wgsl(text)) | (_, _, StageSource::Glsl(text)) => {
+            let file = sources.add(inline_name, text.clone());
+            Ok(StageInput::Wgsl { text: text.clone(), file, inputs: Vec::new() })
+        }
+        (_, _, StageSource::File(_)) => Err(Diagnostic::error("E0900", "internal error: unreachable stage source")),
+    }
+}
+
+fn compile_effect_inner(path: &Path, options: &Options) -> Result<Output, Failure> {
+    let mut sources = Sources::new();
+    let text = match read_text(path, limits::MAX_EFFECT_BYTES) {
+        Ok(t) => t,
+        Err(d) => return Err(Failure::one(d, sources)),
+    };
+    let file = sources.add(path.display().to_string(), text.clone());
+    let effect = match effect::parse(&text, file) {
+        Ok(e) => e,
+        Err(d) => return Err(Failure::one(d, sources)),
+    };
+    let locator = Locator::new(&text, file);
+    let name = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_else(|| effect.name.clone());
+    let dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+
+    let mut diags = Vec::new();
+    let features: BTreeSet<String> = options.features.iter().cloned().collect();
+    for f in &features {
+        if !effect.features.contains_key(f) {
+            diags.push(
+                Diagnostic::error("E0151", format!("the effect has no feature `{f}`"))
+                    .with_primary(locator.first(&["features", "name"]), "features are declared here")
+                    .with_note(format!(
+                        "available: {}",
+                        if effect.features.is_empty() {
+                            "none".to_string()
+                        } else {
+                            effect.features.keys().cloned().collect::<Vec<_>>().join(", ")
+                        }
+                    )),
+            );
+        }
+    }
+    if !diags.is_empty() {
+        return Err(Failure { diagnostics: diags, sources });
+    }
+    let defines: Vec<String> = features.iter().cloned().collect();
+
+    let mut stages = Vec::new();
+    for (stage, src) in [(Stage::Vertex, &effect.vertex), (Stage::Fragment, &effect.fragment)] {
+        match load_stage(src, &dir, &name, stage, &defines, &mut sources) {
+            Ok(s) => stages.push((stage, s)),
+            Err(d) => diags.push(d),
+        }
+    }
+    if !diags.is_empty() {
+        return Err(Failure { diagnostics: diags, sources });
+    }
+    let mut hash_inputs: Vec<(String, String)> = vec![(path.display().to_string(), text.clone())];
+    compile_stages(&name, Some((&effect, &locator)), stages, options, &features, sources, &mut hash_inputs, &dir, false)
+}
+
+fn compile_shader_inner(path: &Path, stage: Option<Stage>, options: &Options) -> Result<Output, Failure> {
+    let mut sources = Sources::new();
+    let name = path
+        .file_name()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_else(|| "shader".into());
+    let is_wgsl = name.ends_with(".wgsl");
+    let stage = match stage {
+        Some(s) => s,
+        None => {
+            let stem = if is_wgsl { &name[..name.len() - 5] } else { name.as_str() };
+            match stage_from_path(Path::new(stem)) {
+                Ok(s) => s,
+                Err(d) => return Err(Failure::one(d, sources)),
+            }
+        }
+    };
+    let dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+    let source = StageSource::File(name.clone());
+    let input = match load_stage(&source, &dir, &name, stage, &options.features, &mut sources) {
+        Ok(i) => i,
+        Err(d) => return Err(Failure::one(d, sources)),
+    };
+    let features: BTreeSet<String> = options.features.iter().cloned().collect();
+    let mut hash_inputs = Vec::new();
+    compile_stages(&name, None, vec![(stage, input)], options, &features, sources, &mut hash_inputs, &dir, true)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn compile_stages(
+    name: &str,
+    effect: Option<(&Effect, &Locator)>,
+    stages: Vec<(Stage, StageInput)>,
+    options: &Options,
+    features: &BTreeSet<String>,
+    mut sources: Sources,
+    hash_inputs: &mut Vec<(String, String)>,
+    dir: &Path,
+    single: bool,
+) -> Result<Output, Failure> {
+    let mut diags = Vec::new();
+
+    // Analyze GLSL stages.
+    let mut infos: Vec<StageInfo> = Vec::new();
+    for (stage, input) in &stages {
+        match input {
+            StageInput::Glsl(parsed) => match glsl::analyze::analyze(parsed, *stage) {
+                Ok(info) => infos.push(info),
+                Err(mut e) => diags.append(&mut e),
+            },
+            StageInput::Wgsl { .. } => {}
+        }
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(Failure { diagnostics: diags, sources });
+    }
+    let info_refs: Vec<&StageInfo> = infos.iter().collect();
+    let plan = plan::plan(effect, &info_refs, features, &mut diags);
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(Failure { diagnostics: diags, sources });
+    }
+
+    // Legalize and compile each stage.
+    let mut compiled = Vec::new();
+    let mut legalized = Vec::new();
+    let mut renames = Vec::new();
+    for (stage, input) in stages {
+        match input {
+            StageInput::Glsl(parsed) => {
+                for (p, t) in &parsed.inputs {
+                    hash_inputs.push((relative(p, dir), t.clone()));
+                }
+                let Some(info) = infos.iter().find(|i| i.stage == stage) else { continue };
+                let (printed, names) = match glsl::rewrite::rewrite(parsed, info, &plan) {
+                    Ok(r) => r,
+                    Err(mut e) => {
+                        diags.append(&mut e);
+                        continue;
+                    }
+                };
+                let file = sources.add(format!("{name} ({} stage, legalized)", stage.short()), printed.text.clone());
+                let result = backend::parse_glsl(&printed, stage, file, &sources)
+                    .and_then(|m| backend::compile(m, stage, options.targets, Some(&printed), file, &sources));
+                match result {
+                    Ok(c) => {
+                        legalized.push((stage, printed.text.clone()));
+                        renames.push((stage, names));
+                        compiled.push((stage, c));
+                    }
+                    Err(mut e) => diags.append(&mut e),
+                }
+            }
+            StageInput::Wgsl { text, file, inputs } => {
+                for (p, t) in &inputs {
+                    hash_inputs.push((relative(p, dir), t.clone()));
+                }
+                if inputs.is_empty() {
+                    hash_inputs.push((format!("inline {}", stage.short()), text.clone()));
+                }
+                let result = backend::parse_wgsl(&text, file)
+                    .and_then(|m| backend::compile(m, stage, options.targets, None, file, &sources));
+                match result {
+                    Ok(c) => compiled.push((stage, c)),
+                    Err(mut e) => diags.append(&mut e),
+                }
+            }
+        }
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(Failure { diagnostics: diags, sources });
+    }
+
+    let reflected = reflect::reflect(effect.map(|(e, _)| e), &plan, &infos, &compiled, &renames, &mut diags);
+    if options.deny_warnings {
+        for d in &mut diags {
+            if d.severity == Severity::Warning {
+                d.severity = Severity::Error;
+                d.notes.push("warnings are errors (--deny-warnings)".into());
+            }
+        }
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(Failure { diagnostics: diags, sources });
+    }
+
+    // Content hash of everything that went in.
+    let mut hasher = Sha256::new();
+    hasher.update(COMPILER_VERSION.as_bytes());
+    for f in features {
+        hasher.update(b"\0feature\0");
+        hasher.update(f.as_bytes());
+    }
+    hasher.update(format!("{:?}", options.targets).as_bytes());
+    for (p, t) in hash_inputs.iter() {
+        hasher.update(b"\0file\0");
+        hasher.update(p.as_bytes());
+        hasher.update(b"\0");
+        hasher.update(t.as_bytes());
+    }
+    let content_hash = hex(&hasher.finalize());
+
+    let mut files = Vec::new();
+    let file_name = |stage: Stage, ext: &str| {
+        if single {
+            format!("{name}.{ext}")
+        } else {
+            format!("{name}.{}.{ext}", stage.short())
+        }
+    };
+    let mut shaders = Vec::new();
+    for (stage, c) in &compiled {
+        let wgsl = file_name(*stage, "wgsl");
+        let spirv = file_name(*stage, "spv");
+        if options.targets.wgsl {
+            files.push((wgsl.clone(), c.wgsl.clone().into_bytes()));
+        }
+        if options.targets.spirv {
+            files.push((spirv.clone(), c.spirv.iter().flat_map(|w| w.to_le_bytes()).collect()));
+        }
+        for (ext, text) in &c.extra {
+            files.push((file_name(*stage, ext), text.clone().into_bytes()));
+        }
+        shaders.push(bundle::Shader {
+            stage: *stage,
+            entry_point: "main".into(),
+            wgsl,
+            spirv,
+        });
+    }
+    let (e_name, description, render, view, available) = match effect {
+        Some((e, _)) => (e.name.clone(), e.description.clone(), e.render.clone(), e.view, e.features.clone()),
+        None => (name.to_string(), String::new(), Default::default(), Default::default(), Default::default()),
+    };
+    let bundle = Bundle {
+        name: e_name,
+        description,
+        compiler: COMPILER_VERSION.into(),
+        content_hash,
+        features: features.iter().cloned().collect(),
+        available_features: available,
+        shaders,
+        textures: reflected.textures,
+        uniform_block: reflected.uniform_block,
+        vertex_inputs: reflected.vertex_inputs,
+        varyings: reflected.varyings,
+        render,
+        view,
+    };
+    if !single {
+        files.push((format!("{name}.bundle.ron"), bundle.to_ron().into_bytes()));
+    }
+    Ok(Output {
+        name: name.to_string(),
+        files,
+        bundle,
+        legalized,
+        warnings: diags,
+        sources,
+    })
+}
+
+fn relative(p: &Path, dir: &Path) -> String {
+    p.strip_prefix(dir).unwrap_or(p).display().to_string()
+}
+
+fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}

@@ -1,0 +1,17 @@
+//! Limits that keep hostile or broken input from exhausting time or memory. Each error that one
+//! of them triggers names the limit.
+
+/// Largest shader source file, in bytes.
+pub const MAX_SOURCE_BYTES: usize = 1 << 20;
+/// Largest effect file, in bytes.
+pub const MAX_EFFECT_BYTES: usize = 256 << 10;
+/// Tokens after preprocessing (macro bombs stop here).
+pub const MAX_TOKENS: usize = 500_000;
+/// `#include` expansions per stage (include cycles stop here).
+pub const MAX_INCLUDES: usize = 32;
+/// Bracket nesting depth.
+pub const MAX_NESTING: usize = 256;
+/// Texture units a stage may use: WebGPU's maxSampledTexturesPerShaderStage.
+pub const MAX_UNITS: u32 = 16;
+/// Stack for the compiling thread: deeply nested expressions recurse in parsers.
+pub const STACK_BYTES: usize = 256 << 20;

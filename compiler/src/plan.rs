@@ -1,0 +1,458 @@
+//! Effect-level decisions and validation, before any rewriting: which unit each sampler is on,
+//! the members of the shared uniform block, the location of every attribute and varying — and
+//! every rule that needs the effect file and both stages at once (units, kinds, sampler state,
+//! the stage interface, attribute semantics, and the texture-mapping lints).
+//!
+//! Consumes the effect (or nothing, for a shader compiled alone) and each stage's [`StageInfo`];
+//! produces a [`Plan`] and diagnostics.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use crate::diag::Diagnostic;
+use crate::effect::{Effect, Locator, TextureKind, ViewMode, WrapMode};
+use crate::glsl::analyze::{SamplerType, Stage, StageInfo};
+use crate::glsl::rewrite::{location_count, Plan};
+use crate::limits::MAX_UNITS;
+
+/// Builds the plan; errors and warnings go to `diags`.
+pub fn plan(
+    effect: Option<(&Effect, &Locator)>,
+    stages: &[&StageInfo],
+    features: &BTreeSet<String>,
+    diags: &mut Vec<Diagnostic>,
+) -> Plan {
+    let mut plan = Plan::default();
+    let vertex = stages.iter().find(|s| s.stage == Stage::Vertex);
+    let fragment = stages.iter().find(|s| s.stage == Stage::Fragment);
+
+    // Texture units.
+    match effect {
+        Some((e, loc)) => units_from_effect(e, loc, stages, features, &mut plan, diags),
+        None => {
+            let mut next = 0;
+            for s in stages.iter().flat_map(|s| &s.samplers) {
+                if !plan.units.contains_key(&s.name) {
+                    plan.units.insert(s.name.clone(), next);
+                    next += 1;
+                }
+            }
+        }
+    }
+
+    // The shared uniform block: vertex stage's uniforms first, in declaration order.
+    for s in stages {
+        for u in &s.uniforms {
+            match plan.block.iter().find(|b| b.name == u.name) {
+                Some(b) if b.ty != u.ty || b.array != u.array => diags.push(
+                    Diagnostic::error(
+                        "E0141",
+                        format!(
+                            "uniform `{}` is declared with two types: `{}` and `{}`",
+                            u.name,
+                            type_text(&b.ty, b.array),
+                            type_text(&u.ty, u.array)
+                        ),
+                    )
+                    .with_primary(u.span.clone(), "declared here")
+                    .with_secondary(b.span.clone(), "and here"),
+                ),
+                Some(_) => {}
+                None => plan.block.push(u.clone()),
+            }
+        }
+        for (name, text) in &s.structs {
+            match plan.structs.get(name) {
+                Some(existing) if existing != text => diags.push(Diagnostic::error(
+                    "E0142",
+                    format!("struct `{name}` is defined differently in the two stages"),
+                )),
+                _ => {
+                    plan.structs.insert(name.clone(), text.clone());
+                }
+            }
+        }
+    }
+    // Only structs the block needs are copied between stages.
+    let needed: BTreeSet<String> = plan.block.iter().filter_map(|u| u.struct_name.clone()).collect();
+    plan.structs.retain(|k, _| needed.contains(k));
+
+    // Vertex inputs: explicit locations first, the rest in declaration order.
+    if let Some(v) = vertex {
+        assign(&v.inputs, &mut plan.attributes);
+    }
+    // Varyings: numbered from the vertex outputs; a fragment shader alone numbers its inputs.
+    match (vertex, fragment) {
+        (Some(v), _) => assign(&v.outputs, &mut plan.varyings),
+        (None, Some(f)) => assign(&f.inputs, &mut plan.varyings),
+        _ => {}
+    }
+    if let Some(f) = fragment {
+        assign(&f.outputs, &mut plan.frag_outputs);
+    }
+
+    if let (Some(v), Some(f)) = (vertex, fragment) {
+        interface(v, f, diags);
+    }
+    if let Some((e, loc)) = effect {
+        attributes(e, loc, vertex.copied(), diags);
+        lints(e, loc, stages, features, diags);
+    }
+    plan
+}
+
+fn type_text(ty: &str, array: Option<u32>) -> String {
+    match array {
+        Some(n) => format!("{ty}[{n}]"),
+        None => ty.to_string(),
+    }
+}
+
+fn assign(list: &[crate::glsl::analyze::Varying], out: &mut BTreeMap<String, u32>) {
+    let mut used = BTreeSet::new();
+    for v in list {
+        if let Some(l) = v.location {
+            out.insert(v.name.clone(), l);
+            for i in 0..location_count(&v.ty, v.array) {
+                used.insert(l + i);
+            }
+        }
+    }
+    let mut next = 0;
+    for v in list {
+        if v.location.is_some() || out.contains_key(&v.name) {
+            continue;
+        }
+        let n = location_count(&v.ty, v.array);
+        while (0..n).any(|i| used.contains(&(next + i))) {
+            next += 1;
+        }
+        out.insert(v.name.clone(), next);
+        for i in 0..n {
+            used.insert(next + i);
+        }
+        next += n;
+    }
+}
+
+fn units_from_effect(
+    e: &Effect,
+    loc: &Locator,
+    stages: &[&StageInfo],
+    features: &BTreeSet<String>,
+    plan: &mut Plan,
+    diags: &mut Vec<Diagnostic>,
+) {
+    let mut by_unit: BTreeMap<u32, &str> = BTreeMap::new();
+    for (name, t) in &e.textures {
+        let key = format!("textures/{name}");
+        let at = loc.key(&key);
+        if let Some(f) = &t.feature
+            && !e.features.contains_key(crate::effect::feature_name(f))
+        {
+            diags.push(
+                Diagnostic::error("E0150", format!("texture `{name}` names the unknown feature `{f}`"))
+                    .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
+            );
+        }
+        let active = crate::effect::feature_active(&t.feature, features);
+        if t.unit >= MAX_UNITS {
+            diags.push(
+                Diagnostic::error(
+                    "E0105",
+                    format!(
+                        "texture `{name}` is on unit {}, beyond WebGPU's {MAX_UNITS} textures per stage",
+                        t.unit
+                    ),
+                )
+                .with_primary(loc.first(&[&format!("{key}/unit")]), format!("units are 0 to {}", MAX_UNITS - 1)),
+            );
+        }
+        if let Some(other) = by_unit.get(&t.unit) {
+            diags.push(
+                Diagnostic::error(
+                    "E0104",
+                    format!("textures `{other}` and `{name}` are both on unit {}", t.unit),
+                )
+                .with_primary(loc.value(&format!("{key}/unit")), "this unit")
+                .with_secondary(loc.value(&format!("textures/{other}/unit")), "is already taken here"),
+            );
+        } else {
+            by_unit.insert(t.unit, name);
+        }
+        if t.sampler.min.uses_mipmaps() && !t.mipmaps {
+            diags.push(
+                Diagnostic::error(
+                    "E0106",
+                    format!(
+                        "texture `{name}` has the mipmapped min filter {:?} but is declared without mipmaps",
+                        t.sampler.min
+                    ),
+                )
+                .with_primary(loc.first(&[&format!("{key}/sampler/min"), &format!("{key}/mipmaps"), &key]), "needs mip levels")
+                .with_note("set `mipmaps: true`, or use `min: Linear` (which aliases when minified)"),
+            );
+        }
+        let a = t.sampler.anisotropy;
+        if !(1..=16).contains(&a) {
+            diags.push(
+                Diagnostic::error("E0107", format!("anisotropy {a} of texture `{name}` is outside 1 to 16"))
+                    .with_primary(loc.first(&[&format!("{key}/sampler/anisotropy"), &key]), "here"),
+            );
+        } else if a > 1
+            && (t.sampler.mag != crate::effect::MagFilter::Linear
+                || t.sampler.min != crate::effect::MinFilter::LinearMipmapLinear)
+        {
+            diags.push(
+                Diagnostic::error(
+                    "E0108",
+                    format!("texture `{name}` asks for anisotropy {a} with non-linear filters"),
+                )
+                .with_primary(loc.first(&[&format!("{key}/sampler/anisotropy"), &key]), "here")
+                .with_note("WebGPU allows anisotropy above 1 only with mag: Linear and min: LinearMipmapLinear"),
+            );
+        }
+        if !active {
+            continue;
+        }
+        let declared: Vec<_> = stages
+            .iter()
+            .flat_map(|s| s.samplers.iter())
+            .filter(|s| &s.name == name)
+            .collect();
+        if declared.is_empty() {
+            diags.push(
+                Diagnostic::error("E0102", format!("texture `{name}` is declared but no stage samples it"))
+                    .with_primary(at.clone(), "declared here")
+                    .with_note(format!("no stage declares `uniform {} {name};`", t.kind.glsl_sampler())),
+            );
+        }
+        for s in declared {
+            let want = match t.kind {
+                TextureKind::Tex2D => SamplerType::Sampler2D,
+                TextureKind::Cube => SamplerType::SamplerCube,
+            };
+            if s.ty != want {
+                diags.push(
+                    Diagnostic::error(
+                        "E0103",
+                        format!(
+                            "texture `{name}` is declared {:?} but the shader samples it as `{}`",
+                            t.kind,
+                            s.ty.glsl()
+                        ),
+                    )
+                    .with_primary(s.span.clone(), format!("a `{}`", s.ty.glsl()))
+                    .with_secondary(loc.first(&[&format!("{key}/kind"), &key]), format!("declared {:?}", t.kind)),
+                );
+            }
+        }
+        plan.units.insert(name.clone(), t.unit);
+    }
+    for s in stages.iter().flat_map(|s| &s.samplers) {
+        if !e.textures.contains_key(&s.name) {
+            diags.push(
+                Diagnostic::error(
+                    "E0101",
+                    format!("the sampler uniform `{}` has no texture in the effect file", s.name),
+                )
+                .with_primary(s.span.clone(), "sampled here")
+                .with_note(format!(
+                    "add `\"{}\": (unit: N, kind: {}),` to `textures`",
+                    s.name,
+                    match s.ty {
+                        SamplerType::Sampler2D => "Tex2D",
+                        SamplerType::SamplerCube => "Cube",
+                    }
+                )),
+            );
+        }
+    }
+}
+
+fn interface(v: &StageInfo, f: &StageInfo, diags: &mut Vec<Diagnostic>) {
+    for input in &f.inputs {
+        match v.outputs.iter().find(|o| o.name == input.name) {
+            None => diags.push(
+                Diagnostic::error(
+                    "E0120",
+                    format!("the fragment input `{}` is not written by the vertex stage", input.name),
+                )
+                .with_primary(input.span.clone(), "read here")
+                .with_note("varyings are matched by name"),
+            ),
+            Some(out) => {
+                if out.ty != input.ty || out.array != input.array {
+                    diags.push(
+                        Diagnostic::error(
+                            "E0121",
+                            format!(
+                                "the varying `{}` is `{}` in the vertex stage but `{}` in the fragment stage",
+                                input.name,
+                                type_text(&out.ty, out.array),
+                                type_text(&input.ty, input.array)
+                            ),
+                        )
+                        .with_primary(input.span.clone(), "fragment input")
+                        .with_secondary(out.span.clone(), "vertex output"),
+                    );
+                }
+                let norm = |i: &Option<String>| i.clone().unwrap_or_else(|| "smooth".into());
+                if norm(&out.interpolation) != norm(&input.interpolation) {
+                    diags.push(
+                        Diagnostic::error(
+                            "E0122",
+                            format!(
+                                "the varying `{}` is interpolated `{}` by the vertex stage but `{}` by the fragment stage",
+                                input.name,
+                                norm(&out.interpolation),
+                                norm(&input.interpolation)
+                            ),
+                        )
+                        .with_primary(input.span.clone(), "fragment input")
+                        .with_secondary(out.span.clone(), "vertex output"),
+                    );
+                }
+            }
+        }
+    }
+}
+
+fn attributes(e: &Effect, loc: &Locator, vertex: Option<&StageInfo>, diags: &mut Vec<Diagnostic>) {
+    let Some(v) = vertex else { return };
+    for input in &v.inputs {
+        if !e.attributes.contains_key(&input.name) {
+            diags.push(
+                Diagnostic::error(
+                    "E0130",
+                    format!("the vertex input `{}` has no semantic in the effect file", input.name),
+                )
+                .with_primary(input.span.clone(), "declared here")
+                .with_note(format!(
+                    "add `\"{}\": Position,` (or Normal, TexCoord, TexCoord1, Tangent, Color) to `attributes`",
+                    input.name
+                )),
+            );
+        }
+    }
+    for name in e.attributes.keys() {
+        if !v.inputs.iter().any(|i| &i.name == name) {
+            diags.push(
+                Diagnostic::warning(
+                    "W0010",
+                    format!("the attribute `{name}` is not an input of the vertex stage"),
+                )
+                .with_primary(loc.key(&format!("attributes/{name}")), "declared here"),
+            );
+        }
+    }
+}
+
+fn lints(
+    e: &Effect,
+    loc: &Locator,
+    stages: &[&StageInfo],
+    features: &BTreeSet<String>,
+    diags: &mut Vec<Diagnostic>,
+) {
+    let skybox = e.view == ViewMode::RotationOnly;
+    if skybox && e.render.depth_test && e.render.depth_write {
+        diags.push(
+            Diagnostic::warning(
+                "W0001",
+                "a RotationOnly (skybox) effect draws with depth test and depth write on",
+            )
+            .with_primary(loc.first(&["render/depth_test", "render", "view"]), "depth test on")
+            .with_note("a sky drawn at the far plane should not hide or be hidden by the scene: set `depth_test: false`, or `depth_compare: LessEqual` with `depth_write: false`"),
+        );
+    }
+    if skybox {
+        for name in e.uniforms.iter().filter(|(_, u)| u.semantic.is_some_and(|s| s.is_lighting())).map(|(n, _)| n) {
+            diags.push(
+                Diagnostic::warning("W0003", format!("the skybox effect takes the lighting input `{name}`"))
+                    .with_primary(loc.key(&format!("uniforms/{name}")), "a lighting input")
+                    .with_note("a sky is seen, not lit: light it in the texture"),
+            );
+        }
+        for (name, sem) in &e.attributes {
+            if sem.is_lighting() {
+                diags.push(
+                    Diagnostic::warning("W0003", format!("the skybox effect takes the lighting input `{name}` ({sem:?})"))
+                        .with_primary(loc.key(&format!("attributes/{name}")), "a lighting input")
+                        .with_note("a sky is seen, not lit: the cube map is sampled by direction alone"),
+                );
+            }
+        }
+    }
+    for (name, t) in &e.textures {
+        let key = format!("textures/{name}");
+        let wrap_at = loc.first(&[&format!("{key}/sampler/wrap"), &format!("{key}/sampler"), &key]);
+        if skybox && t.sampler.wrap.any(WrapMode::Repeat) {
+            diags.push(
+                Diagnostic::warning("W0002", format!("the skybox texture `{name}` wraps with Repeat"))
+                    .with_primary(wrap_at.clone(), "Repeat")
+                    .with_note("filtering across the wrap blends the opposite edge in: seams show at the cube edges; use ClampToEdge"),
+            );
+        }
+        if t.kind == TextureKind::Cube && !t.sampler.wrap.all(WrapMode::ClampToEdge) && !skybox {
+            diags.push(
+                Diagnostic::warning("W0004", format!("the cube map `{name}` is not clamped to edge"))
+                    .with_primary(wrap_at.clone(), "not ClampToEdge on every axis")
+                    .with_note("cube faces meet at their edges; any other wrap blends in the wrong texels and shows seams"),
+            );
+        }
+        if !t.sampler.min.uses_mipmaps() {
+            diags.push(
+                Diagnostic::warning("W0005", format!("texture `{name}` is minified without mipmaps"))
+                    .with_primary(loc.first(&[&format!("{key}/sampler/min"), &key]), format!("min: {:?}", t.sampler.min))
+                    .with_note("far away, many texels fall into one pixel and the texture aliases (moiré, shimmering): use LinearMipmapLinear"),
+            );
+        }
+    }
+    // Uniform declarations that no stage has.
+    for (name, u) in &e.uniforms {
+        let key = format!("uniforms/{name}");
+        if let Some(f) = &u.feature
+            && !e.features.contains_key(crate::effect::feature_name(f))
+        {
+            diags.push(
+                Diagnostic::error("E0150", format!("uniform `{name}` names the unknown feature `{f}`"))
+                    .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
+            );
+        }
+        let found = stages.iter().flat_map(|s| &s.uniforms).find(|d| &d.name == name);
+        match found {
+            None if crate::effect::feature_active(&u.feature, features) => diags.push(
+                Diagnostic::warning("W0011", format!("the uniform `{name}` is not declared by any stage"))
+                    .with_primary(loc.key(&key), "declared here"),
+            ),
+            None => {}
+            Some(d) => {
+                let ty = type_text(&d.ty, d.array);
+                if let Some(s) = u.semantic
+                    && s.glsl_type() != ty
+                {
+                    diags.push(
+                        Diagnostic::error(
+                            "E0140",
+                            format!("uniform `{name}` is `{ty}` but its semantic {s:?} fills a `{}`", s.glsl_type()),
+                        )
+                        .with_primary(d.span.clone(), format!("declared `{ty}`"))
+                        .with_secondary(loc.value(&format!("{key}/semantic")), "semantic"),
+                    );
+                }
+                if let Some(v) = &u.default
+                    && v.glsl_type() != ty
+                {
+                    diags.push(
+                        Diagnostic::error(
+                            "E0140",
+                            format!("uniform `{name}` is `{ty}` but its default is a `{}`", v.glsl_type()),
+                        )
+                        .with_primary(d.span.clone(), format!("declared `{ty}`"))
+                        .with_secondary(loc.value(&format!("{key}/default")), "default"),
+                    );
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,302 @@
+//! Reflection: reads the compiled naga modules back into the bundle's tables — which stages
+//! sample each texture, the uniform block's std140 layout as naga laid it out, vertex inputs and
+//! varyings with their locations.
+//!
+//! Consumes the plan, the stage infos, the compiled modules and the legalizer's renames;
+//! produces the bundle's binding tables (and the error for a texture no stage really samples).
+
+use std::collections::BTreeMap;
+
+use naga::{AddressSpace, ArraySize, Module, TypeInner};
+
+use crate::backend::Compiled;
+use crate::bundle::{self, ArrayLayout, Slot, TextureBinding, UniformBlock, UniformMember};
+use crate::diag::Diagnostic;
+use crate::effect::{Effect, SamplerState, TextureKind};
+use crate::glsl::analyze::{SamplerType, Stage, StageInfo};
+use crate::glsl::rewrite::{self, Plan, Renames};
+
+pub struct Reflected {
+    pub textures: Vec<TextureBinding>,
+    pub uniform_block: Option<UniformBlock>,
+    pub vertex_inputs: Vec<bundle::VertexInput>,
+    pub varyings: Vec<bundle::Varying>,
+}
+
+/// Names of the globals the module's entry points use.
+fn used_globals(module: &Module, info: &naga::valid::ModuleInfo) -> Vec<String> {
+    let mut out = Vec::new();
+    for (i, _) in module.entry_points.iter().enumerate() {
+        let ep = info.get_entry_point(i);
+        for (h, g) in module.global_variables.iter() {
+            if !ep[h].is_empty()
+                && let Some(n) = &g.name
+            {
+                out.push(n.clone());
+            }
+        }
+    }
+    out
+}
+
+pub fn reflect(
+    effect: Option<&Effect>,
+    plan: &Plan,
+    infos: &[StageInfo],
+    compiled: &[(Stage, Compiled)],
+    renames: &[(Stage, Renames)],
+    diags: &mut Vec<Diagnostic>,
+) -> Reflected {
+    // Textures.
+    let mut textures = Vec::new();
+    let used: Vec<(Stage, Vec<String>)> = compiled
+        .iter()
+        .map(|(s, c)| (*s, used_globals(&c.module, &c.info)))
+        .collect();
+    let mut units: Vec<(&String, &u32)> = plan.units.iter().collect();
+    units.sort_by_key(|(n, u)| (**u, (*n).clone()));
+    for (name, unit) in units {
+        let mut stages = Vec::new();
+        let mut declared_ty = None;
+        for (stage, names) in renames {
+            if let Some((tex, _)) = names.samplers.get(name) {
+                if used.iter().any(|(s, u)| s == stage && u.contains(tex)) {
+                    stages.push(*stage);
+                }
+            }
+        }
+        for info in infos {
+            if let Some(s) = info.samplers.iter().find(|s| &s.name == name) {
+                declared_ty = Some((s.ty, s.span.clone()));
+            }
+        }
+        let decl = effect.and_then(|e| e.textures.get(name));
+        if stages.is_empty() && effect.is_some() {
+            diags.push(
+                Diagnostic::error(
+                    "E0102",
+                    format!("texture `{name}` is declared but no stage samples it"),
+                )
+                .with_primary(declared_ty.as_ref().and_then(|(_, s)| s.clone()), "declared here, never sampled"),
+            );
+        }
+        let kind = match (decl, declared_ty.as_ref().map(|(t, _)| *t)) {
+            (Some(d), _) => d.kind,
+            (None, Some(SamplerType::SamplerCube)) => TextureKind::Cube,
+            _ => TextureKind::Tex2D,
+        };
+        textures.push(TextureBinding {
+            uniform: name.clone(),
+            unit: *unit,
+            kind,
+            mipmaps: decl.is_none_or(|d| d.mipmaps),
+            texture: Slot {
+                group: rewrite::TEXTURE_GROUP,
+                binding: rewrite::texture_binding(*unit),
+            },
+            sampler: Slot {
+                group: rewrite::TEXTURE_GROUP,
+                binding: rewrite::sampler_binding(*unit),
+            },
+            sampler_state: decl.map(|d| d.sampler.clone()).unwrap_or_else(SamplerState::default),
+            stages,
+        });
+    }
+
+    // The uniform block, as naga laid it out.
+    let mut uniform_block = None;
+    for (_, c) in compiled {
+        if let Some(b) = uniform_layout(&c.module, effect, plan, renames) {
+            uniform_block = Some(b);
+            break;
+        }
+    }
+
+    // Vertex inputs and varyings.
+    let mut vertex_inputs = Vec::new();
+    let mut varyings = Vec::new();
+    if let Some(v) = infos.iter().find(|i| i.stage == Stage::Vertex) {
+        for input in &v.inputs {
+            let Some(location) = plan.attributes.get(&input.name) else { continue };
+            let semantic = effect.and_then(|e| e.attributes.get(&input.name).copied());
+            match bundle::vertex_format(&input.ty) {
+                Some(f) => vertex_inputs.push(bundle::VertexInput {
+                    name: input.name.clone(),
+                    semantic,
+                    location: *location,
+                    format: f.into(),
+                }),
+                None => {
+                    // A matrix attribute: one vec input per column.
+                    let cols = rewrite::location_count(&input.ty, None);
+                    let col_format = match input.ty.chars().last() {
+                        Some('2') => "Float32x2",
+                        Some('3') => "Float32x3",
+                        _ => "Float32x4",
+                    };
+                    for c in 0..cols {
+                        vertex_inputs.push(bundle::VertexInput {
+                            name: format!("{}[{c}]", input.name),
+                            semantic,
+                            location: location + c,
+                            format: col_format.into(),
+                        });
+                    }
+                }
+            }
+        }
+        vertex_inputs.sort_by_key(|i| i.location);
+    }
+    let varying_source = infos
+        .iter()
+        .find(|i| i.stage == Stage::Vertex)
+        .map(|v| &v.outputs)
+        .or_else(|| infos.iter().find(|i| i.stage == Stage::Fragment).map(|f| &f.inputs));
+    if let Some(list) = varying_source {
+        for v in list {
+            if let Some(location) = plan.varyings.get(&v.name) {
+                varyings.push(bundle::Varying {
+                    name: v.name.clone(),
+                    ty: match v.array {
+                        Some(n) => format!("{}[{n}]", v.ty),
+                        None => v.ty.clone(),
+                    },
+                    location: *location,
+                    interpolation: v.interpolation.clone(),
+                });
+            }
+        }
+        varyings.sort_by_key(|v| v.location);
+    }
+
+    Reflected {
+        textures,
+        uniform_block,
+        vertex_inputs,
+        varyings,
+    }
+}
+
+fn uniform_layout(
+    module: &Module,
+    effect: Option<&Effect>,
+    plan: &Plan,
+    renames: &[(Stage, Renames)],
+) -> Option<UniformBlock> {
+    let (_, global) = module.global_variables.iter().find(|(_, g)| {
+        g.space == AddressSpace::Uniform
+            && g.binding.as_ref().is_some_and(|b| {
+                b.group == rewrite::UNIFORM_GROUP && b.binding == rewrite::UNIFORM_BINDING
+            })
+    })?;
+    let mut layouter = naga::proc::Layouter::default();
+    layouter.update(module.to_ctx()).ok()?;
+    let TypeInner::Struct { members, span } = &module.types[global.ty].inner else {
+        return None;
+    };
+    // Block member (GLSL name) → original uniform name.
+    let mut original: BTreeMap<String, String> = BTreeMap::new();
+    for (_, r) in renames {
+        for (orig, glsl) in &r.uniforms {
+            original.insert(glsl.clone(), orig.clone());
+        }
+    }
+    let mut out = Vec::new();
+    for m in members {
+        let Some(glsl_name) = &m.name else { continue };
+        let name = original.get(glsl_name).cloned().unwrap_or_else(|| glsl_name.clone());
+        let decl = plan.block.iter().find(|u| u.name == name);
+        let e_decl = effect.and_then(|e| e.uniforms.get(&name));
+        let semantic = e_decl.and_then(|u| u.semantic);
+        let default = e_decl.and_then(|u| u.default.clone()).or_else(|| decl.and_then(|d| d.default.clone()));
+        let declared_ty = decl.map(|d| d.ty.clone());
+        flatten(module, &layouter, m.ty, m.offset, name, declared_ty, semantic, default, &mut out, 0);
+    }
+    Some(UniformBlock {
+        slot: Slot {
+            group: rewrite::UNIFORM_GROUP,
+            binding: rewrite::UNIFORM_BINDING,
+        },
+        size: *span,
+        members: out,
+    })
+}
+
+/// Lists a member, expanding structs (and arrays of structs) into their fields.
+#[allow(clippy::too_many_arguments)]
+fn flatten(
+    module: &Module,
+    layouter: &naga::proc::Layouter,
+    ty: naga::Handle<naga::Type>,
+    offset: u32,
+    name: String,
+    declared_ty: Option<String>,
+    semantic: Option<crate::effect::UniformSemantic>,
+    default: Option<crate::effect::Value>,
+    out: &mut Vec<UniformMember>,
+    depth: usize,
+) {
+    if depth > 8 {
+        return;
+    }
+    match &module.types[ty].inner {
+        TypeInner::Struct { members, .. } => {
+            for m in members {
+                let field = m.name.clone().unwrap_or_default();
+                flatten(module, layouter, m.ty, offset + m.offset, format!("{name}.{field}"), None, None, None, out, depth + 1);
+            }
+        }
+        TypeInner::Array { base, size: ArraySize::Constant(n), stride }
+            if matches!(module.types[*base].inner, TypeInner::Struct { .. }) =>
+        {
+            for i in 0..n.get() {
+                flatten(module, layouter, *base, offset + i * stride, format!("{name}[{i}]"), None, None, None, out, depth + 1);
+            }
+        }
+        inner => {
+            let (element, array) = match inner {
+                TypeInner::Array { base, size: ArraySize::Constant(n), stride } => {
+                    (*base, Some(ArrayLayout { count: n.get(), stride: *stride }))
+                }
+                _ => (ty, None),
+            };
+            out.push(UniformMember {
+                name,
+                ty: declared_ty.unwrap_or_else(|| type_name(&module.types[element].inner)),
+                offset,
+                size: layouter[ty].size,
+                array,
+                semantic,
+                default,
+            });
+        }
+    }
+}
+
+/// A GLSL name for a naga type.
+fn type_name(t: &TypeInner) -> String {
+    let prefix = |s: &naga::Scalar| match s.kind {
+        naga::ScalarKind::Sint => "i",
+        naga::ScalarKind::Uint => "u",
+        naga::ScalarKind::Bool => "b",
+        naga::ScalarKind::Float if s.width == 8 => "d",
+        _ => "",
+    };
+    match t {
+        TypeInner::Scalar(s) => match s.kind {
+            naga::ScalarKind::Sint => "int".into(),
+            naga::ScalarKind::Uint => "uint".into(),
+            naga::ScalarKind::Bool => "bool".into(),
+            _ => "float".into(),
+        },
+        TypeInner::Vector { size, scalar } => format!("{}vec{}", prefix(scalar), *size as u8),
+        TypeInner::Matrix { columns, rows, .. } => {
+            if columns == rows {
+                format!("mat{}", *columns as u8)
+            } else {
+                format!("mat{}x{}", *columns as u8, *rows as u8)
+            }
+        }
+        _ => "struct".into(),
+    }
+}

@@ -1,0 +1,11 @@
+// exercises: attribute-less full-screen triangle from gl_VertexID, bit ops on int, out vec2 uv
+#version 150
+
+out vec2 uv;
+
+void main()
+{
+    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+    uv = p;
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}

@@ -1,0 +1,12 @@
+// exercises: uniform samplerCube without layout qualifier, texture() on cube map, fragment out without location
+#version 330 core
+out vec4 FragColor;
+
+in vec3 TexCoords;
+
+uniform samplerCube skybox;
+
+void main()
+{
+    FragColor = texture(skybox, TexCoords);
+}
