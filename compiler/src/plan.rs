@@ -60,6 +60,9 @@ pub fn plan(
                 None => plan.block.push(u.clone()),
             }
         }
+        for (name, fields) in &s.struct_fields {
+            plan.struct_fields.insert(name.clone(), fields.clone());
+        }
         for (name, text) in &s.structs {
             match plan.structs.get(name) {
                 Some(existing) if existing != text => diags.push(Diagnostic::error(

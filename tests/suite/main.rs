@@ -1,1 +1,10 @@
+//! effectc's integration tests, in one binary so linking stays cheap.
+//!
+//! Snapshots (insta) fail when an output changes; accept intended changes with
+//! `INSTA_UPDATE=always cargo test` (or `cargo insta review`) and commit the `.snap` files.
 
+mod acceptance;
+mod bad;
+mod common;
+mod effects;
+mod legalizer;

@@ -114,6 +114,8 @@ pub struct StageInfo {
     pub frag_data: BTreeSet<u32>,
     /// Names of user-declared functions.
     pub functions: BTreeSet<String>,
+    /// Struct name → its non-sampler fields (type, array length), for std140 layout.
+    pub struct_fields: BTreeMap<String, Vec<(String, Option<u32>)>>,
 }
 
 /// A struct type's fields, split into samplers and the rest.
@@ -263,6 +265,7 @@ pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnosti
         uses_frag_color: false,
         frag_data: BTreeSet::new(),
         functions: BTreeSet::new(),
+        struct_fields: BTreeMap::new(),
     };
     let mut errors = Vec::new();
     let shapes = struct_shapes(&parsed.unit);
@@ -279,6 +282,18 @@ pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnosti
                     {
                         info.structs
                             .insert(name.0.to_string(), show::struct_without_samplers(s));
+                        let mut fields = Vec::new();
+                        for field in &s.fields {
+                            if sampler_type(&field.ty.ty).is_some() {
+                                continue;
+                            }
+                            for id in &field.identifiers {
+                                let spec = id.array_spec.clone().or(field.ty.array_specifier.clone());
+                                let n = array_len(&spec, parsed).ok().flatten();
+                                fields.push((show::type_non_array(&field.ty.ty), n));
+                            }
+                        }
+                        info.struct_fields.insert(name.0.to_string(), fields);
                     }
                     if let Err(e) = analyze_list(parsed, stage, list, &shapes, &mut info) {
                         errors.push(e);

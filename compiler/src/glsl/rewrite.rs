@@ -51,6 +51,8 @@ pub struct Plan {
     pub block: Vec<UniformDecl>,
     /// Struct definitions the block needs, by name.
     pub structs: BTreeMap<String, String>,
+    /// Fields of every struct the stages define, for std140 layout.
+    pub struct_fields: BTreeMap<String, Vec<(String, Option<u32>)>>,
     /// Varying name → first location.
     pub varyings: BTreeMap<String, u32>,
     /// Vertex input name → first location.
@@ -468,12 +470,63 @@ fn emit_block(
     let mut text = format!(
         "layout(std140, set = {UNIFORM_GROUP}, binding = {UNIFORM_BINDING}) uniform {BLOCK_NAME} {{\n"
     );
+    // naga's GLSL frontend does not round a struct member's offset up to 16 as std140 asks, so
+    // explicit padding puts every struct where std140 (and so the application) expects it.
+    let mut offset = 0u32;
+    let mut pad = 0;
     for u in &plan.block {
+        let stored = stored_type(u);
+        let (size, align) = std140(&stored, u.array, &plan.struct_fields, 0);
+        let aligned = offset.div_ceil(align) * align;
+        if plan.struct_fields.contains_key(&stored) {
+            while offset < aligned {
+                text.push_str(&format!("    float effectc_pad{pad};\n"));
+                pad += 1;
+                offset += 4;
+            }
+        }
+        offset = aligned + size;
         let array = u.array.map(|n| format!("[{n}]")).unwrap_or_default();
-        text.push_str(&format!("    {} {}{array};\n", stored_type(u), glsl_name(&u.name)));
+        text.push_str(&format!("    {stored} {}{array};\n", glsl_name(&u.name)));
     }
     text.push_str("};");
     items.push(Item::Text(text, span));
+}
+
+/// std140 size and alignment of a type (with array length).
+pub fn std140(
+    ty: &str,
+    array: Option<u32>,
+    structs: &BTreeMap<String, Vec<(String, Option<u32>)>>,
+    depth: usize,
+) -> (u32, u32) {
+    let round16 = |x: u32| x.div_ceil(16) * 16;
+    let (size, align) = match ty {
+        "float" | "int" | "uint" | "bool" => (4, 4),
+        "vec2" | "ivec2" | "uvec2" | "bvec2" => (8, 8),
+        "vec3" | "ivec3" | "uvec3" | "bvec3" => (12, 16),
+        "vec4" | "ivec4" | "uvec4" | "bvec4" => (16, 16),
+        _ => match matrix_columns(ty) {
+            Some((cols, _)) => (cols * 16, 16),
+            None => match structs.get(ty) {
+                Some(fields) if depth < 8 => {
+                    let mut offset: u32 = 0;
+                    let mut max_align: u32 = 16;
+                    for (fty, farray) in fields {
+                        let (s, a) = std140(fty, *farray, structs, depth + 1);
+                        offset = offset.div_ceil(a) * a + s;
+                        max_align = max_align.max(a);
+                    }
+                    (offset.div_ceil(max_align) * max_align, max_align)
+                }
+                _ => (16, 16),
+            },
+        },
+    };
+    match array {
+        Some(n) => (round16(size) * n, 16),
+        None => (size, align),
+    }
 }
 
 /// Facts about globals the expression rewriter needs.
@@ -947,9 +1000,10 @@ impl Rewriter<'_> {
                 } else if n == "gl_FragColor" {
                     self.globals.frag_color.as_ref().map(|f| var(f, span))
                 } else if n == "gl_VertexID" {
-                    Some(var("gl_VertexIndex", span))
+                    // naga types the Vulkan built-ins as uint; GLSL's are int.
+                    Some(call("int", vec![var("gl_VertexIndex", span)], span, false))
                 } else if n == "gl_InstanceID" {
-                    Some(var("gl_InstanceIndex", span))
+                    Some(call("int", vec![var("gl_InstanceIndex", span)], span, false))
                 } else if let Some(width) = self.globals.bools.get(&n) {
                     Some(bool_of_uint(&n, *width, span))
                 } else if self.globals.padded.contains_key(&n) {

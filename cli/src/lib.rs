@@ -1,0 +1,311 @@
+//! The `effectc` command line as a library: [`run`] takes the arguments and two writers and
+//! returns the exit code (0 success, 1 an input error, 2 a usage error). `main.rs` hands it the
+//! process's stdout and stderr; the tests hand it buffers.
+
+use std::path::{Path, PathBuf};
+use std::io::Write;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use effectc_compiler::{self as compiler, Diagnostic, Options, Output, Sources, Stage, Targets};
+
+#[derive(Parser)]
+#[command(name = "effectc", version, about = "Compiles classic OpenGL GLSL texture-mapping effects to validated WGSL and SPIR-V")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+    /// How diagnostics are printed.
+    #[arg(long, value_enum, default_value_t = MessageFormat::Human, global = true)]
+    message_format: MessageFormat,
+    /// Colour diagnostics: auto (on a terminal), always, never.
+    #[arg(long, value_enum, default_value_t = Color::Auto, global = true)]
+    color: Color,
+}
+
+#[derive(Clone, Copy, ValueEnum, PartialEq)]
+enum MessageFormat {
+    Human,
+    Json,
+}
+
+#[derive(Clone, Copy, ValueEnum, PartialEq)]
+enum Color {
+    Auto,
+    Always,
+    Never,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum StageArg {
+    Vert,
+    Frag,
+}
+
+#[derive(clap::Args)]
+struct CompileArgs {
+    /// Effect files (.ron) or single shaders (.vert .frag .vs .fs .glsl .wgsl ...).
+    #[arg(required = true)]
+    paths: Vec<PathBuf>,
+    /// Stage of single shaders whose extension does not say.
+    #[arg(long, value_enum)]
+    stage: Option<StageArg>,
+    /// Comma-separated targets: wgsl,spirv,glsl,msl,hlsl (default wgsl,spirv).
+    #[arg(long, default_value = "wgsl,spirv")]
+    target: String,
+    /// Enable an effect feature (repeatable).
+    #[arg(long = "feature")]
+    features: Vec<String>,
+    /// Treat warnings as errors.
+    #[arg(long)]
+    deny_warnings: bool,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Compile effects or shaders and write the outputs.
+    Compile {
+        #[command(flatten)]
+        args: CompileArgs,
+        /// Output folder.
+        #[arg(short, long, default_value = "out")]
+        output: PathBuf,
+    },
+    /// Validate only; write nothing.
+    Check {
+        #[command(flatten)]
+        args: CompileArgs,
+    },
+    /// Print units, bindings, uniforms and attributes.
+    Reflect {
+        /// An effect file or a single shader.
+        path: PathBuf,
+        #[arg(long, value_enum)]
+        stage: Option<StageArg>,
+        #[arg(long = "feature")]
+        features: Vec<String>,
+        /// JSON for tools.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// Runs the command line. `args` includes the program name.
+pub fn run<I, T>(args: I, out: &mut dyn Write, err: &mut dyn Write, stderr_is_terminal: bool) -> u8
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(c) => c,
+        Err(e) => {
+            let text = e.render().to_string();
+            return match e.kind() {
+                clap::error::ErrorKind::DisplayHelp | clap::error::ErrorKind::DisplayVersion => {
+                    let _ = write!(out, "{text}");
+                    0
+                }
+                _ => {
+                    let _ = write!(err, "{text}");
+                    2
+                }
+            };
+        }
+    };
+    run_cli(cli, out, err, stderr_is_terminal)
+}
+
+struct Reporter<'a> {
+    err: &'a mut dyn Write,
+    json: bool,
+    color: bool,
+    items: Vec<serde_json::Value>,
+}
+
+impl Reporter<'_> {
+    fn report(&mut self, diagnostics: &[Diagnostic], sources: &Sources) {
+        if diagnostics.is_empty() {
+            return;
+        }
+        if self.json {
+            if let serde_json::Value::Array(items) = sources.to_json(diagnostics) {
+                self.items.extend(items);
+            }
+        } else {
+            let _ = write!(self.err, "{}", sources.render(diagnostics, self.color));
+        }
+    }
+
+    fn finish(self, out: &mut dyn Write) {
+        if self.json {
+            let _ = writeln!(out, "{}", serde_json::Value::Array(self.items));
+        }
+    }
+}
+
+fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_terminal: bool) -> u8 {
+    let color = match cli.color {
+        Color::Always => true,
+        Color::Never => false,
+        Color::Auto => stderr_is_terminal && std::env::var_os("NO_COLOR").is_none(),
+    };
+    let mut reporter = Reporter {
+        err,
+        json: cli.message_format == MessageFormat::Json,
+        color,
+        items: Vec::new(),
+    };
+    let code = match cli.command {
+        Command::Compile { args, output } => compile_all(&args, Some(&output), &mut reporter),
+        Command::Check { args } => compile_all(&args, None, &mut reporter),
+        Command::Reflect { path, stage, features, json } => {
+            let options = Options {
+                features,
+                ..Options::default()
+            };
+            match compile_one(&path, stage.map(to_stage), &options) {
+                Ok(output) => {
+                    reporter.report(&output.warnings, &output.sources);
+                    if json {
+                        match serde_json::to_string_pretty(&output.bundle) {
+                            Ok(s) => {
+                                let _ = writeln!(out, "{s}");
+                            }
+                            Err(e) => {
+                                let _ = writeln!(reporter.err, "error: {e}");
+                            }
+                        }
+                    } else {
+                        let _ = write!(out, "{}", table(&output));
+                    }
+                    0
+                }
+                Err(f) => {
+                    reporter.report(&f.diagnostics, &f.sources);
+                    1
+                }
+            }
+        }
+    };
+    reporter.finish(out);
+    code
+}
+
+fn to_stage(s: StageArg) -> Stage {
+    match s {
+        StageArg::Vert => Stage::Vertex,
+        StageArg::Frag => Stage::Fragment,
+    }
+}
+
+fn compile_one(path: &Path, stage: Option<Stage>, options: &Options) -> Result<Output, compiler::Failure> {
+    if path.extension().is_some_and(|e| e == "ron") {
+        compiler::compile_effect(path, options)
+    } else {
+        compiler::compile_shader(path, stage, options)
+    }
+}
+
+fn compile_all(args: &CompileArgs, output: Option<&Path>, reporter: &mut Reporter) -> u8 {
+    let targets = match Targets::parse(&args.target) {
+        Ok(t) => t,
+        Err(e) => {
+            let _ = writeln!(reporter.err, "error: {e}");
+            return 2;
+        }
+    };
+    let options = Options {
+        targets,
+        features: args.features.clone(),
+        deny_warnings: args.deny_warnings,
+    };
+    let mut failed = 0;
+    for path in &args.paths {
+        match compile_one(path, args.stage.map(to_stage), &options) {
+            Ok(out) => {
+                reporter.report(&out.warnings, &out.sources);
+                if let Some(dir) = output
+                    && let Err(e) = compiler::bundle::write_atomically(dir, &out.files)
+                {
+                    let _ = writeln!(
+                        reporter.err,
+                        "error: cannot write the outputs of `{}` to `{}`: {e}",
+                        path.display(),
+                        dir.display()
+                    );
+                    failed += 1;
+                }
+            }
+            Err(f) => {
+                reporter.report(&f.diagnostics, &f.sources);
+                failed += 1;
+            }
+        }
+    }
+    if !reporter.json && args.paths.len() > 1 {
+        let _ = writeln!(
+            reporter.err,
+            "{} of {} compiled{}",
+            args.paths.len() - failed,
+            args.paths.len(),
+            if failed > 0 { format!(", {failed} failed") } else { String::new() }
+        );
+    }
+    u8::from(failed > 0)
+}
+
+/// The human-readable reflection table.
+fn table(out: &Output) -> String {
+    use std::fmt::Write as _;
+    let b = &out.bundle;
+    let mut s = String::new();
+    let _ = writeln!(s, "effect {}  ({})", b.name, b.compiler);
+    let _ = writeln!(s, "\ntextures");
+    let _ = writeln!(s, "  {:<4} {:<24} {:<6} {:<14} {:<14} {:<18} {:<7} stages", "unit", "uniform", "kind", "texture", "sampler", "min/mag", "aniso");
+    for t in &b.textures {
+        let stages: Vec<&str> = t.stages.iter().map(|s| s.short()).collect();
+        let _ = writeln!(
+            s,
+            "  {:<4} {:<24} {:<6} {:<14} {:<14} {:<18} {:<7} {}",
+            t.unit,
+            t.uniform,
+            format!("{:?}", t.kind),
+            format!("@group({}) @binding({})", t.texture.group, t.texture.binding),
+            format!("@binding({})", t.sampler.binding),
+            format!("{:?}/{:?}", t.sampler_state.min, t.sampler_state.mag),
+            t.sampler_state.anisotropy,
+            stages.join(",")
+        );
+    }
+    if let Some(u) = &b.uniform_block {
+        let _ = writeln!(s, "\nuniforms  @group({}) @binding({}), {} bytes (std140)", u.slot.group, u.slot.binding, u.size);
+        let _ = writeln!(s, "  {:<6} {:<6} {:<28} {:<8} semantic / default", "offset", "size", "name", "type");
+        for m in &u.members {
+            let ty = match m.array {
+                Some(a) => format!("{}[{}]", m.ty, a.count),
+                None => m.ty.clone(),
+            };
+            let extra = match (&m.semantic, &m.default) {
+                (Some(sem), _) => format!("{sem:?}"),
+                (None, Some(d)) => format!("= {d:?}"),
+                _ => String::new(),
+            };
+            let _ = writeln!(s, "  {:<6} {:<6} {:<28} {:<8} {}", m.offset, m.size, m.name, ty, extra);
+        }
+    }
+    let _ = writeln!(s, "\nvertex inputs");
+    for v in &b.vertex_inputs {
+        let sem = v.semantic.map(|s| format!("{s:?}")).unwrap_or_else(|| "-".into());
+        let _ = writeln!(s, "  @location({}) {:<20} {:<10} {}", v.location, v.name, v.format, sem);
+    }
+    let _ = writeln!(s, "\nvaryings");
+    for v in &b.varyings {
+        let _ = writeln!(
+            s,
+            "  @location({}) {:<20} {:<8} {}",
+            v.location,
+            v.name,
+            v.ty,
+            v.interpolation.clone().unwrap_or_else(|| "smooth".into())
+        );
+    }
+    s
+}

@@ -1,0 +1,12 @@
+#version 150
+in vec2 uv;
+
+uniform sampler2D diffuseMap;
+uniform sampler2D normalMap;
+
+out vec4 fragColor;
+
+void main()
+{
+    fragColor = texture(diffuseMap, uv) * texture(normalMap, uv);
+}

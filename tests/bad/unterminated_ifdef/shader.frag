@@ -1,0 +1,12 @@
+#version 150
+in vec2 uv;
+
+uniform sampler2D diffuseMap;
+
+out vec4 fragColor;
+#ifdef FOO
+
+void main()
+{
+    fragColor = texture(diffuseMap, uv);
+}

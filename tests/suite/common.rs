@@ -1,0 +1,79 @@
+//! Shared helpers: the workspace root as working directory, running the CLI in-process,
+//! validating outputs with spirv-val and naga.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::Once;
+
+/// Makes the workspace root the working directory, so paths in diagnostics and snapshots are
+/// stable (`tests/bad/x/effect.ron`). Every test calls this first.
+pub fn at_root() -> PathBuf {
+    static ONCE: Once = Once::new();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_default();
+    ONCE.call_once(|| {
+        std::env::set_current_dir(&root).expect("workspace root exists");
+    });
+    root
+}
+
+/// Runs `effectc ARGS...` in-process: (exit code, stdout, stderr).
+pub fn effectc(args: &[&str]) -> (u8, String, String) {
+    at_root();
+    let mut out = Vec::new();
+    let mut err = Vec::new();
+    let mut all = vec!["effectc"];
+    all.extend_from_slice(args);
+    let code = effectc::run(all, &mut out, &mut err, false);
+    (code, String::from_utf8_lossy(&out).into_owned(), String::from_utf8_lossy(&err).into_owned())
+}
+
+/// Validates SPIR-V words with `spirv-val` (Debian package spirv-tools).
+pub fn spirv_val(bytes: &[u8], what: &str) {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("shader.spv");
+    std::fs::write(&path, bytes).expect("write spv");
+    let result = Command::new("spirv-val").arg("--target-env").arg("vulkan1.1").arg(&path).output();
+    match result {
+        Err(e) => panic!("cannot run spirv-val ({e}): install it with `apt-get install spirv-tools`"),
+        Ok(o) => assert!(
+            o.status.success(),
+            "spirv-val rejects the SPIR-V of {what}:\n{}{}",
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr)
+        ),
+    }
+}
+
+/// Parses and validates WGSL with naga, as wgpu will.
+pub fn wgsl_valid(text: &str, what: &str) {
+    let module = match naga::front::wgsl::parse_str(text) {
+        Ok(m) => m,
+        Err(e) => panic!("the WGSL of {what} does not parse:\n{}", e.emit_to_string(text)),
+    };
+    if let Err(e) = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+        .validate(&module)
+    {
+        panic!("the WGSL of {what} does not validate:\n{}", e.emit_to_string(text));
+    }
+}
+
+/// SPIR-V as text, for snapshots.
+pub fn disassemble(bytes: &[u8]) -> String {
+    use rspirv::binary::Disassemble;
+    let words: Vec<u32> = bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+    match rspirv::dr::load_words(words) {
+        Ok(m) => m.disassemble(),
+        Err(e) => panic!("cannot load SPIR-V: {e}"),
+    }
+}
+
+/// Checks every output file of a compile: SPIR-V with spirv-val, WGSL with naga.
+pub fn validate_outputs(files: &[(String, Vec<u8>)], what: &str) {
+    for (name, bytes) in files {
+        if name.ends_with(".spv") {
+            spirv_val(bytes, &format!("{what} ({name})"));
+        } else if name.ends_with(".wgsl") {
+            wgsl_valid(&String::from_utf8_lossy(bytes), &format!("{what} ({name})"));
+        }
+    }
+}

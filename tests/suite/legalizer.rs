@@ -1,0 +1,161 @@
+//! One test per legalizer rule: a small classic shader in, the construct it must become out.
+
+use effectc_compiler::{compile_shader, Options};
+
+use crate::common::{at_root, validate_outputs};
+
+/// Compiles `source` as `file_name` (in a temp folder, with optional extra files) and returns
+/// the legalized GLSL; the outputs must validate.
+fn legalize(file_name: &str, source: &str, extra: &[(&str, &str)]) -> String {
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join(file_name);
+    std::fs::write(&path, source).expect("write");
+    for (n, t) in extra {
+        std::fs::write(dir.path().join(n), t).expect("write");
+    }
+    let out = compile_shader(&path, None, &Options::default())
+        .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
+    validate_outputs(&out.files, file_name);
+    out.legalized.into_iter().map(|(_, t)| t).collect()
+}
+
+fn has(text: &str, parts: &[&str]) {
+    for p in parts {
+        assert!(text.contains(p), "expected `{p}` in:\n{text}");
+    }
+}
+
+#[test]
+fn attribute_and_varying_become_located_in_and_out() {
+    let v = legalize(
+        "a.vert",
+        "#version 120\nattribute vec3 position;\nattribute vec2 uv;\nvarying vec2 vUv;\nvarying vec3 vPos;\nvoid main() { vUv = uv; vPos = position; gl_Position = vec4(position, 1.0); }\n",
+        &[],
+    );
+    has(&v, &["layout(location = 0) in vec3 position;", "layout(location = 1) in vec2 uv;", "layout(location = 0) out vec2 vUv;", "layout(location = 1) out vec3 vPos;"]);
+}
+
+#[test]
+fn gl_frag_color_and_frag_data_become_outputs() {
+    let f = legalize("a.frag", "#version 110\nvoid main() { gl_FragColor = vec4(1.0); }\n", &[]);
+    has(&f, &["layout(location = 0) out vec4 fragColor;", "fragColor = vec4(1.);"]);
+    let f = legalize("b.frag", "#version 110\nvoid main() { gl_FragData[0] = vec4(1.0); gl_FragData[1] = vec4(0.5); }\n", &[]);
+    has(&f, &["layout(location = 1) out vec4 fragData1;", "fragData0 = vec4(1.);"]);
+}
+
+#[test]
+fn legacy_texture_functions_become_modern() {
+    let f = legalize(
+        "a.frag",
+        "#version 120\nuniform sampler2D t;\nuniform samplerCube c;\nvarying vec4 p;\nvoid main() { gl_FragColor = texture2D(t, p.xy) + texture2DProj(t, p) + textureCube(c, p.xyz); }\n",
+        &[],
+    );
+    has(&f, &["texture(sampler2D(t_texture, t_sampler), p.xy)", "textureProj(sampler2D(t_texture, t_sampler), p)", "texture(samplerCube(c_texture, c_sampler), p.xyz)"]);
+}
+
+#[test]
+fn combined_samplers_split_at_their_units() {
+    let f = legalize(
+        "a.frag",
+        "#version 330\nuniform sampler2D a;\nuniform samplerCube b;\nin vec3 d;\nout vec4 o;\nvoid main() { o = texture(a, d.xy) * texture(b, d); }\n",
+        &[],
+    );
+    has(&f, &[
+        "layout(set = 1, binding = 0) uniform texture2D a_texture;",
+        "layout(set = 1, binding = 1) uniform sampler a_sampler;",
+        "layout(set = 1, binding = 2) uniform textureCube b_texture;",
+        "layout(set = 1, binding = 3) uniform sampler b_sampler;",
+    ]);
+}
+
+#[test]
+fn samplers_in_structs_become_bindings() {
+    let f = legalize(
+        "a.frag",
+        "#version 330\nstruct M { sampler2D diffuse; float shininess; };\nuniform M m;\nin vec2 uv;\nout vec4 o;\nvoid main() { o = texture(m.diffuse, uv) * m.shininess; }\n",
+        &[],
+    );
+    has(&f, &["uniform texture2D m_diffuse_texture;", "struct M {\n    float shininess;\n};", "M m;", "sampler2D(m_diffuse_texture, m_diffuse_sampler)"]);
+}
+
+#[test]
+fn sampler_parameters_become_texture_sampler_pairs() {
+    let f = legalize(
+        "a.frag",
+        "#version 330\nuniform sampler2D t;\nin vec2 uv;\nout vec4 o;\nvec4 tap(sampler2D s, vec2 c) { return texture(s, c); }\nvoid main() { o = tap(t, uv); }\n",
+        &[],
+    );
+    has(&f, &["vec4 tap(texture2D s_texture, sampler s_sampler, vec2 c)", "texture(sampler2D(s_texture, s_sampler), c)", "tap(t_texture, t_sampler, uv)"]);
+}
+
+#[test]
+fn loose_uniforms_pack_into_one_std140_block() {
+    let f = legalize(
+        "a.frag",
+        "#version 330\nuniform mat4 m;\nuniform bool flag;\nuniform float w[3];\nuniform vec3 tint = vec3(1.0, 0.5, 0.25);\nout vec4 o;\nvoid main() { o = flag ? m[0] * w[1] : vec4(tint, 1.0); }\n",
+        &[],
+    );
+    has(&f, &["layout(std140, set = 0, binding = 0) uniform EffectUniforms {", "uint flag;", "vec4 w[3];", "(flag != 0u)", "w[1].x"]);
+}
+
+#[test]
+fn interface_blocks_flatten_to_varyings() {
+    let v = legalize(
+        "a.vert",
+        "#version 150\nin vec3 p;\nout VS_OUT { vec3 n; vec2 uv; } vs_out;\nvoid main() { vs_out.n = p; vs_out.uv = p.xy; gl_Position = vec4(p, 1.0); }\n",
+        &[],
+    );
+    has(&v, &["layout(location = 0) out vec3 VS_OUT_n;", "VS_OUT_uv = p.xy;"]);
+}
+
+#[test]
+fn reserved_identifiers_are_renamed() {
+    let f = legalize(
+        "a.frag",
+        "#version 120\nuniform sampler2D texture;\nvarying vec2 uv;\nvec4 get(sampler2D sampler) { return texture2D(sampler, uv); }\nvoid main() { gl_FragColor = get(texture); }\n",
+        &[],
+    );
+    has(&f, &["texture__texture", "sampler__texture"]);
+}
+
+#[test]
+fn precision_and_es_versions_are_accepted() {
+    let f = legalize(
+        "a.frag",
+        "#version 100\nprecision mediump float;\nuniform sampler2D t;\nvarying lowp vec2 uv;\nvoid main() { highp vec4 c = texture2D(t, uv); gl_FragColor = c; }\n",
+        &[],
+    );
+    has(&f, &["#version 450 core"]);
+}
+
+#[test]
+fn preprocessor_defines_ifdefs_and_includes_are_expanded() {
+    let f = legalize(
+        "a.frag",
+        "#version 330\n#define SCALE 2.0\n#include \"common.glsl\"\nout vec4 o;\nvoid main() {\n#ifdef SCALE\n o = tint * SCALE;\n#else\n o = vec4(0.0);\n#endif\n}\n",
+        &[("common.glsl", "uniform vec4 tint;\n")],
+    );
+    has(&f, &["vec4 tint;", "o = tint * 2.;"]);
+    assert!(!f.contains("vec4(0.)"), "the #else branch is dropped:\n{f}");
+}
+
+#[test]
+fn matrix_varyings_travel_as_columns() {
+    let v = legalize(
+        "a.vert",
+        "#version 330\nlayout(location = 0) in vec3 p;\nlayout(location = 1) in mat4 instance;\nout mat3 tbn;\nvoid main() { tbn = mat3(instance); gl_Position = instance * vec4(p, 1.0); }\n",
+        &[],
+    );
+    has(&v, &["layout(location = 1) in vec4 instance_col0;", "instance = mat4(instance_col0, instance_col1, instance_col2, instance_col3);", "layout(location = 2) out vec3 tbn_col2;", "tbn_col0 = tbn[0];"]);
+}
+
+#[test]
+fn geometry_shaders_are_refused_clearly() {
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("a.geom");
+    std::fs::write(&path, "#version 330\nvoid main() {}\n").expect("write");
+    let err = compile_shader(&path, None, &Options::default()).expect_err("refused");
+    assert!(err.diagnostics[0].message.contains("not supported by WebGPU"));
+}
