@@ -2,14 +2,18 @@
 //! returns the exit code (0 success, 1 an input error, 2 a usage error). `main.rs` hands it the
 //! process's stdout and stderr; the tests hand it buffers.
 
-use std::path::{Path, PathBuf};
 use std::io::Write;
+use std::path::{Path, PathBuf};
 
 use clap::{Parser, Subcommand, ValueEnum};
 use effectc_compiler::{self as compiler, Diagnostic, Options, Output, Sources, Stage, Targets};
 
 #[derive(Parser)]
-#[command(name = "effectc", version, about = "Compiles classic OpenGL GLSL texture-mapping effects to validated WGSL and SPIR-V")]
+#[command(
+    name = "effectc",
+    version,
+    about = "Compiles classic OpenGL GLSL texture-mapping effects to validated WGSL and SPIR-V"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -156,7 +160,12 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
     let code = match cli.command {
         Command::Compile { args, output } => compile_all(&args, Some(&output), &mut reporter),
         Command::Check { args } => compile_all(&args, None, &mut reporter),
-        Command::Reflect { path, stage, features, json } => {
+        Command::Reflect {
+            path,
+            stage,
+            features,
+            json,
+        } => {
             let options = Options {
                 features,
                 ..Options::default()
@@ -196,7 +205,11 @@ fn to_stage(s: StageArg) -> Stage {
     }
 }
 
-fn compile_one(path: &Path, stage: Option<Stage>, options: &Options) -> Result<Output, compiler::Failure> {
+fn compile_one(
+    path: &Path,
+    stage: Option<Stage>,
+    options: &Options,
+) -> Result<Output, compiler::Failure> {
     if path.extension().is_some_and(|e| e == "ron") {
         compiler::compile_effect(path, options)
     } else {
@@ -246,7 +259,11 @@ fn compile_all(args: &CompileArgs, output: Option<&Path>, reporter: &mut Reporte
             "{} of {} compiled{}",
             args.paths.len() - failed,
             args.paths.len(),
-            if failed > 0 { format!(", {failed} failed") } else { String::new() }
+            if failed > 0 {
+                format!(", {failed} failed")
+            } else {
+                String::new()
+            }
         );
     }
     u8::from(failed > 0)
@@ -259,7 +276,11 @@ fn table(out: &Output) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "effect {}  ({})", b.name, b.compiler);
     let _ = writeln!(s, "\ntextures");
-    let _ = writeln!(s, "  {:<4} {:<24} {:<6} {:<14} {:<14} {:<18} {:<7} stages", "unit", "uniform", "kind", "texture", "sampler", "min/mag", "aniso");
+    let _ = writeln!(
+        s,
+        "  {:<4} {:<24} {:<6} {:<14} {:<14} {:<18} {:<7} stages",
+        "unit", "uniform", "kind", "texture", "sampler", "min/mag", "aniso"
+    );
     for t in &b.textures {
         let stages: Vec<&str> = t.stages.iter().map(|s| s.short()).collect();
         let _ = writeln!(
@@ -268,7 +289,10 @@ fn table(out: &Output) -> String {
             t.unit,
             t.uniform,
             format!("{:?}", t.kind),
-            format!("@group({}) @binding({})", t.texture.group, t.texture.binding),
+            format!(
+                "@group({}) @binding({})",
+                t.texture.group, t.texture.binding
+            ),
             format!("@binding({})", t.sampler.binding),
             format!("{:?}/{:?}", t.sampler_state.min, t.sampler_state.mag),
             t.sampler_state.anisotropy,
@@ -276,8 +300,16 @@ fn table(out: &Output) -> String {
         );
     }
     if let Some(u) = &b.uniform_block {
-        let _ = writeln!(s, "\nuniforms  @group({}) @binding({}), {} bytes (std140)", u.slot.group, u.slot.binding, u.size);
-        let _ = writeln!(s, "  {:<6} {:<6} {:<28} {:<8} semantic / default", "offset", "size", "name", "type");
+        let _ = writeln!(
+            s,
+            "\nuniforms  @group({}) @binding({}), {} bytes (std140)",
+            u.slot.group, u.slot.binding, u.size
+        );
+        let _ = writeln!(
+            s,
+            "  {:<6} {:<6} {:<28} {:<8} semantic / default",
+            "offset", "size", "name", "type"
+        );
         for m in &u.members {
             let ty = match m.array {
                 Some(a) => format!("{}[{}]", m.ty, a.count),
@@ -288,13 +320,24 @@ fn table(out: &Output) -> String {
                 (None, Some(d)) => format!("= {d:?}"),
                 _ => String::new(),
             };
-            let _ = writeln!(s, "  {:<6} {:<6} {:<28} {:<8} {}", m.offset, m.size, m.name, ty, extra);
+            let _ = writeln!(
+                s,
+                "  {:<6} {:<6} {:<28} {:<8} {}",
+                m.offset, m.size, m.name, ty, extra
+            );
         }
     }
     let _ = writeln!(s, "\nvertex inputs");
     for v in &b.vertex_inputs {
-        let sem = v.semantic.map(|s| format!("{s:?}")).unwrap_or_else(|| "-".into());
-        let _ = writeln!(s, "  @location({}) {:<20} {:<10} {}", v.location, v.name, v.format, sem);
+        let sem = v
+            .semantic
+            .map(|s| format!("{s:?}"))
+            .unwrap_or_else(|| "-".into());
+        let _ = writeln!(
+            s,
+            "  @location({}) {:<20} {:<10} {}",
+            v.location, v.name, v.format, sem
+        );
     }
     let _ = writeln!(s, "\nvaryings");
     for v in &b.varyings {

@@ -6,9 +6,9 @@
 //! outputs. naga's errors become [`Diagnostic`]s; their spans are into the legalized text, and
 //! [`show::Printed::origin`] maps them back to the user's line.
 
+use naga::Module;
 use naga::back::spv::WriterFlags as SpvFlags;
 use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
-use naga::Module;
 
 use crate::diag::{Diagnostic, Sources, Span};
 use crate::glsl::analyze::Stage;
@@ -102,7 +102,10 @@ pub fn parse_glsl(
 ) -> Result<Module, Vec<Diagnostic>> {
     let mut frontend = naga::front::glsl::Frontend::default();
     frontend
-        .parse(&naga::front::glsl::Options::from(stage.naga()), &printed.text)
+        .parse(
+            &naga::front::glsl::Options::from(stage.naga()),
+            &printed.text,
+        )
         .map_err(|errors| {
             errors
                 .errors
@@ -147,12 +150,10 @@ fn located(
     match printed.origin(range.start) {
         Some(origin) => {
             let _ = sources;
-            d = d
-                .with_primary(Some(origin), "in this code")
-                .with_secondary(
-                    Some(Span::new(legalized_file, range)),
-                    "naga reported this in the legalized GLSL",
-                );
+            d = d.with_primary(Some(origin), "in this code").with_secondary(
+                Some(Span::new(legalized_file, range)),
+                "naga reported this in the legalized GLSL",
+            );
         }
         None => {
             d = d.with_primary(Some(Span::new(legalized_file, range)), "here");
@@ -172,8 +173,25 @@ pub fn compile(
 ) -> Result<Compiled, Vec<Diagnostic>> {
     let info = validator().validate(&module).map_err(|e| {
         let message = error_chain(e.as_inner());
-        let span = e.spans().next().and_then(|(s, _)| s.to_range());
-        let d = Diagnostic::error("E0301", format!("validation failed: {message}"));
+        // naga lists the function's span (its header), then the expressions involved; the last
+        // expression after the header is the statement at fault (others may be globals).
+        let spans: Vec<(std::ops::Range<usize>, bool)> = e
+            .spans()
+            .filter_map(|(s, label)| s.to_range().map(|r| (r, label.contains("Expression"))))
+            .collect();
+        let function = spans.first().map(|(r, _)| r.clone());
+        let span = spans
+            .iter()
+            .rev()
+            .find(|(r, is_expr)| {
+                *is_expr && function.as_ref().is_some_and(|f| f.start <= r.start)
+            })
+            .map(|(r, _)| r.clone())
+            .or(function);
+        let mut d = Diagnostic::error("E0301", format!("validation failed: {message}"));
+        if message.contains("doesn't match the type stored in") {
+            d = d.with_note("the value's type differs from the variable's (a vec3 stored into a vec4, say); [N] are naga's numbers for expressions");
+        }
         vec![match printed {
             Some(p) => located(d, span, p, file, sources),
             None => d.with_primary(span.map(|r| Span::new(file, r)), "here"),
@@ -187,8 +205,9 @@ pub fn compile(
         )]
     };
 
-    let wgsl = naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
-        .map_err(|e| internal("WGSL", &e))?;
+    let wgsl =
+        naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
+            .map_err(|e| internal("WGSL", &e))?;
     // Round trip: the WGSL must itself parse and validate.
     match naga::front::wgsl::parse_str(&wgsl) {
         Ok(m) => {
@@ -225,7 +244,13 @@ pub fn compile(
     let mut extra = Vec::new();
     if targets.glsl {
         for (ext, version) in [
-            ("es300.glsl", naga::back::glsl::Version::Embedded { version: 300, is_webgl: true }),
+            (
+                "es300.glsl",
+                naga::back::glsl::Version::Embedded {
+                    version: 300,
+                    is_webgl: true,
+                },
+            ),
             ("330.glsl", naga::back::glsl::Version::Desktop(330)),
         ] {
             let mut out = String::new();
@@ -256,9 +281,13 @@ pub fn compile(
             entry_point: Some((stage.naga(), "main".into())),
             ..Default::default()
         };
-        let (text, _) =
-            naga::back::msl::write_string(&module, &info, &naga::back::msl::Options::default(), &pipeline)
-                .map_err(|e| internal("MSL", &e))?;
+        let (text, _) = naga::back::msl::write_string(
+            &module,
+            &info,
+            &naga::back::msl::Options::default(),
+            &pipeline,
+        )
+        .map_err(|e| internal("MSL", &e))?;
         extra.push(("metal", text));
     }
     if targets.hlsl {
@@ -269,7 +298,8 @@ pub fn compile(
             ..Default::default()
         };
         let mut w = naga::back::hlsl::Writer::new(&mut out, &options, &pipeline);
-        w.write(&module, &info, None).map_err(|e| internal("HLSL", &e))?;
+        w.write(&module, &info, None)
+            .map_err(|e| internal("HLSL", &e))?;
         extra.push(("hlsl", out));
     }
 

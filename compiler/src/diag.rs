@@ -122,7 +122,11 @@ impl Sources {
     pub fn add(&mut self, name: impl Into<String>, text: impl Into<String>) -> FileId {
         let name = name.into();
         let text = text.into();
-        if let Some(id) = self.files.iter().position(|(n, t)| *n == name && *t == text) {
+        if let Some(id) = self
+            .files
+            .iter()
+            .position(|(n, t)| *n == name && *t == text)
+        {
             return id;
         }
         self.files.push((name, text));
@@ -169,7 +173,13 @@ impl Sources {
                 continue;
             }
             // A label outside its file cannot be excerpted: fall back to a plain line.
-            let _ = writeln!(out, "{}[{}]: {}", severity_word(d.severity), d.code, d.message);
+            let _ = writeln!(
+                out,
+                "{}[{}]: {}",
+                severity_word(d.severity),
+                d.code,
+                d.message
+            );
         }
         out
     }

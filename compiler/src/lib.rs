@@ -91,7 +91,11 @@ pub fn compile_effect(path: &Path, options: &Options) -> Result<Output, Failure>
 ///
 /// # Errors
 /// As [`compile_effect`]; also an extension that names no stage WebGPU has.
-pub fn compile_shader(path: &Path, stage: Option<Stage>, options: &Options) -> Result<Output, Failure> {
+pub fn compile_shader(
+    path: &Path,
+    stage: Option<Stage>,
+    options: &Options,
+) -> Result<Output, Failure> {
     let owned = path.to_path_buf();
     let options = options.clone();
     guarded(path, move || compile_shader_inner(&owned, stage, &options))
@@ -103,16 +107,27 @@ pub fn compile_shader(path: &Path, stage: Option<Stage>, options: &Options) -> R
 /// A geometry, tessellation or compute extension (unsupported by WebGPU's render pipelines), or
 /// an extension that names no stage.
 pub fn stage_from_path(path: &Path) -> Result<Stage, Diagnostic> {
-    let name = path.file_name().map(|n| n.to_string_lossy().to_lowercase()).unwrap_or_default();
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().to_lowercase())
+        .unwrap_or_default();
     let ext = |e: &str| name.ends_with(e);
     if ext(".vert") || ext(".vs") || ext(".vertexshader") || ext(".vert.glsl") || ext(".vsh") {
         Ok(Stage::Vertex)
-    } else if ext(".frag") || ext(".fs") || ext(".fragmentshader") || ext(".frag.glsl") || ext(".fsh") {
+    } else if ext(".frag")
+        || ext(".fs")
+        || ext(".fragmentshader")
+        || ext(".frag.glsl")
+        || ext(".fsh")
+    {
         Ok(Stage::Fragment)
     } else if ext(".geom") || ext(".gs") || ext(".tesc") || ext(".tese") || ext(".geometryshader") {
         Err(Diagnostic::error(
             "E0004",
-            format!("{}: geometry and tessellation shaders are not supported by WebGPU", path.display()),
+            format!(
+                "{}: geometry and tessellation shaders are not supported by WebGPU",
+                path.display()
+            ),
         )
         .with_note("WebGPU render pipelines have only vertex and fragment stages"))
     } else if ext(".comp") {
@@ -123,7 +138,10 @@ pub fn stage_from_path(path: &Path) -> Result<Stage, Diagnostic> {
     } else {
         Err(Diagnostic::error(
             "E0003",
-            format!("{}: cannot tell the stage from the file name", path.display()),
+            format!(
+                "{}: cannot tell the stage from the file name",
+                path.display()
+            ),
         )
         .with_note("use .vert/.vs or .frag/.fs, or pass --stage vert|frag"))
     }
@@ -131,7 +149,10 @@ pub fn stage_from_path(path: &Path) -> Result<Stage, Diagnostic> {
 
 /// Runs a compile on a thread with a large stack (deeply nested input recurses in the parsers)
 /// and turns a panic inside a dependency into an internal-error diagnostic naming the file.
-fn guarded(path: &Path, f: impl FnOnce() -> Result<Output, Failure> + Send + 'static) -> Result<Output, Failure> {
+fn guarded(
+    path: &Path,
+    f: impl FnOnce() -> Result<Output, Failure> + Send + 'static,
+) -> Result<Output, Failure> {
     let shown = path.display().to_string();
     let handle = std::thread::Builder::new()
         .name("effectc-compile".into())
@@ -161,8 +182,9 @@ fn guarded(path: &Path, f: impl FnOnce() -> Result<Output, Failure> + Send + 'st
 }
 
 fn read_text(path: &Path, limit: usize) -> Result<String, Diagnostic> {
-    let meta = std::fs::metadata(path)
-        .map_err(|e| Diagnostic::error("E0002", format!("cannot read `{}`: {e}", path.display())))?;
+    let meta = std::fs::metadata(path).map_err(|e| {
+        Diagnostic::error("E0002", format!("cannot read `{}`: {e}", path.display()))
+    })?;
     if meta.len() > limit as u64 {
         return Err(Diagnostic::error(
             "E0011",
@@ -173,8 +195,9 @@ fn read_text(path: &Path, limit: usize) -> Result<String, Diagnostic> {
             ),
         ));
     }
-    let bytes = std::fs::read(path)
-        .map_err(|e| Diagnostic::error("E0002", format!("cannot read `{}`: {e}", path.display())))?;
+    let bytes = std::fs::read(path).map_err(|e| {
+        Diagnostic::error("E0002", format!("cannot read `{}`: {e}", path.display()))
+    })?;
     String::from_utf8(bytes)
         .map_err(|_| Diagnostic::error("E0002", format!("`{}` is not valid UTF-8", path.display())))
 }
@@ -182,7 +205,35 @@ fn read_text(path: &Path, limit: usize) -> Result<String, Diagnostic> {
 /// One stage's source, ready for parsing.
 enum StageInput {
     Glsl(Parsed),
-    Wgsl { text: String, file: usize, inputs: Vec<(PathBuf, String)> },
+    Wgsl {
+        text: String,
+        file: usize,
+        inputs: Vec<(PathBuf, String)>,
+    },
+}
+
+/// Where a stage is declared in the effect file: the span of its entry, and the file and offset
+/// of an inline source's text (when the RON string has no escapes, the text is verbatim there).
+struct StageOrigin {
+    entry: Option<diag::Span>,
+    inline: Option<(usize, usize)>,
+}
+
+fn stage_origin(
+    locator: &Locator,
+    effect_text: &str,
+    key: &str,
+    source: &StageSource,
+) -> StageOrigin {
+    let entry = locator.value(key);
+    let inline = match (source, &entry) {
+        (StageSource::Glsl(text) | StageSource::Wgsl(text), Some(span)) => effect_text
+            .get(span.range.clone())
+            .and_then(|written| written.find(text.as_str()))
+            .map(|at| (span.file, span.range.start + at)),
+        _ => None,
+    };
+    StageOrigin { entry, inline }
 }
 
 fn load_stage(
@@ -192,11 +243,38 @@ fn load_stage(
     stage: Stage,
     defines: &[String],
     sources: &mut Sources,
+    origin: Option<&StageOrigin>,
 ) -> Result<StageInput, Diagnostic> {
     let (lang, path) = match source {
         StageSource::File(rel) => {
+            if let Some(o) = origin {
+                match stage_from_path(Path::new(rel)) {
+                    Err(d) if d.code == "E0004" => {
+                        return Err(d.with_primary(
+                            o.entry.clone(),
+                            format!("the {} stage", stage.short()),
+                        ));
+                    }
+                    Ok(s) if s != stage => {
+                        return Err(Diagnostic::error(
+                            "E0005",
+                            format!(
+                                "`{rel}` is named like a {} shader but is given as the {} stage",
+                                s.short(),
+                                stage.short()
+                            ),
+                        )
+                        .with_primary(o.entry.clone(), "here"));
+                    }
+                    _ => {}
+                }
+            }
             let p = dir.join(rel);
-            let lang = if rel.ends_with(".wgsl") { Language::Wgsl } else { Language::Glsl };
+            let lang = if rel.ends_with(".wgsl") {
+                Language::Wgsl
+            } else {
+                Language::Glsl
+            };
             (lang, Some(p))
         }
         StageSource::Glsl(_) => (Language::Glsl, None),
@@ -204,9 +282,16 @@ fn load_stage(
     };
     let inline_name = format!("{effect_name}.ron ({} stage)", stage.short());
     match (lang, &path, source) {
-        (Language::Glsl, Some(p), _) => glsl::parse::parse(Input::File(p), defines, sources).map(StageInput::Glsl),
+        (Language::Glsl, Some(p), _) => {
+            glsl::parse::parse(Input::File(p), defines, sources).map(StageInput::Glsl)
+        }
         (Language::Glsl, None, StageSource::Glsl(text)) => glsl::parse::parse(
-            Input::Inline { text, dir, name: &inline_name },
+            Input::Inline {
+                text,
+                dir,
+                name: &inline_name,
+                origin: origin.and_then(|o| o.inline),
+            },
             defines,
             sources,
         )
@@ -214,13 +299,24 @@ fn load_stage(
         (Language::Wgsl, Some(p), _) => {
             let text = read_text(p, limits::MAX_SOURCE_BYTES)?;
             let file = sources.add(p.display().to_string(), text.clone());
-            Ok(StageInput::Wgsl { inputs: vec![(p.clone(), text.clone())], text, file })
+            Ok(StageInput::Wgsl {
+                inputs: vec![(p.clone(), text.clone())],
+                text,
+                file,
+            })
         }
         (_, _, StageSource::Wgsl(text)) | (_, _, StageSource::Glsl(text)) => {
             let file = sources.add(inline_name, text.clone());
-            Ok(StageInput::Wgsl { text: text.clone(), file, inputs: Vec::new() })
+            Ok(StageInput::Wgsl {
+                text: text.clone(),
+                file,
+                inputs: Vec::new(),
+            })
         }
-        (_, _, StageSource::File(_)) => Err(Diagnostic::error("E0900", "internal error: unreachable stage source")),
+        (_, _, StageSource::File(_)) => Err(Diagnostic::error(
+            "E0900",
+            "internal error: unreachable stage source",
+        )),
     }
 }
 
@@ -236,6 +332,18 @@ fn compile_effect_inner(path: &Path, options: &Options) -> Result<Output, Failur
         Err(d) => return Err(Failure::one(d, sources)),
     };
     let locator = Locator::new(&text, file);
+    if let Some((key, span)) = locator.duplicates().first() {
+        return Err(Failure::one(
+            Diagnostic::error(
+                "E0001",
+                format!("invalid effect file: `{key}` is given twice"),
+            )
+            .with_primary(Some(span.clone()), "given again here")
+            .with_secondary(locator.key(key), "first given here")
+            .with_note("RON would silently keep the last one"),
+            sources,
+        ));
+    }
     let name = path
         .file_stem()
         .map(|s| s.to_string_lossy().to_string())
@@ -248,38 +356,78 @@ fn compile_effect_inner(path: &Path, options: &Options) -> Result<Output, Failur
         if !effect.features.contains_key(f) {
             diags.push(
                 Diagnostic::error("E0151", format!("the effect has no feature `{f}`"))
-                    .with_primary(locator.first(&["features", "name"]), "features are declared here")
+                    .with_primary(
+                        locator.first(&["features", "name"]),
+                        "features are declared here",
+                    )
                     .with_note(format!(
                         "available: {}",
                         if effect.features.is_empty() {
                             "none".to_string()
                         } else {
-                            effect.features.keys().cloned().collect::<Vec<_>>().join(", ")
+                            effect
+                                .features
+                                .keys()
+                                .cloned()
+                                .collect::<Vec<_>>()
+                                .join(", ")
                         }
                     )),
             );
         }
     }
     if !diags.is_empty() {
-        return Err(Failure { diagnostics: diags, sources });
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
     }
     let defines: Vec<String> = features.iter().cloned().collect();
 
     let mut stages = Vec::new();
-    for (stage, src) in [(Stage::Vertex, &effect.vertex), (Stage::Fragment, &effect.fragment)] {
-        match load_stage(src, &dir, &name, stage, &defines, &mut sources) {
+    for (stage, key, src) in [
+        (Stage::Vertex, "vertex", &effect.vertex),
+        (Stage::Fragment, "fragment", &effect.fragment),
+    ] {
+        let origin = stage_origin(&locator, &text, key, src);
+        match load_stage(
+            src,
+            &dir,
+            &name,
+            stage,
+            &defines,
+            &mut sources,
+            Some(&origin),
+        ) {
             Ok(s) => stages.push((stage, s)),
             Err(d) => diags.push(d),
         }
     }
     if !diags.is_empty() {
-        return Err(Failure { diagnostics: diags, sources });
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
     }
     let mut hash_inputs: Vec<(String, String)> = vec![(path.display().to_string(), text.clone())];
-    compile_stages(&name, Some((&effect, &locator)), stages, options, &features, sources, &mut hash_inputs, &dir, false)
+    compile_stages(
+        &name,
+        Some((&effect, &locator)),
+        stages,
+        options,
+        &features,
+        sources,
+        &mut hash_inputs,
+        &dir,
+        false,
+    )
 }
 
-fn compile_shader_inner(path: &Path, stage: Option<Stage>, options: &Options) -> Result<Output, Failure> {
+fn compile_shader_inner(
+    path: &Path,
+    stage: Option<Stage>,
+    options: &Options,
+) -> Result<Output, Failure> {
     let mut sources = Sources::new();
     let name = path
         .file_name()
@@ -289,7 +437,11 @@ fn compile_shader_inner(path: &Path, stage: Option<Stage>, options: &Options) ->
     let stage = match stage {
         Some(s) => s,
         None => {
-            let stem = if is_wgsl { &name[..name.len() - 5] } else { name.as_str() };
+            let stem = if is_wgsl {
+                &name[..name.len() - 5]
+            } else {
+                name.as_str()
+            };
             match stage_from_path(Path::new(stem)) {
                 Ok(s) => s,
                 Err(d) => return Err(Failure::one(d, sources)),
@@ -298,13 +450,31 @@ fn compile_shader_inner(path: &Path, stage: Option<Stage>, options: &Options) ->
     };
     let dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
     let source = StageSource::File(name.clone());
-    let input = match load_stage(&source, &dir, &name, stage, &options.features, &mut sources) {
+    let input = match load_stage(
+        &source,
+        &dir,
+        &name,
+        stage,
+        &options.features,
+        &mut sources,
+        None,
+    ) {
         Ok(i) => i,
         Err(d) => return Err(Failure::one(d, sources)),
     };
     let features: BTreeSet<String> = options.features.iter().cloned().collect();
     let mut hash_inputs = Vec::new();
-    compile_stages(&name, None, vec![(stage, input)], options, &features, sources, &mut hash_inputs, &dir, true)
+    compile_stages(
+        &name,
+        None,
+        vec![(stage, input)],
+        options,
+        &features,
+        sources,
+        &mut hash_inputs,
+        &dir,
+        true,
+    )
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -333,12 +503,18 @@ fn compile_stages(
         }
     }
     if diags.iter().any(Diagnostic::is_error) {
-        return Err(Failure { diagnostics: diags, sources });
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
     }
     let info_refs: Vec<&StageInfo> = infos.iter().collect();
     let plan = plan::plan(effect, &info_refs, features, &mut diags);
     if diags.iter().any(Diagnostic::is_error) {
-        return Err(Failure { diagnostics: diags, sources });
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
     }
 
     // Legalize and compile each stage.
@@ -351,7 +527,9 @@ fn compile_stages(
                 for (p, t) in &parsed.inputs {
                     hash_inputs.push((relative(p, dir), t.clone()));
                 }
-                let Some(info) = infos.iter().find(|i| i.stage == stage) else { continue };
+                let Some(info) = infos.iter().find(|i| i.stage == stage) else {
+                    continue;
+                };
                 let (printed, names) = match glsl::rewrite::rewrite(parsed, info, &plan) {
                     Ok(r) => r,
                     Err(mut e) => {
@@ -359,9 +537,13 @@ fn compile_stages(
                         continue;
                     }
                 };
-                let file = sources.add(format!("{name} ({} stage, legalized)", stage.short()), printed.text.clone());
-                let result = backend::parse_glsl(&printed, stage, file, &sources)
-                    .and_then(|m| backend::compile(m, stage, options.targets, Some(&printed), file, &sources));
+                let file = sources.add(
+                    format!("{name} ({} stage, legalized)", stage.short()),
+                    printed.text.clone(),
+                );
+                let result = backend::parse_glsl(&printed, stage, file, &sources).and_then(|m| {
+                    backend::compile(m, stage, options.targets, Some(&printed), file, &sources)
+                });
                 match result {
                     Ok(c) => {
                         legalized.push((stage, printed.text.clone()));
@@ -378,8 +560,9 @@ fn compile_stages(
                 if inputs.is_empty() {
                     hash_inputs.push((format!("inline {}", stage.short()), text.clone()));
                 }
-                let result = backend::parse_wgsl(&text, file)
-                    .and_then(|m| backend::compile(m, stage, options.targets, None, file, &sources));
+                let result = backend::parse_wgsl(&text, file).and_then(|m| {
+                    backend::compile(m, stage, options.targets, None, file, &sources)
+                });
                 match result {
                     Ok(c) => compiled.push((stage, c)),
                     Err(mut e) => diags.append(&mut e),
@@ -388,10 +571,20 @@ fn compile_stages(
         }
     }
     if diags.iter().any(Diagnostic::is_error) {
-        return Err(Failure { diagnostics: diags, sources });
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
     }
 
-    let reflected = reflect::reflect(effect.map(|(e, _)| e), &plan, &infos, &compiled, &renames, &mut diags);
+    let reflected = reflect::reflect(
+        effect.map(|(e, _)| e),
+        &plan,
+        &infos,
+        &compiled,
+        &renames,
+        &mut diags,
+    );
     if options.deny_warnings {
         for d in &mut diags {
             if d.severity == Severity::Warning {
@@ -401,7 +594,10 @@ fn compile_stages(
         }
     }
     if diags.iter().any(Diagnostic::is_error) {
-        return Err(Failure { diagnostics: diags, sources });
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
     }
 
     // Content hash of everything that went in.
@@ -436,7 +632,10 @@ fn compile_stages(
             files.push((wgsl.clone(), c.wgsl.clone().into_bytes()));
         }
         if options.targets.spirv {
-            files.push((spirv.clone(), c.spirv.iter().flat_map(|w| w.to_le_bytes()).collect()));
+            files.push((
+                spirv.clone(),
+                c.spirv.iter().flat_map(|w| w.to_le_bytes()).collect(),
+            ));
         }
         for (ext, text) in &c.extra {
             files.push((file_name(*stage, ext), text.clone().into_bytes()));
@@ -449,8 +648,20 @@ fn compile_stages(
         });
     }
     let (e_name, description, render, view, available) = match effect {
-        Some((e, _)) => (e.name.clone(), e.description.clone(), e.render.clone(), e.view, e.features.clone()),
-        None => (name.to_string(), String::new(), Default::default(), Default::default(), Default::default()),
+        Some((e, _)) => (
+            e.name.clone(),
+            e.description.clone(),
+            e.render.clone(),
+            e.view,
+            e.features.clone(),
+        ),
+        None => (
+            name.to_string(),
+            String::new(),
+            Default::default(),
+            Default::default(),
+            Default::default(),
+        ),
     };
     let bundle = Bundle {
         name: e_name,

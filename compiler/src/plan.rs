@@ -11,7 +11,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use crate::diag::Diagnostic;
 use crate::effect::{Effect, Locator, TextureKind, ViewMode, WrapMode};
 use crate::glsl::analyze::{SamplerType, Stage, StageInfo};
-use crate::glsl::rewrite::{location_count, Plan};
+use crate::glsl::rewrite::{Plan, location_count};
 use crate::limits::MAX_UNITS;
 
 /// Builds the plan; errors and warnings go to `diags`.
@@ -76,7 +76,11 @@ pub fn plan(
         }
     }
     // Only structs the block needs are copied between stages.
-    let needed: BTreeSet<String> = plan.block.iter().filter_map(|u| u.struct_name.clone()).collect();
+    let needed: BTreeSet<String> = plan
+        .block
+        .iter()
+        .filter_map(|u| u.struct_name.clone())
+        .collect();
     plan.structs.retain(|k, _| needed.contains(k));
 
     // Vertex inputs: explicit locations first, the rest in declaration order.
@@ -146,15 +150,24 @@ fn units_from_effect(
     diags: &mut Vec<Diagnostic>,
 ) {
     let mut by_unit: BTreeMap<u32, &str> = BTreeMap::new();
-    for (name, t) in &e.textures {
+    // In the order they are written, so "already taken" points at the earlier entry.
+    let mut ordered: Vec<(&String, &crate::effect::TextureDecl)> = e.textures.iter().collect();
+    ordered.sort_by_key(|(n, _)| {
+        loc.key(&format!("textures/{n}"))
+            .map_or(usize::MAX, |s| s.range.start)
+    });
+    for (name, t) in ordered {
         let key = format!("textures/{name}");
         let at = loc.key(&key);
         if let Some(f) = &t.feature
             && !e.features.contains_key(crate::effect::feature_name(f))
         {
             diags.push(
-                Diagnostic::error("E0150", format!("texture `{name}` names the unknown feature `{f}`"))
-                    .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
+                Diagnostic::error(
+                    "E0150",
+                    format!("texture `{name}` names the unknown feature `{f}`"),
+                )
+                .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
             );
         }
         let active = crate::effect::feature_active(&t.feature, features);
@@ -174,10 +187,16 @@ fn units_from_effect(
             diags.push(
                 Diagnostic::error(
                     "E0104",
-                    format!("textures `{other}` and `{name}` are both on unit {}", t.unit),
+                    format!(
+                        "textures `{other}` and `{name}` are both on unit {}",
+                        t.unit
+                    ),
                 )
                 .with_primary(loc.value(&format!("{key}/unit")), "this unit")
-                .with_secondary(loc.value(&format!("textures/{other}/unit")), "is already taken here"),
+                .with_secondary(
+                    loc.value(&format!("textures/{other}/unit")),
+                    "is already taken here",
+                ),
             );
         } else {
             by_unit.insert(t.unit, name);
@@ -198,8 +217,14 @@ fn units_from_effect(
         let a = t.sampler.anisotropy;
         if !(1..=16).contains(&a) {
             diags.push(
-                Diagnostic::error("E0107", format!("anisotropy {a} of texture `{name}` is outside 1 to 16"))
-                    .with_primary(loc.first(&[&format!("{key}/sampler/anisotropy"), &key]), "here"),
+                Diagnostic::error(
+                    "E0107",
+                    format!("anisotropy {a} of texture `{name}` is outside 1 to 16"),
+                )
+                .with_primary(
+                    loc.first(&[&format!("{key}/sampler/anisotropy"), &key]),
+                    "here",
+                ),
             );
         } else if a > 1
             && (t.sampler.mag != crate::effect::MagFilter::Linear
@@ -224,9 +249,15 @@ fn units_from_effect(
             .collect();
         if declared.is_empty() {
             diags.push(
-                Diagnostic::error("E0102", format!("texture `{name}` is declared but no stage samples it"))
-                    .with_primary(at.clone(), "declared here")
-                    .with_note(format!("no stage declares `uniform {} {name};`", t.kind.glsl_sampler())),
+                Diagnostic::error(
+                    "E0102",
+                    format!("texture `{name}` is declared but no stage samples it"),
+                )
+                .with_primary(at.clone(), "declared here")
+                .with_note(format!(
+                    "no stage declares `uniform {} {name};`",
+                    t.kind.glsl_sampler()
+                )),
             );
         }
         for s in declared {
@@ -245,7 +276,10 @@ fn units_from_effect(
                         ),
                     )
                     .with_primary(s.span.clone(), format!("a `{}`", s.ty.glsl()))
-                    .with_secondary(loc.first(&[&format!("{key}/kind"), &key]), format!("declared {:?}", t.kind)),
+                    .with_secondary(
+                        loc.first(&[&format!("{key}/kind"), &key]),
+                        format!("declared {:?}", t.kind),
+                    ),
                 );
             }
         }
@@ -256,7 +290,10 @@ fn units_from_effect(
             diags.push(
                 Diagnostic::error(
                     "E0101",
-                    format!("the sampler uniform `{}` has no texture in the effect file", s.name),
+                    format!(
+                        "the sampler uniform `{}` has no texture in the effect file",
+                        s.name
+                    ),
                 )
                 .with_primary(s.span.clone(), "sampled here")
                 .with_note(format!(
@@ -278,7 +315,10 @@ fn interface(v: &StageInfo, f: &StageInfo, diags: &mut Vec<Diagnostic>) {
             None => diags.push(
                 Diagnostic::error(
                     "E0120",
-                    format!("the fragment input `{}` is not written by the vertex stage", input.name),
+                    format!(
+                        "the fragment input `{}` is not written by the vertex stage",
+                        input.name
+                    ),
                 )
                 .with_primary(input.span.clone(), "read here")
                 .with_note("varyings are matched by name"),
@@ -369,26 +409,43 @@ fn lints(
         );
     }
     if skybox {
-        for name in e.uniforms.iter().filter(|(_, u)| u.semantic.is_some_and(|s| s.is_lighting())).map(|(n, _)| n) {
+        for name in e
+            .uniforms
+            .iter()
+            .filter(|(_, u)| u.semantic.is_some_and(|s| s.is_lighting()))
+            .map(|(n, _)| n)
+        {
             diags.push(
-                Diagnostic::warning("W0003", format!("the skybox effect takes the lighting input `{name}`"))
-                    .with_primary(loc.key(&format!("uniforms/{name}")), "a lighting input")
-                    .with_note("a sky is seen, not lit: light it in the texture"),
+                Diagnostic::warning(
+                    "W0003",
+                    format!("the skybox effect takes the lighting input `{name}`"),
+                )
+                .with_primary(loc.key(&format!("uniforms/{name}")), "a lighting input")
+                .with_note("a sky is seen, not lit: light it in the texture"),
             );
         }
         for (name, sem) in &e.attributes {
             if sem.is_lighting() {
                 diags.push(
-                    Diagnostic::warning("W0003", format!("the skybox effect takes the lighting input `{name}` ({sem:?})"))
-                        .with_primary(loc.key(&format!("attributes/{name}")), "a lighting input")
-                        .with_note("a sky is seen, not lit: the cube map is sampled by direction alone"),
+                    Diagnostic::warning(
+                        "W0003",
+                        format!("the skybox effect takes the lighting input `{name}` ({sem:?})"),
+                    )
+                    .with_primary(loc.key(&format!("attributes/{name}")), "a lighting input")
+                    .with_note(
+                        "a sky is seen, not lit: the cube map is sampled by direction alone",
+                    ),
                 );
             }
         }
     }
     for (name, t) in &e.textures {
         let key = format!("textures/{name}");
-        let wrap_at = loc.first(&[&format!("{key}/sampler/wrap"), &format!("{key}/sampler"), &key]);
+        let wrap_at = loc.first(&[
+            &format!("{key}/sampler/wrap"),
+            &format!("{key}/sampler"),
+            &key,
+        ]);
         if skybox && t.sampler.wrap.any(WrapMode::Repeat) {
             diags.push(
                 Diagnostic::warning("W0002", format!("the skybox texture `{name}` wraps with Repeat"))
@@ -418,15 +475,24 @@ fn lints(
             && !e.features.contains_key(crate::effect::feature_name(f))
         {
             diags.push(
-                Diagnostic::error("E0150", format!("uniform `{name}` names the unknown feature `{f}`"))
-                    .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
+                Diagnostic::error(
+                    "E0150",
+                    format!("uniform `{name}` names the unknown feature `{f}`"),
+                )
+                .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
             );
         }
-        let found = stages.iter().flat_map(|s| &s.uniforms).find(|d| &d.name == name);
+        let found = stages
+            .iter()
+            .flat_map(|s| &s.uniforms)
+            .find(|d| &d.name == name);
         match found {
             None if crate::effect::feature_active(&u.feature, features) => diags.push(
-                Diagnostic::warning("W0011", format!("the uniform `{name}` is not declared by any stage"))
-                    .with_primary(loc.key(&key), "declared here"),
+                Diagnostic::warning(
+                    "W0011",
+                    format!("the uniform `{name}` is not declared by any stage"),
+                )
+                .with_primary(loc.key(&key), "declared here"),
             ),
             None => {}
             Some(d) => {
@@ -437,7 +503,10 @@ fn lints(
                     diags.push(
                         Diagnostic::error(
                             "E0140",
-                            format!("uniform `{name}` is `{ty}` but its semantic {s:?} fills a `{}`", s.glsl_type()),
+                            format!(
+                                "uniform `{name}` is `{ty}` but its semantic {s:?} fills a `{}`",
+                                s.glsl_type()
+                            ),
                         )
                         .with_primary(d.span.clone(), format!("declared `{ty}`"))
                         .with_secondary(loc.value(&format!("{key}/semantic")), "semantic"),
@@ -449,7 +518,10 @@ fn lints(
                     diags.push(
                         Diagnostic::error(
                             "E0140",
-                            format!("uniform `{name}` is `{ty}` but its default is a `{}`", v.glsl_type()),
+                            format!(
+                                "uniform `{name}` is `{ty}` but its default is a `{}`",
+                                v.glsl_type()
+                            ),
                         )
                         .with_primary(d.span.clone(), format!("declared `{ty}`"))
                         .with_secondary(loc.value(&format!("{key}/default")), "default"),

@@ -77,7 +77,10 @@ pub fn reflect(
                     "E0102",
                     format!("texture `{name}` is declared but no stage samples it"),
                 )
-                .with_primary(declared_ty.as_ref().and_then(|(_, s)| s.clone()), "declared here, never sampled"),
+                .with_primary(
+                    declared_ty.as_ref().and_then(|(_, s)| s.clone()),
+                    "declared here, never sampled",
+                ),
             );
         }
         let kind = match (decl, declared_ty.as_ref().map(|(t, _)| *t)) {
@@ -98,7 +101,9 @@ pub fn reflect(
                 group: rewrite::TEXTURE_GROUP,
                 binding: rewrite::sampler_binding(*unit),
             },
-            sampler_state: decl.map(|d| d.sampler.clone()).unwrap_or_else(SamplerState::default),
+            sampler_state: decl
+                .map(|d| d.sampler.clone())
+                .unwrap_or_else(SamplerState::default),
             stages,
         });
     }
@@ -117,7 +122,9 @@ pub fn reflect(
     let mut varyings = Vec::new();
     if let Some(v) = infos.iter().find(|i| i.stage == Stage::Vertex) {
         for input in &v.inputs {
-            let Some(location) = plan.attributes.get(&input.name) else { continue };
+            let Some(location) = plan.attributes.get(&input.name) else {
+                continue;
+            };
             let semantic = effect.and_then(|e| e.attributes.get(&input.name).copied());
             match bundle::vertex_format(&input.ty) {
                 Some(f) => vertex_inputs.push(bundle::VertexInput {
@@ -151,7 +158,12 @@ pub fn reflect(
         .iter()
         .find(|i| i.stage == Stage::Vertex)
         .map(|v| &v.outputs)
-        .or_else(|| infos.iter().find(|i| i.stage == Stage::Fragment).map(|f| &f.inputs));
+        .or_else(|| {
+            infos
+                .iter()
+                .find(|i| i.stage == Stage::Fragment)
+                .map(|f| &f.inputs)
+        });
     if let Some(list) = varying_source {
         for v in list {
             if let Some(location) = plan.varyings.get(&v.name) {
@@ -204,13 +216,29 @@ fn uniform_layout(
     let mut out = Vec::new();
     for m in members {
         let Some(glsl_name) = &m.name else { continue };
-        let name = original.get(glsl_name).cloned().unwrap_or_else(|| glsl_name.clone());
+        let name = original
+            .get(glsl_name)
+            .cloned()
+            .unwrap_or_else(|| glsl_name.clone());
         let decl = plan.block.iter().find(|u| u.name == name);
         let e_decl = effect.and_then(|e| e.uniforms.get(&name));
         let semantic = e_decl.and_then(|u| u.semantic);
-        let default = e_decl.and_then(|u| u.default.clone()).or_else(|| decl.and_then(|d| d.default.clone()));
+        let default = e_decl
+            .and_then(|u| u.default.clone())
+            .or_else(|| decl.and_then(|d| d.default.clone()));
         let declared_ty = decl.map(|d| d.ty.clone());
-        flatten(module, &layouter, m.ty, m.offset, name, declared_ty, semantic, default, &mut out, 0);
+        flatten(
+            module,
+            &layouter,
+            m.ty,
+            m.offset,
+            name,
+            declared_ty,
+            semantic,
+            default,
+            &mut out,
+            0,
+        );
     }
     Some(UniformBlock {
         slot: Slot {
@@ -243,21 +271,53 @@ fn flatten(
         TypeInner::Struct { members, .. } => {
             for m in members {
                 let field = m.name.clone().unwrap_or_default();
-                flatten(module, layouter, m.ty, offset + m.offset, format!("{name}.{field}"), None, None, None, out, depth + 1);
+                flatten(
+                    module,
+                    layouter,
+                    m.ty,
+                    offset + m.offset,
+                    format!("{name}.{field}"),
+                    None,
+                    None,
+                    None,
+                    out,
+                    depth + 1,
+                );
             }
         }
-        TypeInner::Array { base, size: ArraySize::Constant(n), stride }
-            if matches!(module.types[*base].inner, TypeInner::Struct { .. }) =>
-        {
+        TypeInner::Array {
+            base,
+            size: ArraySize::Constant(n),
+            stride,
+        } if matches!(module.types[*base].inner, TypeInner::Struct { .. }) => {
             for i in 0..n.get() {
-                flatten(module, layouter, *base, offset + i * stride, format!("{name}[{i}]"), None, None, None, out, depth + 1);
+                flatten(
+                    module,
+                    layouter,
+                    *base,
+                    offset + i * stride,
+                    format!("{name}[{i}]"),
+                    None,
+                    None,
+                    None,
+                    out,
+                    depth + 1,
+                );
             }
         }
         inner => {
             let (element, array) = match inner {
-                TypeInner::Array { base, size: ArraySize::Constant(n), stride } => {
-                    (*base, Some(ArrayLayout { count: n.get(), stride: *stride }))
-                }
+                TypeInner::Array {
+                    base,
+                    size: ArraySize::Constant(n),
+                    stride,
+                } => (
+                    *base,
+                    Some(ArrayLayout {
+                        count: n.get(),
+                        stride: *stride,
+                    }),
+                ),
                 _ => (ty, None),
             };
             out.push(UniformMember {

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use effectc_compiler::{compile_shader, Options};
+use effectc_compiler::{Options, compile_shader};
 
 use crate::common::{at_root, validate_outputs};
 
@@ -12,7 +12,11 @@ fn corpus() -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = std::fs::read_dir("tests/acceptance")
         .expect("tests/acceptance exists")
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| ["vert", "frag", "vs", "fs"].contains(&x.to_string_lossy().as_ref())))
+        .filter(|p| {
+            p.extension().is_some_and(|x| {
+                ["vert", "frag", "vs", "fs"].contains(&x.to_string_lossy().as_ref())
+            })
+        })
         .collect();
     files.sort();
     files
@@ -21,7 +25,11 @@ fn corpus() -> Vec<PathBuf> {
 #[test]
 fn every_accepted_classic_shader_compiles_and_validates() {
     let files = corpus();
-    assert!(files.len() >= 60, "the corpus has {} shaders; it must have at least 60", files.len());
+    assert!(
+        files.len() >= 60,
+        "the corpus has {} shaders; it must have at least 60",
+        files.len()
+    );
     let mut failures = Vec::new();
     for path in &files {
         match compile_shader(path, None, &Options::default()) {
@@ -29,12 +37,19 @@ fn every_accepted_classic_shader_compiles_and_validates() {
             Err(f) => failures.push(f.sources.render(&f.diagnostics, false)),
         }
     }
-    assert!(failures.is_empty(), "{} of {} fail:\n{}", failures.len(), files.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} of {} fail:\n{}",
+        failures.len(),
+        files.len(),
+        failures.join("\n")
+    );
 }
 
 /// A few shaders of each style, as snapshots of what the legalizer hands naga and what comes out.
 #[test]
 fn selected_classic_shaders_match_snapshots() {
+    at_root();
     let selected = [
         "gl110_texture.vert",
         "gl110_fragdata_emissive.frag",
@@ -57,11 +72,17 @@ fn selected_classic_shaders_match_snapshots() {
         let out = compile_shader(&path, None, &Options::default())
             .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
         for (_, text) in &out.legalized {
-            insta::assert_snapshot!(format!("classic__{}_legalized", name.replace('.', "_")), text);
+            insta::assert_snapshot!(
+                format!("classic__{}_legalized", name.replace('.', "_")),
+                text
+            );
         }
         for (file, bytes) in &out.files {
             if file.ends_with(".wgsl") {
-                insta::assert_snapshot!(format!("classic__{}", file.replace('.', "_")), String::from_utf8_lossy(bytes));
+                insta::assert_snapshot!(
+                    format!("classic__{}", file.replace('.', "_")),
+                    String::from_utf8_lossy(bytes)
+                );
             }
         }
     }

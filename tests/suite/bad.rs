@@ -24,7 +24,8 @@ fn cases() -> Vec<Case> {
         .collect();
     dirs.sort();
     for dir in dirs {
-        let expect = std::fs::read_to_string(dir.join("expect")).unwrap_or_else(|_| panic!("{}/expect missing", dir.display()));
+        let expect = std::fs::read_to_string(dir.join("expect"))
+            .unwrap_or_else(|_| panic!("{}/expect missing", dir.display()));
         let mut lines = expect.lines();
         let first = lines.next().unwrap_or_default();
         let (code, at) = first.split_once(' ').unwrap_or((first, "-"));
@@ -36,13 +37,19 @@ fn cases() -> Vec<Case> {
             .expect("case dir")
             .filter_map(|e| e.ok().map(|e| e.path()))
             .filter(|p| {
-                let n = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                let n = p
+                    .file_name()
+                    .map(|n| n.to_string_lossy().into_owned())
+                    .unwrap_or_default();
                 n == "effect.ron" || n.starts_with("shader.")
             })
             .min()
             .unwrap_or_else(|| panic!("{}: no effect.ron or shader.* entry", dir.display()));
         out.push(Case {
-            name: dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
+            name: dir
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default(),
             entry,
             code: code.trim().to_string(),
             at: at.trim().to_string(),
@@ -76,19 +83,41 @@ fn every_bad_case_fails_at_the_expected_place() {
                 continue;
             }
         };
-        let first = json.as_array().and_then(|a| a.iter().find(|d| d["severity"] == "error"));
+        let first = json
+            .as_array()
+            .and_then(|a| a.iter().find(|d| d["severity"] == "error"));
         let Some(first) = first else {
             wrong.push(format!("{}: no error reported", case.name));
             continue;
         };
         let got_code = first["code"].as_str().unwrap_or_default();
-        let primary = first["labels"].as_array().and_then(|l| l.iter().find(|l| l["primary"] == true));
-        let dir = format!("{}/", case.entry.parent().map(|p| p.to_string_lossy().into_owned()).unwrap_or_default());
+        let primary = first["labels"]
+            .as_array()
+            .and_then(|l| l.iter().find(|l| l["primary"] == true));
+        let dir = format!(
+            "{}/",
+            case.entry
+                .parent()
+                .map(|p| p.to_string_lossy().into_owned())
+                .unwrap_or_default()
+        );
         let got_at = primary
-            .map(|l| format!("{}:{}", l["file"].as_str().unwrap_or_default().trim_start_matches(&dir), l["line"]))
+            .map(|l| {
+                format!(
+                    "{}:{}",
+                    l["file"]
+                        .as_str()
+                        .unwrap_or_default()
+                        .trim_start_matches(&dir),
+                    l["line"]
+                )
+            })
             .unwrap_or_else(|| "-".into());
         if got_code != case.code || got_at != case.at {
-            wrong.push(format!("{}: got {got_code} {got_at}, expected {} {}", case.name, case.code, case.at));
+            wrong.push(format!(
+                "{}: got {got_code} {got_at}, expected {} {}",
+                case.name, case.code, case.at
+            ));
         }
         // The human rendering is a snapshot too.
         let mut args = vec!["check", entry.as_str(), "--color", "never"];

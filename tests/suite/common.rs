@@ -9,7 +9,10 @@ use std::sync::Once;
 /// stable (`tests/bad/x/effect.ron`). Every test calls this first.
 pub fn at_root() -> PathBuf {
     static ONCE: Once = Once::new();
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_default();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_default();
     ONCE.call_once(|| {
         std::env::set_current_dir(&root).expect("workspace root exists");
     });
@@ -24,7 +27,11 @@ pub fn effectc(args: &[&str]) -> (u8, String, String) {
     let mut all = vec!["effectc"];
     all.extend_from_slice(args);
     let code = effectc::run(all, &mut out, &mut err, false);
-    (code, String::from_utf8_lossy(&out).into_owned(), String::from_utf8_lossy(&err).into_owned())
+    (
+        code,
+        String::from_utf8_lossy(&out).into_owned(),
+        String::from_utf8_lossy(&err).into_owned(),
+    )
 }
 
 /// Validates SPIR-V words with `spirv-val` (Debian package spirv-tools).
@@ -32,9 +39,15 @@ pub fn spirv_val(bytes: &[u8], what: &str) {
     let dir = tempfile::tempdir().expect("temp dir");
     let path = dir.path().join("shader.spv");
     std::fs::write(&path, bytes).expect("write spv");
-    let result = Command::new("spirv-val").arg("--target-env").arg("vulkan1.1").arg(&path).output();
+    let result = Command::new("spirv-val")
+        .arg("--target-env")
+        .arg("vulkan1.1")
+        .arg(&path)
+        .output();
     match result {
-        Err(e) => panic!("cannot run spirv-val ({e}): install it with `apt-get install spirv-tools`"),
+        Err(e) => {
+            panic!("cannot run spirv-val ({e}): install it with `apt-get install spirv-tools`")
+        }
         Ok(o) => assert!(
             o.status.success(),
             "spirv-val rejects the SPIR-V of {what}:\n{}{}",
@@ -48,19 +61,31 @@ pub fn spirv_val(bytes: &[u8], what: &str) {
 pub fn wgsl_valid(text: &str, what: &str) {
     let module = match naga::front::wgsl::parse_str(text) {
         Ok(m) => m,
-        Err(e) => panic!("the WGSL of {what} does not parse:\n{}", e.emit_to_string(text)),
+        Err(e) => panic!(
+            "the WGSL of {what} does not parse:\n{}",
+            e.emit_to_string(text)
+        ),
     };
-    if let Err(e) = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-        .validate(&module)
+    if let Err(e) = naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
     {
-        panic!("the WGSL of {what} does not validate:\n{}", e.emit_to_string(text));
+        panic!(
+            "the WGSL of {what} does not validate:\n{}",
+            e.emit_to_string(text)
+        );
     }
 }
 
 /// SPIR-V as text, for snapshots.
 pub fn disassemble(bytes: &[u8]) -> String {
     use rspirv::binary::Disassemble;
-    let words: Vec<u32> = bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+    let words: Vec<u32> = bytes
+        .chunks_exact(4)
+        .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect();
     match rspirv::dr::load_words(words) {
         Ok(m) => m.disassemble(),
         Err(e) => panic!("cannot load SPIR-V: {e}"),

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use effectc_compiler::{compile_effect, Options};
+use effectc_compiler::{Options, compile_effect};
 
 use crate::common::{at_root, disassemble, effectc, validate_outputs};
 
@@ -51,10 +51,19 @@ fn every_effect_compiles_without_warnings_and_validates() {
     for path in library() {
         let out = match compile_effect(&path, &options) {
             Ok(o) => o,
-            Err(f) => panic!("{} fails:\n{}", path.display(), f.sources.render(&f.diagnostics, false)),
+            Err(f) => panic!(
+                "{} fails:\n{}",
+                path.display(),
+                f.sources.render(&f.diagnostics, false)
+            ),
         };
         assert!(out.warnings.is_empty(), "{} warns", path.display());
-        assert_eq!(out.files.len(), 5, "{}: two WGSL, two SPIR-V, one bundle", path.display());
+        assert_eq!(
+            out.files.len(),
+            5,
+            "{}: two WGSL, two SPIR-V, one bundle",
+            path.display()
+        );
         validate_outputs(&out.files, &path.display().to_string());
     }
 }
@@ -78,7 +87,8 @@ fn every_feature_variant_compiles() {
 #[test]
 fn effect_outputs_match_snapshots() {
     for path in library() {
-        let out = compile_effect(&path, &Options::default()).unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
+        let out = compile_effect(&path, &Options::default())
+            .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
         for (name, bytes) in &out.files {
             let text = if name.ends_with(".spv") {
                 disassemble(bytes)
@@ -88,7 +98,10 @@ fn effect_outputs_match_snapshots() {
             insta::assert_snapshot!(format!("effect__{}", name.replace('.', "_")), text);
         }
         for (stage, text) in &out.legalized {
-            insta::assert_snapshot!(format!("effect__{}_{}_legalized_glsl", out.name, stage.short()), text);
+            insta::assert_snapshot!(
+                format!("effect__{}_{}_legalized_glsl", out.name, stage.short()),
+                text
+            );
         }
     }
 }
@@ -118,11 +131,27 @@ fn cli_compile_writes_the_five_files() {
     written.sort();
     assert_eq!(
         written,
-        ["skybox.bundle.ron", "skybox.frag.spv", "skybox.frag.wgsl", "skybox.vert.spv", "skybox.vert.wgsl"]
+        [
+            "skybox.bundle.ron",
+            "skybox.frag.spv",
+            "skybox.frag.wgsl",
+            "skybox.vert.spv",
+            "skybox.vert.wgsl"
+        ]
     );
     let bundle = std::fs::read_to_string(dir.path().join("skybox.bundle.ron")).expect("bundle");
-    let parsed = effectc_compiler::Bundle::from_ron(bundle.lines().skip(1).collect::<Vec<_>>().join("\n").as_str());
-    assert!(parsed.is_ok_and(|b| b.name == "skybox"), "the bundle reads back");
+    let parsed = effectc_compiler::Bundle::from_ron(
+        bundle
+            .lines()
+            .skip(1)
+            .collect::<Vec<_>>()
+            .join("\n")
+            .as_str(),
+    );
+    assert!(
+        parsed.is_ok_and(|b| b.name == "skybox"),
+        "the bundle reads back"
+    );
 }
 
 #[test]
@@ -137,7 +166,11 @@ fn a_failed_compile_leaves_earlier_outputs_untouched() {
     let out = dir.path().to_string_lossy().into_owned();
     assert_eq!(effectc(&["compile", &effect, "-o", &out]).0, 0);
     let before: Vec<(String, Vec<u8>)> = snapshot_dir(dir.path());
-    std::fs::write(src.path().join("skybox.frag"), "#version 150\nvoid main() { fragColor = ; }\n").expect("write");
+    std::fs::write(
+        src.path().join("skybox.frag"),
+        "#version 150\nvoid main() { fragColor = ; }\n",
+    )
+    .expect("write");
     let (code, _, err) = effectc(&["compile", &effect, "-o", &out]);
     assert_eq!(code, 1);
     assert!(err.contains("skybox.frag"), "{err}");
@@ -148,7 +181,12 @@ fn snapshot_dir(dir: &Path) -> Vec<(String, Vec<u8>)> {
     let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
         .expect("dir")
         .filter_map(|e| e.ok())
-        .map(|e| (e.file_name().to_string_lossy().into_owned(), std::fs::read(e.path()).unwrap_or_default()))
+        .map(|e| {
+            (
+                e.file_name().to_string_lossy().into_owned(),
+                std::fs::read(e.path()).unwrap_or_default(),
+            )
+        })
         .collect();
     v.sort();
     v
@@ -165,7 +203,12 @@ fn extra_targets_are_written_on_request() {
     )
     .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
     let names: Vec<&str> = out.files.iter().map(|(n, _)| n.as_str()).collect();
-    for want in ["texture.vert.es300.glsl", "texture.frag.330.glsl", "texture.vert.metal", "texture.frag.hlsl"] {
+    for want in [
+        "texture.vert.es300.glsl",
+        "texture.frag.330.glsl",
+        "texture.vert.metal",
+        "texture.frag.hlsl",
+    ] {
         assert!(names.contains(&want), "{want} missing from {names:?}");
     }
 }

@@ -1,6 +1,6 @@
 //! One test per legalizer rule: a small classic shader in, the construct it must become out.
 
-use effectc_compiler::{compile_shader, Options};
+use effectc_compiler::{Options, compile_shader};
 
 use crate::common::{at_root, validate_outputs};
 
@@ -33,15 +33,43 @@ fn attribute_and_varying_become_located_in_and_out() {
         "#version 120\nattribute vec3 position;\nattribute vec2 uv;\nvarying vec2 vUv;\nvarying vec3 vPos;\nvoid main() { vUv = uv; vPos = position; gl_Position = vec4(position, 1.0); }\n",
         &[],
     );
-    has(&v, &["layout(location = 0) in vec3 position;", "layout(location = 1) in vec2 uv;", "layout(location = 0) out vec2 vUv;", "layout(location = 1) out vec3 vPos;"]);
+    has(
+        &v,
+        &[
+            "layout(location = 0) in vec3 position;",
+            "layout(location = 1) in vec2 uv;",
+            "layout(location = 0) out vec2 vUv;",
+            "layout(location = 1) out vec3 vPos;",
+        ],
+    );
 }
 
 #[test]
 fn gl_frag_color_and_frag_data_become_outputs() {
-    let f = legalize("a.frag", "#version 110\nvoid main() { gl_FragColor = vec4(1.0); }\n", &[]);
-    has(&f, &["layout(location = 0) out vec4 fragColor;", "fragColor = vec4(1.);"]);
-    let f = legalize("b.frag", "#version 110\nvoid main() { gl_FragData[0] = vec4(1.0); gl_FragData[1] = vec4(0.5); }\n", &[]);
-    has(&f, &["layout(location = 1) out vec4 fragData1;", "fragData0 = vec4(1.);"]);
+    let f = legalize(
+        "a.frag",
+        "#version 110\nvoid main() { gl_FragColor = vec4(1.0); }\n",
+        &[],
+    );
+    has(
+        &f,
+        &[
+            "layout(location = 0) out vec4 fragColor;",
+            "fragColor = vec4(1.);",
+        ],
+    );
+    let f = legalize(
+        "b.frag",
+        "#version 110\nvoid main() { gl_FragData[0] = vec4(1.0); gl_FragData[1] = vec4(0.5); }\n",
+        &[],
+    );
+    has(
+        &f,
+        &[
+            "layout(location = 1) out vec4 fragData1;",
+            "fragData0 = vec4(1.);",
+        ],
+    );
 }
 
 #[test]
@@ -51,7 +79,14 @@ fn legacy_texture_functions_become_modern() {
         "#version 120\nuniform sampler2D t;\nuniform samplerCube c;\nvarying vec4 p;\nvoid main() { gl_FragColor = texture2D(t, p.xy) + texture2DProj(t, p) + textureCube(c, p.xyz); }\n",
         &[],
     );
-    has(&f, &["texture(sampler2D(t_texture, t_sampler), p.xy)", "textureProj(sampler2D(t_texture, t_sampler), p)", "texture(samplerCube(c_texture, c_sampler), p.xyz)"]);
+    has(
+        &f,
+        &[
+            "texture(sampler2D(t_texture, t_sampler), p.xy)",
+            "textureProj(sampler2D(t_texture, t_sampler), p)",
+            "texture(samplerCube(c_texture, c_sampler), p.xyz)",
+        ],
+    );
 }
 
 #[test]
@@ -61,12 +96,15 @@ fn combined_samplers_split_at_their_units() {
         "#version 330\nuniform sampler2D a;\nuniform samplerCube b;\nin vec3 d;\nout vec4 o;\nvoid main() { o = texture(a, d.xy) * texture(b, d); }\n",
         &[],
     );
-    has(&f, &[
-        "layout(set = 1, binding = 0) uniform texture2D a_texture;",
-        "layout(set = 1, binding = 1) uniform sampler a_sampler;",
-        "layout(set = 1, binding = 2) uniform textureCube b_texture;",
-        "layout(set = 1, binding = 3) uniform sampler b_sampler;",
-    ]);
+    has(
+        &f,
+        &[
+            "layout(set = 1, binding = 0) uniform texture2D a_texture;",
+            "layout(set = 1, binding = 1) uniform sampler a_sampler;",
+            "layout(set = 1, binding = 2) uniform textureCube b_texture;",
+            "layout(set = 1, binding = 3) uniform sampler b_sampler;",
+        ],
+    );
 }
 
 #[test]
@@ -76,7 +114,15 @@ fn samplers_in_structs_become_bindings() {
         "#version 330\nstruct M { sampler2D diffuse; float shininess; };\nuniform M m;\nin vec2 uv;\nout vec4 o;\nvoid main() { o = texture(m.diffuse, uv) * m.shininess; }\n",
         &[],
     );
-    has(&f, &["uniform texture2D m_diffuse_texture;", "struct M {\n    float shininess;\n};", "M m;", "sampler2D(m_diffuse_texture, m_diffuse_sampler)"]);
+    has(
+        &f,
+        &[
+            "uniform texture2D m_diffuse_texture;",
+            "struct M {\n    float shininess;\n};",
+            "M m;",
+            "sampler2D(m_diffuse_texture, m_diffuse_sampler)",
+        ],
+    );
 }
 
 #[test]
@@ -86,17 +132,34 @@ fn sampler_parameters_become_texture_sampler_pairs() {
         "#version 330\nuniform sampler2D t;\nin vec2 uv;\nout vec4 o;\nvec4 tap(sampler2D s, vec2 c) { return texture(s, c); }\nvoid main() { o = tap(t, uv); }\n",
         &[],
     );
-    has(&f, &["vec4 tap(texture2D s_texture, sampler s_sampler, vec2 c)", "texture(sampler2D(s_texture, s_sampler), c)", "tap(t_texture, t_sampler, uv)"]);
+    has(
+        &f,
+        &[
+            "vec4 tap(texture2D s_texture, sampler s_sampler, vec2 c)",
+            "texture(sampler2D(s_texture, s_sampler), c)",
+            "tap(t_texture, t_sampler, uv)",
+        ],
+    );
 }
 
 #[test]
 fn loose_uniforms_pack_into_one_std140_block() {
     let f = legalize(
         "a.frag",
-        "#version 330\nuniform mat4 m;\nuniform bool flag;\nuniform float w[3];\nuniform vec3 tint = vec3(1.0, 0.5, 0.25);\nout vec4 o;\nvoid main() { o = flag ? m[0] * w[1] : vec4(tint, 1.0); }\n",
+        "#version 330\nuniform mat4 m;\nuniform bool flag;\nuniform float w[3];\nuniform vec3 tint = vec3(1.0, 0.5, 0.25);\nout vec4 o;\nvoid main() { o = flag ? m[0] * w[1] : vec4(tint, 1.0); if (!flag) o *= 0.5; }\n",
         &[],
     );
-    has(&f, &["layout(std140, set = 0, binding = 0) uniform EffectUniforms {", "uint flag;", "vec4 w[3];", "(flag != 0u)", "w[1].x"]);
+    has(
+        &f,
+        &[
+            "layout(std140, set = 0, binding = 0) uniform EffectUniforms {",
+            "uint flag;",
+            "vec4 w[3];",
+            "flag != 0u ?",
+            "!(flag != 0u)",
+            "w[1].x",
+        ],
+    );
 }
 
 #[test]
@@ -106,7 +169,13 @@ fn interface_blocks_flatten_to_varyings() {
         "#version 150\nin vec3 p;\nout VS_OUT { vec3 n; vec2 uv; } vs_out;\nvoid main() { vs_out.n = p; vs_out.uv = p.xy; gl_Position = vec4(p, 1.0); }\n",
         &[],
     );
-    has(&v, &["layout(location = 0) out vec3 VS_OUT_n;", "VS_OUT_uv = p.xy;"]);
+    has(
+        &v,
+        &[
+            "layout(location = 0) out vec3 VS_OUT_n;",
+            "VS_OUT_uv = p.xy;",
+        ],
+    );
 }
 
 #[test]
@@ -116,7 +185,15 @@ fn reserved_identifiers_are_renamed() {
         "#version 120\nuniform sampler2D texture;\nvarying vec2 uv;\nvec4 get(sampler2D sampler) { return texture2D(sampler, uv); }\nvoid main() { gl_FragColor = get(texture); }\n",
         &[],
     );
-    has(&f, &["texture__texture", "sampler__texture"]);
+    has(
+        &f,
+        &[
+            "uniform texture2D texture_texture;",
+            "vec4 get(texture2D sampler_texture, sampler sampler_sampler)",
+            "get(texture_texture, texture_sampler)",
+        ],
+    );
+    assert!(!f.contains("__"), "no reserved double underscores:\n{f}");
 }
 
 #[test]
@@ -147,7 +224,15 @@ fn matrix_varyings_travel_as_columns() {
         "#version 330\nlayout(location = 0) in vec3 p;\nlayout(location = 1) in mat4 instance;\nout mat3 tbn;\nvoid main() { tbn = mat3(instance); gl_Position = instance * vec4(p, 1.0); }\n",
         &[],
     );
-    has(&v, &["layout(location = 1) in vec4 instance_col0;", "instance = mat4(instance_col0, instance_col1, instance_col2, instance_col3);", "layout(location = 2) out vec3 tbn_col2;", "tbn_col0 = tbn[0];"]);
+    has(
+        &v,
+        &[
+            "layout(location = 1) in vec4 instance_col0;",
+            "instance = mat4(instance_col0, instance_col1, instance_col2, instance_col3);",
+            "layout(location = 2) out vec3 tbn_col2;",
+            "tbn_col0 = tbn[0];",
+        ],
+    );
 }
 
 #[test]
@@ -157,5 +242,9 @@ fn geometry_shaders_are_refused_clearly() {
     let path = dir.path().join("a.geom");
     std::fs::write(&path, "#version 330\nvoid main() {}\n").expect("write");
     let err = compile_shader(&path, None, &Options::default()).expect_err("refused");
-    assert!(err.diagnostics[0].message.contains("not supported by WebGPU"));
+    assert!(
+        err.diagnostics[0]
+            .message
+            .contains("not supported by WebGPU")
+    );
 }

@@ -14,6 +14,7 @@ pub struct Locator {
     file: FileId,
     keys: HashMap<String, Range<usize>>,
     values: HashMap<String, Range<usize>>,
+    duplicates: Vec<(String, Range<usize>)>,
 }
 
 impl Locator {
@@ -43,6 +44,14 @@ impl Locator {
             .get(path)
             .map(|r| Span::new(self.file, r.clone()))
             .or_else(|| self.key(path))
+    }
+
+    /// Keys written twice in one map or struct (path, span of the second), in file order.
+    pub fn duplicates(&self) -> Vec<(String, Span)> {
+        self.duplicates
+            .iter()
+            .map(|(p, r)| (p.clone(), Span::new(self.file, r.clone())))
+            .collect()
     }
 
     /// The first of the paths that is written in the file (a field left out takes its default
@@ -77,8 +86,14 @@ impl Locator {
                     let key_is_string = is_map && tok.kind == Kind::Str;
                     if is_field || key_is_string {
                         let name = tok.text.clone();
-                        let child = join(path, &name);
-                        self.keys.insert(child.clone(), tok.range.clone());
+                        let mut child = join(path, &name);
+                        if self.keys.contains_key(&child) {
+                            self.duplicates.push((child.clone(), tok.range.clone()));
+                            // Its own fields are not duplicates of the first entry's.
+                            child.push_str("#again");
+                        } else {
+                            self.keys.insert(child.clone(), tok.range.clone());
+                        }
                         *pos += 2;
                         let vstart = t.get(*pos).map(|v| v.range.start);
                         self.walk(t, pos, &child, depth + 1);
@@ -255,5 +270,25 @@ fn tok(kind: Kind, range: Range<usize>) -> Token {
         kind,
         text: String::new(),
         range,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_keys_values_and_duplicates() {
+        let text = "Effect(\n  name: \"x\",\n  fragment: Glsl(\"void main() {}\"),\n  textures: { \"a\": (unit: 0), \"b\": (unit: 1), \"a\": (unit: 2) },\n)";
+        let l = Locator::new(text, 0);
+        let v = l.value("fragment").map(|s| &text[s.range]);
+        assert_eq!(v, Some("Glsl(\"void main() {}\")"));
+        let k = l.key("textures/b").map(|s| &text[s.range]);
+        assert_eq!(k, Some("\"b\""));
+        assert_eq!(
+            l.value("textures/b/unit").map(|s| &text[s.range]),
+            Some("1")
+        );
+        assert_eq!(l.duplicates().len(), 1);
     }
 }

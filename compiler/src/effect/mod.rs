@@ -77,7 +77,10 @@ pub struct TextureDecl {
 }
 
 /// Whether an entry tagged `feature` (`"NAME"` or `"!NAME"`) is present with these features.
-pub fn feature_active(feature: &Option<String>, enabled: &std::collections::BTreeSet<String>) -> bool {
+pub fn feature_active(
+    feature: &Option<String>,
+    enabled: &std::collections::BTreeSet<String>,
+) -> bool {
     match feature.as_deref() {
         None => true,
         Some(f) => match f.strip_prefix('!') {
@@ -198,7 +201,10 @@ pub struct LodClamp {
 impl Default for LodClamp {
     fn default() -> Self {
         // GL's defaults are -1000 and 1000; WebGPU clamps to [0, 32].
-        LodClamp { min: 0.0, max: 32.0 }
+        LodClamp {
+            min: 0.0,
+            max: 32.0,
+        }
     }
 }
 
@@ -383,7 +389,11 @@ fn offset_of(text: &str, line: usize, col: usize) -> usize {
     let mut offset = 0;
     for (i, l) in text.split_inclusive('\n').enumerate() {
         if i + 1 == line {
-            let within: usize = l.chars().take(col.saturating_sub(1)).map(char::len_utf8).sum();
+            let within: usize = l
+                .chars()
+                .take(col.saturating_sub(1))
+                .map(char::len_utf8)
+                .sum();
             return offset + within;
         }
         offset += l.len();

@@ -16,7 +16,9 @@ use crate::diag::{Diagnostic, Span};
 use crate::effect::Value;
 
 /// A pipeline stage.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
+)]
 pub enum Stage {
     Vertex,
     Fragment,
@@ -178,53 +180,67 @@ pub fn unsupported_opaque(ty: &ast::TypeSpecifierNonArray) -> Option<String> {
 }
 
 pub fn storage(q: &Option<ast::TypeQualifier>) -> Option<SQ> {
-    q.as_ref()?.qualifiers.iter().find_map(|spec| match &**spec {
-        ast::TypeQualifierSpecData::Storage(s) => match &**s {
-            SQ::Uniform => Some(SQ::Uniform),
-            SQ::In => Some(SQ::In),
-            SQ::Out => Some(SQ::Out),
-            SQ::Attribute => Some(SQ::Attribute),
-            SQ::Varying => Some(SQ::Varying),
-            SQ::Const => Some(SQ::Const),
-            SQ::Buffer => Some(SQ::Buffer),
-            SQ::Shared => Some(SQ::Shared),
+    q.as_ref()?
+        .qualifiers
+        .iter()
+        .find_map(|spec| match &**spec {
+            ast::TypeQualifierSpecData::Storage(s) => match &**s {
+                SQ::Uniform => Some(SQ::Uniform),
+                SQ::In => Some(SQ::In),
+                SQ::Out => Some(SQ::Out),
+                SQ::Attribute => Some(SQ::Attribute),
+                SQ::Varying => Some(SQ::Varying),
+                SQ::Const => Some(SQ::Const),
+                SQ::Buffer => Some(SQ::Buffer),
+                SQ::Shared => Some(SQ::Shared),
+                _ => None,
+            },
             _ => None,
-        },
-        _ => None,
-    })
+        })
 }
 
 pub fn interpolation(q: &Option<ast::TypeQualifier>) -> Option<String> {
-    q.as_ref()?.qualifiers.iter().find_map(|spec| match &**spec {
-        ast::TypeQualifierSpecData::Interpolation(i) => Some(
-            match **i {
-                ast::InterpolationQualifierData::Smooth => "smooth",
-                ast::InterpolationQualifierData::Flat => "flat",
-                ast::InterpolationQualifierData::NoPerspective => "noperspective",
-            }
-            .to_string(),
-        ),
-        _ => None,
-    })
+    q.as_ref()?
+        .qualifiers
+        .iter()
+        .find_map(|spec| match &**spec {
+            ast::TypeQualifierSpecData::Interpolation(i) => Some(
+                match **i {
+                    ast::InterpolationQualifierData::Smooth => "smooth",
+                    ast::InterpolationQualifierData::Flat => "flat",
+                    ast::InterpolationQualifierData::NoPerspective => "noperspective",
+                }
+                .to_string(),
+            ),
+            _ => None,
+        })
 }
 
 pub fn location(q: &Option<ast::TypeQualifier>) -> Option<u32> {
-    q.as_ref()?.qualifiers.iter().find_map(|spec| match &**spec {
-        ast::TypeQualifierSpecData::Layout(l) => l.ids.iter().find_map(|id| match &**id {
-            ast::LayoutQualifierSpecData::Identifier(name, Some(value)) if name.0 == "location" => {
-                match &***value {
-                    ast::ExprData::IntConst(n) => u32::try_from(*n).ok(),
-                    ast::ExprData::UIntConst(n) => Some(*n),
-                    _ => None,
+    q.as_ref()?
+        .qualifiers
+        .iter()
+        .find_map(|spec| match &**spec {
+            ast::TypeQualifierSpecData::Layout(l) => l.ids.iter().find_map(|id| match &**id {
+                ast::LayoutQualifierSpecData::Identifier(name, Some(value))
+                    if name.0 == "location" =>
+                {
+                    match &***value {
+                        ast::ExprData::IntConst(n) => u32::try_from(*n).ok(),
+                        ast::ExprData::UIntConst(n) => Some(*n),
+                        _ => None,
+                    }
                 }
-            }
+                _ => None,
+            }),
             _ => None,
-        }),
-        _ => None,
-    })
+        })
 }
 
-pub fn array_len(spec: &Option<ast::ArraySpecifier>, parsed: &Parsed) -> Result<Option<u32>, Diagnostic> {
+pub fn array_len(
+    spec: &Option<ast::ArraySpecifier>,
+    parsed: &Parsed,
+) -> Result<Option<u32>, Diagnostic> {
     let Some(spec) = spec else { return Ok(None) };
     match spec.dimensions.as_slice() {
         [dim] => match &**dim {
@@ -243,8 +259,10 @@ pub fn array_len(spec: &Option<ast::ArraySpecifier>, parsed: &Parsed) -> Result<
             )
             .with_primary(parsed.span(spec.span), "no size")),
         },
-        _ => Err(Diagnostic::error("E0203", "arrays of arrays are not supported here")
-            .with_primary(parsed.span(spec.span), "several dimensions")),
+        _ => Err(
+            Diagnostic::error("E0203", "arrays of arrays are not supported here")
+                .with_primary(parsed.span(spec.span), "several dimensions"),
+        ),
     }
 }
 
@@ -288,7 +306,8 @@ pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnosti
                                 continue;
                             }
                             for id in &field.identifiers {
-                                let spec = id.array_spec.clone().or(field.ty.array_specifier.clone());
+                                let spec =
+                                    id.array_spec.clone().or(field.ty.array_specifier.clone());
                                 let n = array_len(&spec, parsed).ok().flatten();
                                 fields.push((show::type_non_array(&field.ty.ty), n));
                             }
@@ -322,7 +341,11 @@ pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnosti
         );
     }
 
-    if errors.is_empty() { Ok(info) } else { Err(errors) }
+    if errors.is_empty() {
+        Ok(info)
+    } else {
+        Err(errors)
+    }
 }
 
 fn analyze_list(
@@ -338,12 +361,18 @@ fn analyze_list(
         return Ok(());
     };
     // Every declarator of the list: `uniform float a, b[2];`
-    let mut names: Vec<(String, Option<ast::ArraySpecifier>, Option<Span>, Option<&ast::Initializer>)> =
-        Vec::new();
+    let mut names: Vec<(
+        String,
+        Option<ast::ArraySpecifier>,
+        Option<Span>,
+        Option<&ast::Initializer>,
+    )> = Vec::new();
     if let Some(name) = &head.name {
         names.push((
             name.0.to_string(),
-            head.array_specifier.clone().or_else(|| head.ty.ty.array_specifier.clone()),
+            head.array_specifier
+                .clone()
+                .or_else(|| head.ty.ty.array_specifier.clone()),
             parsed.span(name.span),
             head.initializer.as_ref(),
         ));
@@ -351,7 +380,10 @@ fn analyze_list(
     for tail in &list.tail {
         names.push((
             tail.ident.ident.0.to_string(),
-            tail.ident.array_spec.clone().or_else(|| head.ty.ty.array_specifier.clone()),
+            tail.ident
+                .array_spec
+                .clone()
+                .or_else(|| head.ty.ty.array_specifier.clone()),
             parsed.span(tail.ident.ident.span),
             tail.initializer.as_ref(),
         ));
@@ -463,7 +495,11 @@ fn analyze_block(
     }
     match st {
         SQ::In | SQ::Out => {
-            if block.identifier.as_ref().is_some_and(|i| i.array_spec.is_some()) {
+            if block
+                .identifier
+                .as_ref()
+                .is_some_and(|i| i.array_spec.is_some())
+            {
                 return Err(Diagnostic::error(
                     "E0208",
                     "arrayed interface blocks belong to geometry and tessellation stages, which WebGPU does not have",
@@ -478,7 +514,10 @@ fn analyze_block(
                     let v = Varying {
                         name,
                         ty: ty.clone(),
-                        array: array_len(&id.array_spec.clone().or(field.ty.array_specifier.clone()), parsed)?,
+                        array: array_len(
+                            &id.array_spec.clone().or(field.ty.array_specifier.clone()),
+                            parsed,
+                        )?,
                         interpolation: interpolation(&field.qualifier).or(block_interp.clone()),
                         location: None,
                         span: parsed.span(id.ident.span),
@@ -524,11 +563,13 @@ pub fn constant_value(init: &ast::Initializer, ty: &str) -> Option<Value> {
             ast::ExprData::IntConst(i) => Some(*i as f32),
             ast::ExprData::UIntConst(u) => Some(*u as f32),
             ast::ExprData::DoubleConst(d) => Some(*d as f32),
-            ast::ExprData::Unary(op, inner) if matches!(**op, ast::UnaryOpData::Minus) => match &***inner {
-                ast::ExprData::FloatConst(f) => Some(-*f),
-                ast::ExprData::IntConst(i) => Some(-(*i as f32)),
-                _ => None,
-            },
+            ast::ExprData::Unary(op, inner) if matches!(**op, ast::UnaryOpData::Minus) => {
+                match &***inner {
+                    ast::ExprData::FloatConst(f) => Some(-*f),
+                    ast::ExprData::IntConst(i) => Some(-(*i as f32)),
+                    _ => None,
+                }
+            }
             _ => None,
         }
     };
@@ -546,7 +587,13 @@ pub fn constant_value(init: &ast::Initializer, ty: &str) -> Option<Value> {
                 "vec3" => 3,
                 _ => 4,
             };
-            let get = |i: usize| if v.len() == 1 { v.first().copied() } else { v.get(i).copied() };
+            let get = |i: usize| {
+                if v.len() == 1 {
+                    v.first().copied()
+                } else {
+                    v.get(i).copied()
+                }
+            };
             if v.len() != 1 && v.len() != n {
                 return None;
             }

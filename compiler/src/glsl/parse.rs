@@ -8,9 +8,9 @@
 
 use std::borrow::Cow;
 use std::cell::RefCell;
-use std::rc::Rc;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::rc::Rc;
 
 use glsl_lang::ast;
 use glsl_lang::lexer::full::fs::PreprocessorExt;
@@ -45,8 +45,9 @@ impl Version {
 pub struct Parsed {
     pub unit: ast::TranslationUnit,
     pub version: Version,
-    /// glsl-lang file number → our diagnostics file.
-    pub files: HashMap<u32, FileId>,
+    /// glsl-lang file number → our diagnostics file and the offset of its text there (inline
+    /// GLSL sits inside the effect file).
+    pub files: HashMap<u32, (FileId, usize)>,
     /// Every file read, in order, for the content hash.
     pub inputs: Vec<(PathBuf, String)>,
 }
@@ -55,10 +56,10 @@ impl Parsed {
     /// The diagnostics span of a glsl-lang node span.
     pub fn span(&self, span: Option<lang_util::position::NodeSpan>) -> Option<Span> {
         let s = span?;
-        let file = *self.files.get(&u32::from(s.source_id()))?;
+        let (file, base) = *self.files.get(&u32::from(s.source_id()))?;
         Some(Span::new(
             file,
-            u32::from(s.start().offset) as usize..u32::from(s.end().offset) as usize,
+            base + u32::from(s.start().offset) as usize..base + u32::from(s.end().offset) as usize,
         ))
     }
 }
@@ -66,8 +67,10 @@ impl Parsed {
 /// Where the stage's text comes from.
 pub enum Input<'a> {
     File(&'a Path),
-    /// Inline text, with the folder its includes are relative to and a display name.
+    /// Inline text, with the folder its includes are relative to, a display name, and where the
+    /// text sits in another file of the sources (a string in the effect file), if it does.
     Inline {
+        origin: Option<(FileId, usize)>,
         text: &'a str,
         dir: &'a Path,
         name: &'a str,
@@ -103,7 +106,9 @@ impl FileSystem for TrackedFs {
         let bytes = std::fs::read(path)?;
         let text = String::from_utf8(bytes)
             .map_err(|_| std::io::Error::other("the file is not valid UTF-8"))?;
-        self.read.borrow_mut().push((path.to_path_buf(), text.clone()));
+        self.read
+            .borrow_mut()
+            .push((path.to_path_buf(), text.clone()));
         Ok(Cow::Owned(text))
     }
 }
@@ -121,13 +126,17 @@ pub fn parse(
     let fs = TrackedFs::default();
     let mut processor = Processor::new_with_fs(fs.clone());
     let (display, dir) = match &input {
-        Input::File(p) => (p.display().to_string(), p.parent().unwrap_or(Path::new("."))),
+        Input::File(p) => (
+            p.display().to_string(),
+            p.parent().unwrap_or(Path::new(".")),
+        ),
         Input::Inline { dir, name, .. } => (name.to_string(), *dir),
     };
 
     // Pass 1: expand the token stream once, counting, so include loops and macro bombs are
     // refused with an error instead of running away. glsl-lang caches what it read, so the real
     // parse below costs no second read.
+    let mut pass1_error: Option<Early> = None;
     {
         let file = match &input {
             Input::File(p) => processor.parse(p).map_err(|e| read_error(&display, &e))?,
@@ -145,52 +154,12 @@ pub fn parse(
                 processor.parse_source(text, dir)
             }
         };
-        let mut tokens = 0usize;
-        let mut entered = 0usize;
-        let mut depth = 0usize;
-        for event in file.process(state(defines)) {
-            match event {
-                Ok(Event::Token { token, masked: false }) => {
-                    tokens += 1;
-                    match token.text() {
-                        "(" | "{" | "[" => depth += 1,
-                        ")" | "}" | "]" => depth = depth.saturating_sub(1),
-                        _ => {}
-                    }
-                    if depth > limits::MAX_NESTING {
-                        return Err(limit_error(
-                            &display,
-                            format!("brackets are nested deeper than {}", limits::MAX_NESTING),
-                        ));
-                    }
-                    if tokens > limits::MAX_TOKENS {
-                        return Err(limit_error(
-                            &display,
-                            format!(
-                                "the preprocessed source has more than {} tokens (a macro expanding without bound?)",
-                                limits::MAX_TOKENS
-                            ),
-                        ));
-                    }
-                }
-                Ok(Event::EnterFile { .. }) => {
-                    entered += 1;
-                    if entered > limits::MAX_INCLUDES + 1 {
-                        return Err(limit_error(
-                            &display,
-                            format!(
-                                "more than {} #include expansions (an include cycle?)",
-                                limits::MAX_INCLUDES
-                            ),
-                        ));
-                    }
-                }
-                _ => {}
-            }
+        if let Some(e) = prepass(file.process(state(defines))) {
+            pass1_error = Some(e);
         }
     }
 
-    // Pass 2: the real parse.
+    // Pass 2: the real parse (skipped when pass 1 refused the input).
     let file = match &input {
         Input::File(p) => processor.open(p).map_err(|e| read_error(&display, &e))?,
         Input::Inline { text, .. } => processor.open_source(text, dir),
@@ -199,48 +168,53 @@ pub fn parse(
         default_version: 110,
         ..ParseOptions::default()
     };
-    let result = file
-        .with_state(state(defines))
-        .builder::<ast::TranslationUnit>()
-        .opts(&opts)
-        .parse();
+    let result = if pass1_error.is_some() {
+        None
+    } else {
+        Some(
+            file.with_state(state(defines))
+                .builder::<ast::TranslationUnit>()
+                .opts(&opts)
+                .parse(),
+        )
+    };
     // Take what is needed out of the result, ending its borrow of the processor.
-    let outcome: Result<(ast::TranslationUnit, Version), (Option<u32>, usize, usize, String)> =
-        match result {
-            Ok((unit, _ctx, lexer)) => {
-                let version = lexer
-                    .into_directives()
-                    .directives()
-                    .iter()
-                    .find_map(|d| match d.kind() {
-                        glsl_lang_pp::processor::event::DirectiveKind::Version(v) => Some(Version {
-                            number: v.number,
-                            es: matches!(
-                                v.parsed_profile,
-                                Some(glsl_lang_pp::processor::nodes::VersionProfile::Es)
-                            ) || v.number == 100,
-                        }),
-                        _ => None,
-                    })
-                    .unwrap_or(Version {
-                        number: 110,
-                        es: false,
-                    });
-                Ok((unit, version))
-            }
-            Err(err) => {
-                let pos = err.pos();
-                let start = u32::from(pos.start()) as usize;
-                let end = (u32::from(pos.end()) as usize).max(start + 1);
-                let message = match err.inner() {
-                    lang_util::error::ParseErrorKind::LexicalError {
-                        error: glsl_lang::lexer::full::LexicalError::Io(io),
-                    } => format!("cannot read an included file: {}", io.inner()),
-                    other => other.to_string(),
-                };
-                Err((err.current_file().map(u32::from), start, end, message))
-            }
-        };
+    let outcome: Result<(ast::TranslationUnit, Version), Early> = match result {
+        None => Err(pass1_error.unwrap_or_else(|| Early::new("E0900", "internal error", None))),
+        Some(Ok((unit, _ctx, lexer))) => {
+            let version = lexer
+                .into_directives()
+                .directives()
+                .iter()
+                .find_map(|d| match d.kind() {
+                    glsl_lang_pp::processor::event::DirectiveKind::Version(v) => Some(Version {
+                        number: v.number,
+                        es: matches!(
+                            v.parsed_profile,
+                            Some(glsl_lang_pp::processor::nodes::VersionProfile::Es)
+                        ) || v.number == 100,
+                    }),
+                    _ => None,
+                })
+                .unwrap_or(Version {
+                    number: 110,
+                    es: false,
+                });
+            Ok((unit, version))
+        }
+        Some(Err(err)) => {
+            let pos = err.pos();
+            let start = u32::from(pos.start()) as usize;
+            let end = (u32::from(pos.end()) as usize).max(start + 1);
+            let message = format!("GLSL syntax error: {}", err.inner());
+            Err(Early {
+                code: "E0010",
+                message,
+                at: Some((err.current_file().map(u32::from).unwrap_or(0), start, end)),
+                label: "here",
+            })
+        }
+    };
 
     // Register every file glsl-lang knows, so spans in any of them can be shown.
     let inputs = fs.read.borrow().clone();
@@ -258,10 +232,22 @@ pub fn parse(
                 .iter()
                 .find(|(q, _)| same_file(q, p))
                 .map(|(_, t)| t.clone()),
-            None if id == 0 => main_text.clone(),
+            // Inline text is registered twice (pass 1 and pass 2), as blocks 0 and 1.
+            None if id <= 1 => main_text.clone(),
             None => None,
         };
         let Some(text) = text else { continue };
+        if let (
+            None,
+            Input::Inline {
+                origin: Some(origin),
+                ..
+            },
+        ) = (&path, &input)
+        {
+            files.insert(id, *origin);
+            continue;
+        }
         let name = match &path {
             Some(p) if id == 0 => {
                 let _ = p;
@@ -270,7 +256,7 @@ pub fn parse(
             Some(p) => relative_name(p, dir, &display),
             None => display.clone(),
         };
-        files.insert(id, sources.add(name, text));
+        files.insert(id, (sources.add(name, text), 0));
     }
 
     match outcome {
@@ -280,18 +266,235 @@ pub fn parse(
             files,
             inputs,
         }),
-        Err((file, start, end, message)) => {
-            let file = file.and_then(|f| files.get(&f).copied());
-            let diag = Diagnostic::error("E0010", format!("GLSL syntax error: {message}"));
-            Err(match file {
-                Some(f) => {
-                    let len = sources.text(f).len();
-                    diag.with_primary(Some(Span::new(f, start.min(len)..end.min(len))), "here")
+        Err(early) => {
+            let diag = Diagnostic::error(early.code, early.message);
+            let at = early.at.and_then(|(f, start, end)| {
+                files
+                    .get(&f)
+                    .map(|(id, base)| (*id, base + start, base + end))
+            });
+            Err(match at {
+                Some((f, start, end)) => {
+                    let text = sources.text(f);
+                    let len = text.len();
+                    // A directive's range ends after its newline; stop the label at the line end.
+                    let start = start.min(len);
+                    let end = text[start..end.min(len)]
+                        .find('\n')
+                        .map_or(end.min(len), |nl| (start + nl).max(start + 1).min(len));
+                    diag.with_primary(Some(Span::new(f, start..end)), early.label)
                 }
                 None => diag.with_note(format!("in {display}")),
             })
         }
     }
+}
+
+/// An error found before the AST exists: code, message and (glsl-lang file, start, end).
+struct Early {
+    code: &'static str,
+    message: String,
+    at: Option<(u32, usize, usize)>,
+    label: &'static str,
+}
+
+impl Early {
+    fn new(
+        code: &'static str,
+        message: impl Into<String>,
+        at: Option<(u32, usize, usize)>,
+    ) -> Self {
+        Early {
+            code,
+            message: message.into(),
+            at,
+            label: "here",
+        }
+    }
+}
+
+fn node_at(span: lang_util::position::NodeSpan) -> Option<(u32, usize, usize)> {
+    Some((
+        u32::from(span.source_id()),
+        u32::from(span.start().offset) as usize,
+        u32::from(span.end().offset) as usize,
+    ))
+}
+
+/// Pass 1 over the preprocessor's events: counts tokens, includes and bracket depth, estimates
+/// every macro's expansion when it is defined (so a bomb is refused before it is expanded), and
+/// finds unreadable includes and unterminated conditionals.
+fn prepass<I, E>(events: I) -> Option<Early>
+where
+    I: Iterator<Item = Result<Event, lang_util::located::Located<E>>>,
+    E: std::error::Error,
+{
+    use glsl_lang_pp::processor::event::DirectiveKind as D;
+    let mut tokens = 0usize;
+    let mut entered = 0usize;
+    let mut depth = 0usize;
+    let mut last_include = None;
+    let mut conditionals = Vec::new();
+    let mut macro_sizes: HashMap<String, u64> = HashMap::new();
+    for event in events {
+        match event {
+            Ok(Event::Token {
+                token,
+                masked: false,
+            }) => {
+                tokens += 1;
+                match token.text() {
+                    "(" | "{" | "[" => depth += 1,
+                    ")" | "}" | "]" => depth = depth.saturating_sub(1),
+                    _ => {}
+                }
+                if depth > limits::MAX_NESTING {
+                    let mut e = Early::new(
+                        "E0012",
+                        format!(
+                            "limit exceeded: brackets are nested deeper than {} (MAX_NESTING)",
+                            limits::MAX_NESTING
+                        ),
+                        node_at(token.text_range()),
+                    );
+                    e.label = "this bracket is too deep";
+                    return Some(e);
+                }
+                if tokens > limits::MAX_TOKENS {
+                    return Some(Early::new(
+                        "E0012",
+                        format!(
+                            "limit exceeded: the preprocessed source has more than {} tokens (MAX_TOKENS)",
+                            limits::MAX_TOKENS
+                        ),
+                        node_at(token.text_range()),
+                    ));
+                }
+            }
+            Ok(Event::EnterFile { .. }) => {
+                entered += 1;
+                if entered > limits::MAX_INCLUDES + 1 {
+                    let mut e = Early::new(
+                        "E0012",
+                        format!(
+                            "limit exceeded: more than {} #include expansions (MAX_INCLUDES); this usually means an include cycle",
+                            limits::MAX_INCLUDES
+                        ),
+                        last_include,
+                    );
+                    e.label = "included again here";
+                    return Some(e);
+                }
+            }
+            Ok(Event::Directive {
+                directive,
+                masked: false,
+            }) => {
+                let at = node_at(directive.text_range());
+                match directive.kind() {
+                    D::Include(_) => last_include = at,
+                    D::If(_) | D::IfDef(_) | D::IfNDef(_) => conditionals.push(at),
+                    D::EndIf(_) => {
+                        conditionals.pop();
+                    }
+                    D::Define(define) => {
+                        let body = match define.kind() {
+                            glsl_lang_pp::processor::nodes::DefineKind::Object(o) => {
+                                o.body().text().to_string()
+                            }
+                            glsl_lang_pp::processor::nodes::DefineKind::Function(f) => {
+                                f.body().text().to_string()
+                            }
+                        };
+                        let size = expansion_estimate(&body, &macro_sizes);
+                        if size > limits::MAX_TOKENS as u64 {
+                            let mut e = Early::new(
+                                "E0012",
+                                format!(
+                                    "limit exceeded: the macro `{}` expands to more than {} tokens (MAX_TOKENS)",
+                                    define.name(),
+                                    limits::MAX_TOKENS
+                                ),
+                                at,
+                            );
+                            e.label = "a macro that expands without bound";
+                            return Some(e);
+                        }
+                        macro_sizes.insert(define.name().to_string(), size);
+                    }
+                    D::Undef(u) => {
+                        macro_sizes.remove(u.ident.as_str());
+                    }
+                    _ => {}
+                }
+            }
+            Ok(Event::Directive {
+                directive,
+                masked: true,
+            }) => {
+                // Conditionals nest inside masked regions too.
+                match directive.kind() {
+                    D::If(_) | D::IfDef(_) | D::IfNDef(_) => {
+                        conditionals.push(node_at(directive.text_range()))
+                    }
+                    D::EndIf(_) => {
+                        conditionals.pop();
+                    }
+                    _ => {}
+                }
+            }
+            Err(e) => {
+                let pos = e.pos();
+                let file = e.current_file().map(u32::from).unwrap_or(0);
+                let mut early = Early::new(
+                    "E0002",
+                    format!("cannot read an included file: {}", e.inner()),
+                    Some((
+                        file,
+                        u32::from(pos.start()) as usize,
+                        u32::from(pos.end()) as usize,
+                    )),
+                );
+                early.label = "included here";
+                return Some(early);
+            }
+            _ => {}
+        }
+    }
+    if let Some(open) = conditionals.pop() {
+        let mut e = Early::new(
+            "E0010",
+            "unterminated conditional: this `#if` has no `#endif`",
+            open,
+        );
+        e.label = "opened here";
+        return Some(e);
+    }
+    None
+}
+
+/// Tokens a macro body expands to, counting already-defined macros by their own expansion.
+fn expansion_estimate(body: &str, sizes: &HashMap<String, u64>) -> u64 {
+    let mut total: u64 = 0;
+    let mut word = String::new();
+    let flush = |word: &mut String, total: &mut u64| {
+        if !word.is_empty() {
+            *total = total.saturating_add(sizes.get(word.as_str()).copied().unwrap_or(1));
+            word.clear();
+        }
+    };
+    for c in body.chars() {
+        if c.is_alphanumeric() || c == '_' {
+            word.push(c);
+        } else {
+            flush(&mut word, &mut total);
+            if !c.is_whitespace() {
+                total = total.saturating_add(1);
+            }
+        }
+    }
+    flush(&mut word, &mut total);
+    total.max(1)
 }
 
 fn state(defines: &[String]) -> ProcessorState {
@@ -300,7 +503,11 @@ fn state(defines: &[String]) -> ProcessorState {
         ExtensionBehavior::Enable,
     );
     for d in defines {
-        builder = builder.definition(Define::object(d.as_str().into(), DefineObject::one(), false));
+        builder = builder.definition(Define::object(
+            d.as_str().into(),
+            DefineObject::one(),
+            false,
+        ));
     }
     builder.finish()
 }
@@ -323,10 +530,6 @@ fn relative_name(path: &Path, dir: &Path, main: &str) -> String {
 
 fn read_error(display: &str, e: &std::io::Error) -> Diagnostic {
     Diagnostic::error("E0002", format!("cannot read `{display}`: {e}"))
-}
-
-fn limit_error(display: &str, what: String) -> Diagnostic {
-    Diagnostic::error("E0012", format!("{display}: limit exceeded: {what}"))
 }
 
 impl super::show::SpanMap for Parsed {

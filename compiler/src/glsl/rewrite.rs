@@ -106,14 +106,63 @@ pub fn stored_type(u: &UniformDecl) -> String {
 /// Names that are keywords or built-ins in Vulkan GLSL 4.50 but ordinary identifiers in the
 /// classic GLSL versions users write. User declarations with these names are renamed.
 const RESERVED: &[&str] = &[
-    "sampler", "texture", "samplerShadow", "texture1D", "texture2D", "texture3D", "textureCube",
-    "texture2DRect", "texture1DArray", "texture2DArray", "textureBuffer", "texture2DMS",
-    "textureCubeArray", "subpassInput", "sample", "patch", "buffer", "shared", "coherent",
-    "volatile", "restrict", "readonly", "writeonly", "subroutine", "precise", "common",
-    "partition", "active", "resource", "filter", "input", "output", "inverse", "determinant",
-    "round", "roundEven", "trunc", "isnan", "isinf", "sinh", "cosh", "tanh", "asinh", "acosh",
-    "atanh", "outerProduct", "transpose", "fma", "packUnorm2x16", "unpackUnorm2x16",
-    "bitCount", "findLSB", "findMSB", "frexp", "ldexp", "modf", "main_1",
+    "sampler",
+    "texture",
+    "samplerShadow",
+    "texture1D",
+    "texture2D",
+    "texture3D",
+    "textureCube",
+    "texture2DRect",
+    "texture1DArray",
+    "texture2DArray",
+    "textureBuffer",
+    "texture2DMS",
+    "textureCubeArray",
+    "subpassInput",
+    "sample",
+    "patch",
+    "buffer",
+    "shared",
+    "coherent",
+    "volatile",
+    "restrict",
+    "readonly",
+    "writeonly",
+    "subroutine",
+    "precise",
+    "common",
+    "partition",
+    "active",
+    "resource",
+    "filter",
+    "input",
+    "output",
+    "inverse",
+    "determinant",
+    "round",
+    "roundEven",
+    "trunc",
+    "isnan",
+    "isinf",
+    "sinh",
+    "cosh",
+    "tanh",
+    "asinh",
+    "acosh",
+    "atanh",
+    "outerProduct",
+    "transpose",
+    "fma",
+    "packUnorm2x16",
+    "unpackUnorm2x16",
+    "bitCount",
+    "findLSB",
+    "findMSB",
+    "frexp",
+    "ldexp",
+    "modf",
+    "main_1",
 ];
 
 /// GLSL 1.x texture functions → their GLSL 1.30+ names.
@@ -264,9 +313,10 @@ pub fn rewrite(
         ));
         match s.name.split_once('.') {
             Some((var, field)) => {
-                globals
-                    .struct_samplers
-                    .insert((glsl_name(var), glsl_name(field)), (tex.clone(), smp.clone(), s.ty));
+                globals.struct_samplers.insert(
+                    (glsl_name(var), glsl_name(field)),
+                    (tex.clone(), smp.clone(), s.ty),
+                );
             }
             None => {
                 globals
@@ -281,7 +331,10 @@ pub fn rewrite(
     if stage == Stage::Fragment {
         if info.uses_frag_color {
             let name = namer.fresh("fragColor");
-            items.push(Item::Text(format!("layout(location = 0) out vec4 {name};"), None));
+            items.push(Item::Text(
+                format!("layout(location = 0) out vec4 {name};"),
+                None,
+            ));
             globals.frag_color = Some(name);
         }
         for n in &info.frag_data {
@@ -378,7 +431,18 @@ pub fn rewrite(
                         )));
                     }
                     ast::DeclarationData::Block(block) => {
-                        match global_block(&block, stage, info, plan, &glsl_name, &mut namer, &mut globals, &mut private_inits, &mut private_finals, &parsed) {
+                        match global_block(
+                            &block,
+                            stage,
+                            info,
+                            plan,
+                            &glsl_name,
+                            &mut namer,
+                            &mut globals,
+                            &mut private_inits,
+                            &mut private_finals,
+                            &parsed,
+                        ) {
                             Ok(text) => {
                                 if let Some(text) = text {
                                     items.push(Item::Text(text, span));
@@ -391,7 +455,9 @@ pub fn rewrite(
                         // Struct definitions lose their sampler fields.
                         if let ast::TypeSpecifierNonArrayData::Struct(s) = &*list.head.ty.ty.ty
                             && let Some(n) = &s.name
-                            && shapes.get(n.0.as_str()).is_some_and(|sh| !sh.samplers.is_empty())
+                            && shapes
+                                .get(n.0.as_str())
+                                .is_some_and(|sh| !sh.samplers.is_empty())
                         {
                             let n = n.0.to_string();
                             if list.head.name.is_none() {
@@ -410,7 +476,17 @@ pub fn rewrite(
                         {
                             structs_defined.insert(n.0.to_string());
                         }
-                        match global_list(list, stage, info, plan, &mut namer, &mut globals, &mut private_inits, &mut private_finals, &parsed) {
+                        match global_list(
+                            list,
+                            stage,
+                            info,
+                            plan,
+                            &mut namer,
+                            &mut globals,
+                            &mut private_inits,
+                            &mut private_finals,
+                            &parsed,
+                        ) {
                             Ok(Some(text)) => items.push(Item::Text(text, span)),
                             Ok(None) => {}
                             Err(e) => errors.push(e),
@@ -586,19 +662,41 @@ fn global_list(
             let interp = analyze::interpolation(q)
                 .map(|i| format!("{i} "))
                 .unwrap_or_default();
-            let flat_needed = is_integer(&ty) && interp.is_empty() && !(stage == Stage::Vertex && is_input) && !(stage == Stage::Fragment && !is_input);
-            let interp = if flat_needed { "flat ".to_string() } else { interp };
+            let flat_needed = is_integer(&ty)
+                && interp.is_empty()
+                && !(stage == Stage::Vertex && is_input)
+                && !(stage == Stage::Fragment && !is_input);
+            let interp = if flat_needed {
+                "flat ".to_string()
+            } else {
+                interp
+            };
             let dir = if is_input { "in" } else { "out" };
             let mut out = String::new();
             for (name, array) in declarators {
-                let array_len = analyze::array_len(&array.or(list.head.ty.ty.array_specifier.clone()), parsed)?;
+                let array_len =
+                    analyze::array_len(&array.or(list.head.ty.ty.array_specifier.clone()), parsed)?;
                 let location = location_for(stage, is_input, &name, info, plan);
                 let Some(location) = location else {
                     // A fragment input no vertex output feeds was reported by validation; a
                     // standalone shader numbers its own.
                     continue;
                 };
-                declare_io(&mut out, &interp, dir, &ty, &name, array_len, location, is_input, namer, private_inits, private_finals, parsed, list.head.span)?;
+                declare_io(
+                    &mut out,
+                    &interp,
+                    dir,
+                    &ty,
+                    &name,
+                    array_len,
+                    location,
+                    is_input,
+                    namer,
+                    private_inits,
+                    private_finals,
+                    parsed,
+                    list.head.span,
+                )?;
             }
             let _ = globals;
             Ok(Some(out))
@@ -618,7 +716,10 @@ fn global_list(
 }
 
 fn is_integer(ty: &str) -> bool {
-    matches!(ty, "int" | "uint" | "ivec2" | "ivec3" | "ivec4" | "uvec2" | "uvec3" | "uvec4" | "bool")
+    matches!(
+        ty,
+        "int" | "uint" | "ivec2" | "ivec3" | "ivec4" | "uvec2" | "uvec3" | "uvec4" | "bool"
+    )
 }
 
 /// Number of columns (and their type) of a matrix type.
@@ -642,7 +743,13 @@ pub fn location_count(ty: &str, array: Option<u32>) -> u32 {
     matrix_columns(ty).map_or(1, |(c, _)| c) * array.unwrap_or(1)
 }
 
-fn location_for(stage: Stage, is_input: bool, name: &str, info: &StageInfo, plan: &Plan) -> Option<u32> {
+fn location_for(
+    stage: Stage,
+    is_input: bool,
+    name: &str,
+    info: &StageInfo,
+    plan: &Plan,
+) -> Option<u32> {
     match (stage, is_input) {
         (Stage::Vertex, true) => plan.attributes.get(name).copied(),
         (Stage::Fragment, false) => plan.frag_outputs.get(name).copied(),
@@ -739,14 +846,26 @@ fn global_block(
                 let interp = analyze::interpolation(&field.qualifier)
                     .or(block_interp.clone())
                     .map(|i| format!("{i} "))
-                    .unwrap_or_else(|| if is_integer(&ty) { "flat ".into() } else { String::new() });
+                    .unwrap_or_else(|| {
+                        if is_integer(&ty) {
+                            "flat ".into()
+                        } else {
+                            String::new()
+                        }
+                    });
                 for id in &field.identifiers {
                     let flat = analyze::flattened_block_member(block, &id.ident.0);
                     let Some(location) = location_for(stage, is_input, &flat, info, plan) else {
                         continue;
                     };
-                    let array = analyze::array_len(&id.array_spec.clone().or(field.ty.array_specifier.clone()), parsed)?;
-                    declare_io(&mut out, &interp, dir, &ty, &flat, array, location, is_input, namer, inits, finals, parsed, id.span)?;
+                    let array = analyze::array_len(
+                        &id.array_spec.clone().or(field.ty.array_specifier.clone()),
+                        parsed,
+                    )?;
+                    declare_io(
+                        &mut out, &interp, dir, &ty, &flat, array, location, is_input, namer,
+                        inits, finals, parsed, id.span,
+                    )?;
                     members.insert(id.ident.0.to_string(), flat);
                 }
             }
@@ -793,18 +912,28 @@ impl Rewriter<'_> {
         let mut params = Vec::new();
         for p in std::mem::take(&mut proto.parameters) {
             let (ty, name) = match &*p {
-                ast::FunctionParameterDeclarationData::Named(_, d) => (&d.ty, Some(d.ident.ident.0.to_string())),
+                ast::FunctionParameterDeclarationData::Named(_, d) => {
+                    (&d.ty, Some(d.ident.ident.0.to_string()))
+                }
                 ast::FunctionParameterDeclarationData::Unnamed(_, t) => (t, None),
             };
             if let Some(t) = analyze::sampler_type(&ty.ty) {
-                let base = name.clone().unwrap_or_else(|| format!("p{}", params.len()));
+                // A renamed reserved name ends in `_`; `sampler_` + `_texture` would hold `__`,
+                // which GLSL reserves.
+                let base = name
+                    .clone()
+                    .map(|n| n.trim_end_matches('_').to_string())
+                    .unwrap_or_else(|| format!("p{}", params.len()));
                 let tex = format!("{base}_texture");
                 let smp = format!("{base}_sampler");
                 let tex_ty = match t {
                     SamplerType::Sampler2D => ast::TypeSpecifierNonArrayData::Texture2D,
                     SamplerType::SamplerCube => ast::TypeSpecifierNonArrayData::TextureCube,
                 };
-                for (ty, n) in [(tex_ty, &tex), (ast::TypeSpecifierNonArrayData::Sampler, &smp)] {
+                for (ty, n) in [
+                    (tex_ty, &tex),
+                    (ast::TypeSpecifierNonArrayData::Sampler, &smp),
+                ] {
                     let declarator = ast::FunctionParameterDeclaratorData {
                         ty: ast::TypeSpecifierData::from(ty).into(),
                         ident: ast::ArrayedIdentifierData::new(ident(n, p.span), None).into(),
@@ -989,7 +1118,12 @@ impl Rewriter<'_> {
     fn expr(&mut self, e: &mut ast::Expr) {
         let span = e.span;
         if let Some((tex, smp, ty)) = self.sampler_of(e) {
-            *e = call(ty.glsl(), vec![var(&tex, span), var(&smp, span)], span, true);
+            *e = call(
+                ty.glsl(),
+                vec![var(&tex, span), var(&smp, span)],
+                span,
+                true,
+            );
             return;
         }
         let replacement: Option<ast::Expr> = match &mut **e {
@@ -1003,17 +1137,26 @@ impl Rewriter<'_> {
                     // naga types the Vulkan built-ins as uint; GLSL's are int.
                     Some(call("int", vec![var("gl_VertexIndex", span)], span, false))
                 } else if n == "gl_InstanceID" {
-                    Some(call("int", vec![var("gl_InstanceIndex", span)], span, false))
+                    Some(call(
+                        "int",
+                        vec![var("gl_InstanceIndex", span)],
+                        span,
+                        false,
+                    ))
                 } else if let Some(width) = self.globals.bools.get(&n) {
                     Some(bool_of_uint(&n, *width, span))
                 } else if self.globals.padded.contains_key(&n) {
                     self.errors.push(
                         Diagnostic::error(
                             "E0211",
-                            format!("the uniform array `{n}` can only be used element by element here"),
+                            format!(
+                                "the uniform array `{n}` can only be used element by element here"
+                            ),
                         )
                         .with_primary(self.parsed.span(span), "used as a whole")
-                        .with_note("std140 pads its elements to 16 bytes; effectc stores them as vec4"),
+                        .with_note(
+                            "std140 pads its elements to 16 bytes; effectc stores them as vec4",
+                        ),
                     );
                     None
                 } else {

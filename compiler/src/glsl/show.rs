@@ -27,7 +27,11 @@ pub struct Printed {
 impl Printed {
     /// The original span of the line holding a byte offset of the legalized text.
     pub fn origin(&self, offset: usize) -> Option<Span> {
-        let line = self.text.get(..offset.min(self.text.len()))?.matches('\n').count();
+        let line = self
+            .text
+            .get(..offset.min(self.text.len()))?
+            .matches('\n')
+            .count();
         self.lines.get(line).cloned().flatten()
     }
 }
@@ -78,7 +82,10 @@ impl Printer<'_> {
             ast::ExternalDeclarationData::FunctionDefinition(f) => {
                 let mut head = String::new();
                 let _ = tg::show_function_prototype(&mut head, &f.prototype, &mut state());
-                self.emit(&format!("{} {{", head.trim()), self.map.span(f.prototype.span));
+                self.emit(
+                    &format!("{} {{", head.trim()),
+                    self.map.span(f.prototype.span),
+                );
                 for s in &f.statement.statement_list {
                     self.statement(s, 1);
                 }
@@ -136,7 +143,11 @@ impl Printer<'_> {
                     let mut r = String::new();
                     let _ = tg::show_for_rest_statement(&mut r, rest, &mut state());
                     let i = i.trim();
-                    let i = if i.ends_with(';') { i.to_string() } else { format!("{i};") };
+                    let i = if i.ends_with(';') {
+                        i.to_string()
+                    } else {
+                        format!("{i};")
+                    };
                     self.emit(&format!("{indent}for ({i} {})", r.trim()), span);
                     self.block(body, depth);
                 }
