@@ -295,7 +295,6 @@ pub fn compile(
         let options = naga::back::hlsl::Options::default();
         let pipeline = naga::back::hlsl::PipelineOptions {
             entry_point: Some((stage.naga(), "main".into())),
-            ..Default::default()
         };
         let mut w = naga::back::hlsl::Writer::new(&mut out, &options, &pipeline);
         w.write(&module, &info, None)

@@ -15,3 +15,5 @@ pub const MAX_NESTING: usize = 256;
 pub const MAX_UNITS: u32 = 16;
 /// Stack for the compiling thread: deeply nested expressions recurse in parsers.
 pub const STACK_BYTES: usize = 256 << 20;
+/// Size of the uniform block: WebGPU's default maxUniformBufferBindingSize.
+pub const MAX_UNIFORM_BYTES: u32 = 65536;

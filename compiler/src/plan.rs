@@ -239,6 +239,17 @@ fn units_from_effect(
                 .with_note("WebGPU allows anisotropy above 1 only with mag: Linear and min: LinearMipmapLinear"),
             );
         }
+        let lod = t.sampler.lod;
+        if !(lod.min >= 0.0 && lod.max >= lod.min) {
+            diags.push(
+                Diagnostic::error(
+                    "E0109",
+                    format!("texture `{name}` has the LOD clamp {} to {}", lod.min, lod.max),
+                )
+                .with_primary(loc.first(&[&format!("{key}/sampler/lod"), &key]), "here")
+                .with_note("WebGPU needs 0 <= min <= max"),
+            );
+        }
         if !active {
             continue;
         }

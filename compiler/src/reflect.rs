@@ -12,7 +12,7 @@ use naga::{AddressSpace, ArraySize, Module, TypeInner};
 use crate::backend::Compiled;
 use crate::bundle::{self, ArrayLayout, Slot, TextureBinding, UniformBlock, UniformMember};
 use crate::diag::Diagnostic;
-use crate::effect::{Effect, SamplerState, TextureKind};
+use crate::effect::{Effect, TextureKind};
 use crate::glsl::analyze::{SamplerType, Stage, StageInfo};
 use crate::glsl::rewrite::{self, Plan, Renames};
 
@@ -59,10 +59,10 @@ pub fn reflect(
         let mut stages = Vec::new();
         let mut declared_ty = None;
         for (stage, names) in renames {
-            if let Some((tex, _)) = names.samplers.get(name) {
-                if used.iter().any(|(s, u)| s == stage && u.contains(tex)) {
-                    stages.push(*stage);
-                }
+            if let Some((tex, _)) = names.samplers.get(name)
+                && used.iter().any(|(s, u)| s == stage && u.contains(tex))
+            {
+                stages.push(*stage);
             }
         }
         for info in infos {
@@ -101,9 +101,7 @@ pub fn reflect(
                 group: rewrite::TEXTURE_GROUP,
                 binding: rewrite::sampler_binding(*unit),
             },
-            sampler_state: decl
-                .map(|d| d.sampler.clone())
-                .unwrap_or_else(SamplerState::default),
+            sampler_state: decl.map(|d| d.sampler.clone()).unwrap_or_default(),
             stages,
         });
     }
@@ -115,6 +113,23 @@ pub fn reflect(
             uniform_block = Some(b);
             break;
         }
+    }
+
+    if let Some(b) = &uniform_block
+        && b.size > crate::limits::MAX_UNIFORM_BYTES
+    {
+        let first = infos.iter().flat_map(|i| &i.uniforms).next();
+        diags.push(
+            Diagnostic::error(
+                "E0143",
+                format!(
+                    "the uniforms take {} bytes; WebGPU guarantees {} bytes for a uniform buffer (MAX_UNIFORM_BYTES)",
+                    b.size,
+                    crate::limits::MAX_UNIFORM_BYTES
+                ),
+            )
+            .with_primary(first.and_then(|u| u.span.clone()), "the uniform block starts here"),
+        );
     }
 
     // Vertex inputs and varyings.

@@ -348,6 +348,14 @@ pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnosti
     }
 }
 
+/// One declarator of a list: name, array size, span, initializer.
+type Declarator<'a> = (
+    String,
+    Option<ast::ArraySpecifier>,
+    Option<Span>,
+    Option<&'a ast::Initializer>,
+);
+
 fn analyze_list(
     parsed: &Parsed,
     stage: Stage,
@@ -361,12 +369,7 @@ fn analyze_list(
         return Ok(());
     };
     // Every declarator of the list: `uniform float a, b[2];`
-    let mut names: Vec<(
-        String,
-        Option<ast::ArraySpecifier>,
-        Option<Span>,
-        Option<&ast::Initializer>,
-    )> = Vec::new();
+    let mut names: Vec<Declarator> = Vec::new();
     if let Some(name) = &head.name {
         names.push((
             name.0.to_string(),

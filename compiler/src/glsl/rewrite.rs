@@ -402,10 +402,10 @@ pub fn rewrite(
                     body.extend(private_finals.iter().filter_map(|s| parse_statement(s)));
                     f.statement.statement_list = body;
                 }
-                items.push(Item::Decl(ast::ExternalDeclaration::new(
+                items.push(Item::Decl(Box::new(ast::ExternalDeclaration::new(
                     ast::ExternalDeclarationData::FunctionDefinition(f),
                     decl.span,
-                )));
+                ))));
             }
             ast::ExternalDeclarationData::Declaration(d) => {
                 let d_span = d.span;
@@ -424,11 +424,11 @@ pub fn rewrite(
                         };
                         rw.function(&mut proto);
                         errors.append(&mut rw.errors);
-                        items.push(Item::Decl(decl_node(
+                        items.push(Item::Decl(Box::new(decl_node(
                             ast::DeclarationData::FunctionPrototype(proto),
                             d_span,
                             decl.span,
-                        )));
+                        ))));
                     }
                     ast::DeclarationData::Block(block) => {
                         match global_block(
@@ -492,7 +492,7 @@ pub fn rewrite(
                             Err(e) => errors.push(e),
                         }
                     }
-                    other => items.push(Item::Decl(decl_node(other, d_span, decl.span))),
+                    other => items.push(Item::Decl(Box::new(decl_node(other, d_span, decl.span)))),
                 }
             }
         }
@@ -665,7 +665,7 @@ fn global_list(
             let flat_needed = is_integer(&ty)
                 && interp.is_empty()
                 && !(stage == Stage::Vertex && is_input)
-                && !(stage == Stage::Fragment && !is_input);
+                && (stage != Stage::Fragment || is_input);
             let interp = if flat_needed {
                 "flat ".to_string()
             } else {

@@ -15,7 +15,7 @@ pub enum Item {
     /// Generated text (a binding, the uniform block, a flattened varying), and where it came from.
     Text(String, Option<Span>),
     /// A declaration or function definition carried over (rewritten) from the source.
-    Decl(ast::ExternalDeclaration),
+    Decl(Box<ast::ExternalDeclaration>),
 }
 
 /// Legalized GLSL and, per line (0-based), the source span it came from.
