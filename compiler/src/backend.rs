@@ -10,7 +10,7 @@ use naga::Module;
 use naga::back::spv::WriterFlags as SpvFlags;
 use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
 
-use crate::diag::{Diagnostic, Sources, Span};
+use crate::diag::{Diagnostic, Span};
 use crate::glsl::analyze::Stage;
 use crate::glsl::show::Printed;
 
@@ -98,7 +98,6 @@ pub fn parse_glsl(
     printed: &Printed,
     stage: Stage,
     legalized_file: usize,
-    sources: &Sources,
 ) -> Result<Module, Vec<Diagnostic>> {
     let mut frontend = naga::front::glsl::Frontend::default();
     frontend
@@ -117,7 +116,6 @@ pub fn parse_glsl(
                         range,
                         printed,
                         legalized_file,
-                        sources,
                     )
                 })
                 .collect()
@@ -144,12 +142,10 @@ fn located(
     range: Option<std::ops::Range<usize>>,
     printed: &Printed,
     legalized_file: usize,
-    sources: &Sources,
 ) -> Diagnostic {
     let Some(range) = range else { return d };
     match printed.origin(range.start) {
         Some(origin) => {
-            let _ = sources;
             d = d.with_primary(Some(origin), "in this code").with_secondary(
                 Some(Span::new(legalized_file, range)),
                 "naga reported this in the legalized GLSL",
@@ -169,9 +165,18 @@ pub fn compile(
     targets: Targets,
     printed: Option<&Printed>,
     file: usize,
-    sources: &Sources,
 ) -> Result<Compiled, Vec<Diagnostic>> {
-    let info = validator().validate(&module).map_err(|e| {
+    let info = validate(&module, printed, file)?;
+    emit(module, info, stage, targets)
+}
+
+/// naga's validator with every check, as WebGPU's capabilities allow.
+pub fn validate(
+    module: &Module,
+    printed: Option<&Printed>,
+    file: usize,
+) -> Result<ModuleInfo, Vec<Diagnostic>> {
+    validator().validate(module).map_err(|e| {
         let message = error_chain(e.as_inner());
         // naga lists the function's span (its header), then the expressions involved; the last
         // expression after the header is the statement at fault (others may be globals).
@@ -193,11 +198,19 @@ pub fn compile(
             d = d.with_note("the value's type differs from the variable's (a vec3 stored into a vec4, say); [N] are naga's numbers for expressions");
         }
         vec![match printed {
-            Some(p) => located(d, span, p, file, sources),
+            Some(p) => located(d, span, p, file),
             None => d.with_primary(span.map(|r| Span::new(file, r)), "here"),
         }]
-    })?;
+    })
+}
 
+/// Writes WGSL (and checks it parses and validates again), SPIR-V and the extra targets.
+pub fn emit(
+    module: Module,
+    info: ModuleInfo,
+    stage: Stage,
+    targets: Targets,
+) -> Result<Compiled, Vec<Diagnostic>> {
     let internal = |what: &str, e: &dyn std::fmt::Display| {
         vec![Diagnostic::error(
             "E0900",

@@ -541,8 +541,8 @@ fn compile_stages(
                     format!("{name} ({} stage, legalized)", stage.short()),
                     printed.text.clone(),
                 );
-                let result = backend::parse_glsl(&printed, stage, file, &sources).and_then(|m| {
-                    backend::compile(m, stage, options.targets, Some(&printed), file, &sources)
+                let result = backend::parse_glsl(&printed, stage, file).and_then(|m| {
+                    backend::compile(m, stage, options.targets, Some(&printed), file)
                 });
                 match result {
                     Ok(c) => {
@@ -560,9 +560,8 @@ fn compile_stages(
                 if inputs.is_empty() {
                     hash_inputs.push((format!("inline {}", stage.short()), text.clone()));
                 }
-                let result = backend::parse_wgsl(&text, file).and_then(|m| {
-                    backend::compile(m, stage, options.targets, None, file, &sources)
-                });
+                let result = backend::parse_wgsl(&text, file)
+                    .and_then(|m| backend::compile(m, stage, options.targets, None, file));
                 match result {
                     Ok(c) => compiled.push((stage, c)),
                     Err(mut e) => diags.append(&mut e),

@@ -244,7 +244,10 @@ fn units_from_effect(
             diags.push(
                 Diagnostic::error(
                     "E0109",
-                    format!("texture `{name}` has the LOD clamp {} to {}", lod.min, lod.max),
+                    format!(
+                        "texture `{name}` has the LOD clamp {} to {}",
+                        lod.min, lod.max
+                    ),
                 )
                 .with_primary(loc.first(&[&format!("{key}/sampler/lod"), &key]), "here")
                 .with_note("WebGPU needs 0 <= min <= max"),

@@ -223,3 +223,42 @@ fn reflect_prints_units_uniforms_and_attributes() {
     let v: serde_json::Value = serde_json::from_str(&json).expect("json");
     assert_eq!(v["textures"].as_array().map(Vec::len), Some(2));
 }
+
+#[test]
+fn the_runtime_loads_a_written_bundle() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().to_string_lossy().into_owned();
+    assert_eq!(
+        effectc(&["compile", "effects/cube_envmap.ron", "-o", &out]).0,
+        0
+    );
+    let loaded = effectc_runtime::load_bundle(&dir.path().join("cube_envmap.bundle.ron"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(loaded.bundle.name, "cube_envmap");
+    assert_eq!(loaded.shaders.len(), 2);
+    assert_eq!(
+        loaded.shaders[0].1.first(),
+        Some(&0x0723_0203),
+        "SPIR-V magic number"
+    );
+    // inverse() reaches WGSL through naga's polyfill.
+    assert!(
+        loaded.shaders[0].0.contains("_naga_inverse_3x3"),
+        "{}",
+        loaded.shaders[0].0
+    );
+}
+
+#[test]
+fn a_single_wgsl_shader_compiles() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("solid.frag.wgsl");
+    std::fs::write(
+        &path,
+        "@fragment fn main() -> @location(0) vec4<f32> { return vec4<f32>(1.0); }\n",
+    )
+    .expect("write");
+    let out = effectc_compiler::compile_shader(&path, None, &Options::default())
+        .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
+    validate_outputs(&out.files, "solid.frag.wgsl");
+}

@@ -62,7 +62,6 @@ impl Locator {
 
     fn walk(&mut self, t: &[Token], pos: &mut usize, path: &str, depth: usize) {
         let Some(tok) = t.get(*pos) else { return };
-        let start = tok.range.start;
         if depth > 64 {
             return;
         }
@@ -120,7 +119,6 @@ impl Locator {
             }
             _ => *pos += 1,
         }
-        let _ = start;
     }
 }
 

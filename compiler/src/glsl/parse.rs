@@ -249,10 +249,7 @@ pub fn parse(
             continue;
         }
         let name = match &path {
-            Some(p) if id == 0 => {
-                let _ = p;
-                display.clone()
-            }
+            Some(_) if id == 0 => display.clone(),
             Some(p) => relative_name(p, dir, &display),
             None => display.clone(),
         };

@@ -379,16 +379,7 @@ pub fn rewrite(
                     emit_block(&mut items, plan, &structs_defined, &glsl_name, span.clone());
                     block_emitted = true;
                 }
-                let mut rw = Rewriter {
-                    globals: &globals,
-                    scopes: vec![HashSet::new()],
-                    sampler_params: HashMap::new(),
-                    sampler_functions: &globals.sampler_functions,
-                    user_functions: &user_functions,
-                    stage,
-                    errors: Vec::new(),
-                    parsed: &parsed,
-                };
+                let mut rw = Rewriter::new(&globals, &user_functions, &parsed);
                 rw.function(&mut f.prototype);
                 let is_main = f.prototype.name.0 == "main";
                 for s in &mut f.statement.statement_list {
@@ -412,16 +403,7 @@ pub fn rewrite(
                 match d.content {
                     ast::DeclarationData::Precision(..) => {}
                     ast::DeclarationData::FunctionPrototype(mut proto) => {
-                        let mut rw = Rewriter {
-                            globals: &globals,
-                            scopes: vec![HashSet::new()],
-                            sampler_params: HashMap::new(),
-                            sampler_functions: &globals.sampler_functions,
-                            user_functions: &user_functions,
-                            stage,
-                            errors: Vec::new(),
-                            parsed: &parsed,
-                        };
+                        let mut rw = Rewriter::new(&globals, &user_functions, &parsed);
                         rw.function(&mut proto);
                         errors.append(&mut rw.errors);
                         items.push(Item::Decl(Box::new(decl_node(
@@ -434,7 +416,6 @@ pub fn rewrite(
                         match global_block(
                             &block,
                             stage,
-                            info,
                             plan,
                             &glsl_name,
                             &mut namer,
@@ -479,10 +460,8 @@ pub fn rewrite(
                         match global_list(
                             list,
                             stage,
-                            info,
                             plan,
                             &mut namer,
-                            &mut globals,
                             &mut private_inits,
                             &mut private_finals,
                             &parsed,
@@ -629,10 +608,8 @@ struct Globals {
 fn global_list(
     list: ast::InitDeclaratorList,
     stage: Stage,
-    info: &StageInfo,
     plan: &Plan,
     namer: &mut Namer,
-    globals: &mut Globals,
     private_inits: &mut Vec<String>,
     private_finals: &mut Vec<String>,
     parsed: &Parsed,
@@ -676,7 +653,7 @@ fn global_list(
             for (name, array) in declarators {
                 let array_len =
                     analyze::array_len(&array.or(list.head.ty.ty.array_specifier.clone()), parsed)?;
-                let location = location_for(stage, is_input, &name, info, plan);
+                let location = location_for(stage, is_input, &name, plan);
                 let Some(location) = location else {
                     // A fragment input no vertex output feeds was reported by validation; a
                     // standalone shader numbers its own.
@@ -698,7 +675,6 @@ fn global_list(
                     list.head.span,
                 )?;
             }
-            let _ = globals;
             Ok(Some(out))
         }
         _ => {
@@ -743,20 +719,11 @@ pub fn location_count(ty: &str, array: Option<u32>) -> u32 {
     matrix_columns(ty).map_or(1, |(c, _)| c) * array.unwrap_or(1)
 }
 
-fn location_for(
-    stage: Stage,
-    is_input: bool,
-    name: &str,
-    info: &StageInfo,
-    plan: &Plan,
-) -> Option<u32> {
+fn location_for(stage: Stage, is_input: bool, name: &str, plan: &Plan) -> Option<u32> {
     match (stage, is_input) {
         (Stage::Vertex, true) => plan.attributes.get(name).copied(),
         (Stage::Fragment, false) => plan.frag_outputs.get(name).copied(),
-        _ => {
-            let _ = info;
-            plan.varyings.get(name).copied()
-        }
+        _ => plan.varyings.get(name).copied(),
     }
 }
 
@@ -820,7 +787,6 @@ fn declare_io(
 fn global_block(
     block: &ast::Block,
     stage: Stage,
-    info: &StageInfo,
     plan: &Plan,
     glsl_name: &dyn Fn(&str) -> String,
     namer: &mut Namer,
@@ -855,7 +821,7 @@ fn global_block(
                     });
                 for id in &field.identifiers {
                     let flat = analyze::flattened_block_member(block, &id.ident.0);
-                    let Some(location) = location_for(stage, is_input, &flat, info, plan) else {
+                    let Some(location) = location_for(stage, is_input, &flat, plan) else {
                         continue;
                     };
                     let array = analyze::array_len(
@@ -891,12 +857,23 @@ struct Rewriter<'a> {
     sampler_params: HashMap<String, (String, String, SamplerType)>,
     sampler_functions: &'a HashMap<String, BTreeSet<usize>>,
     user_functions: &'a BTreeSet<String>,
-    stage: Stage,
     errors: Vec<Diagnostic>,
     parsed: &'a Parsed,
 }
 
-impl Rewriter<'_> {
+impl<'a> Rewriter<'a> {
+    fn new(globals: &'a Globals, user_functions: &'a BTreeSet<String>, parsed: &'a Parsed) -> Self {
+        Rewriter {
+            globals,
+            scopes: vec![HashSet::new()],
+            sampler_params: HashMap::new(),
+            sampler_functions: &globals.sampler_functions,
+            user_functions,
+            errors: Vec::new(),
+            parsed,
+        }
+    }
+
     fn is_local(&self, name: &str) -> bool {
         self.scopes.iter().any(|s| s.contains(name))
     }
@@ -1261,7 +1238,6 @@ impl Rewriter<'_> {
         if let Some(r) = replacement {
             *e = r;
         }
-        let _ = self.stage;
     }
 }
 
