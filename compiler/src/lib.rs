@@ -409,7 +409,7 @@ fn compile_effect_inner(path: &Path, options: &Options) -> Result<Output, Failur
             sources,
         });
     }
-    let mut hash_inputs: Vec<(String, String)> = vec![(path.display().to_string(), text.clone())];
+    let mut hash_inputs: Vec<(String, String)> = vec![(relative(path, &dir), text.clone())];
     compile_stages(
         &name,
         Some((&effect, &locator)),
@@ -690,8 +690,16 @@ fn compile_stages(
     })
 }
 
+/// A source's name for the content hash: relative to the effect's folder, so the same effect
+/// hashes the same wherever the checkout lives.
 fn relative(p: &Path, dir: &Path) -> String {
-    p.strip_prefix(dir).unwrap_or(p).display().to_string()
+    let canonical = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
+    p.strip_prefix(&canonical)
+        .or_else(|_| p.strip_prefix(dir))
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|_| p.file_name().map(PathBuf::from).unwrap_or_default())
+        .display()
+        .to_string()
 }
 
 fn hex(bytes: &[u8]) -> String {

@@ -174,6 +174,9 @@ pub fn sampler_type(ty: &ast::TypeSpecifierNonArray) -> Option<SamplerType> {
 
 /// An opaque type this compiler does not translate (shadow samplers, 3D textures, images).
 pub fn unsupported_opaque(ty: &ast::TypeSpecifierNonArray) -> Option<String> {
+    if matches!(**ty, TS::TypeName(_) | TS::Struct(_)) {
+        return None;
+    }
     let text = show::type_non_array(ty);
     let opaque = text.contains("sampler") || text.contains("image") || text.starts_with("texture");
     (opaque && sampler_type(ty).is_none()).then_some(text)
