@@ -154,7 +154,21 @@ pub fn parse(
                 processor.parse_source(text, dir)
             }
         };
-        if let Some(e) = prepass(file.process(state(defines))) {
+        // Without `#define`, `#include` or conditionals nothing can expand, so a bracket count on
+        // the text does the same job as the whole expansion, at a fraction of the cost.
+        let main_text = match &input {
+            Input::Inline { text, .. } => Some(text.to_string()),
+            Input::File(_) => fs.read.borrow().last().map(|(_, t)| t.clone()),
+        };
+        let simple = main_text
+            .as_deref()
+            .is_some_and(|t| !has_directive(t, &["define", "include", "if", "ifdef", "ifndef"]))
+            && defines.is_empty();
+        let found = match (&main_text, simple) {
+            (Some(text), true) => nesting_in_text(text),
+            _ => prepass(file.process(state(defines))),
+        };
+        if let Some(e) = found {
             pass1_error = Some(e);
         }
     }
@@ -466,6 +480,64 @@ where
         );
         e.label = "opened here";
         return Some(e);
+    }
+    None
+}
+
+/// Whether a line of the text is one of these preprocessor directives.
+fn has_directive(text: &str, names: &[&str]) -> bool {
+    text.lines().any(|line| {
+        line.trim_start()
+            .strip_prefix('#')
+            .map(|rest| {
+                let word: String = rest
+                    .trim_start()
+                    .chars()
+                    .take_while(|c| c.is_ascii_alphabetic())
+                    .collect();
+                names.contains(&word.as_str())
+            })
+            .unwrap_or(false)
+    })
+}
+
+/// The bracket-nesting limit checked on raw text (comments skipped), for sources with no macros.
+fn nesting_in_text(text: &str) -> Option<Early> {
+    let bytes = text.as_bytes();
+    let (mut i, mut depth) = (0usize, 0usize);
+    while i < bytes.len() {
+        match bytes[i] {
+            b'/' if bytes.get(i + 1) == Some(&b'/') => {
+                while i < bytes.len() && bytes[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if bytes.get(i + 1) == Some(&b'*') => {
+                i += 2;
+                while i + 1 < bytes.len() && !(bytes[i] == b'*' && bytes[i + 1] == b'/') {
+                    i += 1;
+                }
+                i += 1;
+            }
+            b'(' | b'[' | b'{' => {
+                depth += 1;
+                if depth > limits::MAX_NESTING {
+                    let mut e = Early::new(
+                        "E0012",
+                        format!(
+                            "limit exceeded: brackets are nested deeper than {} (MAX_NESTING)",
+                            limits::MAX_NESTING
+                        ),
+                        Some((0, i, i + 1)),
+                    );
+                    e.label = "this bracket is too deep";
+                    return Some(e);
+                }
+            }
+            b')' | b']' | b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        i += 1;
     }
     None
 }

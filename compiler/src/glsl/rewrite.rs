@@ -18,7 +18,7 @@
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 
 use glsl_lang::ast::{self, StorageQualifierData as SQ};
-use glsl_lang::visitor::{HostMut, Visit, VisitorMut};
+use glsl_lang::visitor::{Host, HostMut, Visit, Visitor, VisitorMut};
 
 use super::analyze::{self, SamplerType, Stage, StageInfo, UniformDecl};
 use super::parse::Parsed;
@@ -186,8 +186,7 @@ pub struct Namer {
 impl Namer {
     pub fn new(unit: &ast::TranslationUnit) -> Self {
         let mut all = AllIdentifiers::default();
-        let mut copy = unit.clone();
-        copy.visit_mut(&mut all);
+        unit.visit(&mut all);
         Namer { taken: all.0 }
     }
 
@@ -206,12 +205,12 @@ impl Namer {
 #[derive(Default)]
 struct AllIdentifiers(HashSet<String>);
 
-impl VisitorMut for AllIdentifiers {
-    fn visit_identifier(&mut self, id: &mut ast::Identifier) -> Visit {
+impl Visitor for AllIdentifiers {
+    fn visit_identifier(&mut self, id: &ast::Identifier) -> Visit {
         self.0.insert(id.0.to_string());
         Visit::Children
     }
-    fn visit_type_name(&mut self, id: &mut ast::TypeName) -> Visit {
+    fn visit_type_name(&mut self, id: &ast::TypeName) -> Visit {
         self.0.insert(id.0.to_string());
         Visit::Children
     }
