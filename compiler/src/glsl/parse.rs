@@ -324,6 +324,20 @@ impl Early {
     }
 }
 
+/// The nesting-limit error at a bracket.
+fn too_deep(at: Option<(u32, usize, usize)>) -> Early {
+    let mut e = Early::new(
+        "E0012",
+        format!(
+            "limit exceeded: brackets are nested deeper than {} (MAX_NESTING)",
+            limits::MAX_NESTING
+        ),
+        at,
+    );
+    e.label = "this bracket is too deep";
+    e
+}
+
 fn node_at(span: lang_util::position::NodeSpan) -> Option<(u32, usize, usize)> {
     Some((
         u32::from(span.source_id()),
@@ -360,16 +374,7 @@ where
                     _ => {}
                 }
                 if depth > limits::MAX_NESTING {
-                    let mut e = Early::new(
-                        "E0012",
-                        format!(
-                            "limit exceeded: brackets are nested deeper than {} (MAX_NESTING)",
-                            limits::MAX_NESTING
-                        ),
-                        node_at(token.text_range()),
-                    );
-                    e.label = "this bracket is too deep";
-                    return Some(e);
+                    return Some(too_deep(node_at(token.text_range())));
                 }
                 if tokens > limits::MAX_TOKENS {
                     return Some(Early::new(
@@ -522,16 +527,7 @@ fn nesting_in_text(text: &str) -> Option<Early> {
             b'(' | b'[' | b'{' => {
                 depth += 1;
                 if depth > limits::MAX_NESTING {
-                    let mut e = Early::new(
-                        "E0012",
-                        format!(
-                            "limit exceeded: brackets are nested deeper than {} (MAX_NESTING)",
-                            limits::MAX_NESTING
-                        ),
-                        Some((0, i, i + 1)),
-                    );
-                    e.label = "this bracket is too deep";
-                    return Some(e);
+                    return Some(too_deep(Some((0, i, i + 1))));
                 }
             }
             b')' | b']' | b'}' => depth = depth.saturating_sub(1),
