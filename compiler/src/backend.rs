@@ -235,6 +235,19 @@ pub fn emit(
                 )]);
             }
         }
+        Err(e) if e.emit_to_string(&wgsl).contains("recursion limit") => {
+            // Not a compiler bug: wgpu's own WGSL parser would refuse the shader the same way.
+            return Err(vec![
+                Diagnostic::error(
+                    "E0303",
+                    format!(
+                        "an expression of the {} stage is nested too deeply for WGSL",
+                        stage.short()
+                    ),
+                )
+                .with_note("naga's WGSL parser (wgpu's too) stops at 200 levels of nesting; split the expression into several statements"),
+            ]);
+        }
         Err(e) => {
             return Err(vec![Diagnostic::error(
                 "E0302",

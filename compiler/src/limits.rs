@@ -11,6 +11,8 @@ pub const MAX_TOKENS: usize = 500_000;
 pub const MAX_INCLUDES: usize = 32;
 /// Bracket nesting depth.
 pub const MAX_NESTING: usize = 256;
+/// Operators in one statement: `a + a + ... + a` nests as deeply as brackets do, without any.
+pub const MAX_STATEMENT_OPERATORS: usize = 2048;
 /// Texture units a stage may use: WebGPU's maxSampledTexturesPerShaderStage.
 pub const MAX_UNITS: u32 = 16;
 /// Stack for the compiling thread: deeply nested expressions recurse in parsers.

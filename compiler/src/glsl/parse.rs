@@ -358,6 +358,7 @@ where
     let mut tokens = 0usize;
     let mut entered = 0usize;
     let mut depth = 0usize;
+    let mut operators = 0usize;
     let mut last_include = None;
     let mut conditionals = Vec::new();
     let mut macro_sizes: HashMap<String, u64> = HashMap::new();
@@ -372,6 +373,14 @@ where
                     "(" | "{" | "[" => depth += 1,
                     ")" | "}" | "]" => depth = depth.saturating_sub(1),
                     _ => {}
+                }
+                match token.text() {
+                    ";" | "{" | "}" => operators = 0,
+                    t if is_operator(t) => operators += 1,
+                    _ => {}
+                }
+                if operators > limits::MAX_STATEMENT_OPERATORS {
+                    return Some(too_long(node_at(token.text_range())));
                 }
                 if depth > limits::MAX_NESTING {
                     return Some(too_deep(node_at(token.text_range())));
@@ -509,7 +518,7 @@ fn has_directive(text: &str, names: &[&str]) -> bool {
 /// The bracket-nesting limit checked on raw text (comments skipped), for sources with no macros.
 fn nesting_in_text(text: &str) -> Option<Early> {
     let bytes = text.as_bytes();
-    let (mut i, mut depth) = (0usize, 0usize);
+    let (mut i, mut depth, mut operators) = (0usize, 0usize, 0usize);
     while i < bytes.len() {
         match bytes[i] {
             b'/' if bytes.get(i + 1) == Some(&b'/') => {
@@ -533,9 +542,57 @@ fn nesting_in_text(text: &str) -> Option<Early> {
             b')' | b']' | b'}' => depth = depth.saturating_sub(1),
             _ => {}
         }
+        match bytes[i] {
+            b';' | b'{' | b'}' => operators = 0,
+            // `a += b`, `a <= b` count twice: the limit is generous enough for that.
+            c if is_operator_byte(c) => {
+                operators += 1;
+                if operators > limits::MAX_STATEMENT_OPERATORS {
+                    return Some(too_long(Some((0, i, i + 1))));
+                }
+            }
+            _ => {}
+        }
         i += 1;
     }
     None
+}
+
+fn is_operator_byte(c: u8) -> bool {
+    matches!(
+        c,
+        b'+' | b'-'
+            | b'*'
+            | b'/'
+            | b'%'
+            | b'<'
+            | b'>'
+            | b'&'
+            | b'|'
+            | b'^'
+            | b'='
+            | b'?'
+            | b'!'
+            | b'~'
+    )
+}
+
+fn is_operator(token: &str) -> bool {
+    !token.is_empty() && token.bytes().all(is_operator_byte)
+}
+
+/// The statement-length error at an operator.
+fn too_long(at: Option<(u32, usize, usize)>) -> Early {
+    let mut e = Early::new(
+        "E0012",
+        format!(
+            "limit exceeded: more than {} operators in one statement (MAX_STATEMENT_OPERATORS)",
+            limits::MAX_STATEMENT_OPERATORS
+        ),
+        at,
+    );
+    e.label = "one operator too many";
+    e
 }
 
 /// Tokens a macro body expands to, counting already-defined macros by their own expansion.
