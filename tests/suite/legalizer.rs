@@ -163,6 +163,20 @@ fn loose_uniforms_pack_into_one_std140_block() {
 }
 
 #[test]
+fn uniform_blocks_without_instance_join_the_shared_block() {
+    let v = legalize(
+        "a.vert",
+        "#version 330 core\nlayout(location = 0) in vec3 p;\nlayout(std140) uniform Matrices { mat4 projection; mat4 view; };\nuniform mat4 model;\nvoid main() { gl_Position = projection * view * model * vec4(p, 1.0); }\n",
+        &[],
+    );
+    has(
+        &v,
+        &["uniform EffectUniforms {\n    mat4 projection;\n    mat4 view;\n    mat4 model;\n};"],
+    );
+    assert!(!v.contains("Matrices"), "the user block is replaced:\n{v}");
+}
+
+#[test]
 fn interface_blocks_flatten_to_varyings() {
     let v = legalize(
         "a.vert",

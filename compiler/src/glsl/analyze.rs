@@ -538,6 +538,29 @@ fn analyze_block(
             let _ = stage;
             Ok(())
         }
+        // `uniform Matrices { mat4 projection; mat4 view; };` (LearnOpenGL): without an instance
+        // name its members are globals, so they join the shared block like loose uniforms.
+        SQ::Uniform if block.identifier.is_none() => {
+            for field in &block.fields {
+                let ty = show::type_non_array(&field.ty.ty);
+                let struct_name = match &*field.ty.ty {
+                    TS::TypeName(n) => Some(n.0.to_string()),
+                    _ => None,
+                };
+                for id in &field.identifiers {
+                    let spec = id.array_spec.clone().or(field.ty.array_specifier.clone());
+                    info.uniforms.push(UniformDecl {
+                        name: id.ident.0.to_string(),
+                        ty: ty.clone(),
+                        array: array_len(&spec, parsed)?,
+                        struct_name: struct_name.clone(),
+                        default: None,
+                        span: parsed.span(id.ident.span),
+                    });
+                }
+            }
+            Ok(())
+        }
         SQ::Buffer => Err(Diagnostic::error(
             "E0205",
             "storage buffers are not part of classic effects",

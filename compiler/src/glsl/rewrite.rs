@@ -839,11 +839,16 @@ fn global_block(
             }
             Ok(Some(out))
         }
+        // Its members are in the shared block (see `analyze`).
+        Some(SQ::Uniform) if block.identifier.is_none() => Ok(None),
         Some(SQ::Uniform) => Err(Diagnostic::error(
             "E0210",
-            "uniform blocks are not supported yet: declare the members as loose uniforms",
+            "uniform blocks with an instance name are not supported yet: drop the instance name",
         )
-        .with_primary(parsed.span(block.span), "this block")),
+        .with_primary(parsed.span(block.span), "this block")
+        .with_note(
+            "the members of a block without an instance name join the effect's uniform block",
+        )),
         _ => Ok(None),
     }
 }
