@@ -322,7 +322,7 @@ pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnosti
                     }
                 }
                 ast::DeclarationData::Block(block) => {
-                    if let Err(e) = analyze_block(parsed, stage, block, &mut info) {
+                    if let Err(e) = analyze_block(parsed, block, &mut info) {
                         errors.push(e);
                     }
                 }
@@ -490,7 +490,6 @@ fn analyze_list(
 
 fn analyze_block(
     parsed: &Parsed,
-    stage: Stage,
     block: &ast::Block,
     info: &mut StageInfo,
 ) -> Result<(), Diagnostic> {
@@ -535,7 +534,6 @@ fn analyze_block(
                     }
                 }
             }
-            let _ = stage;
             Ok(())
         }
         // `uniform Matrices { mat4 projection; mat4 view; };` (LearnOpenGL): without an instance
