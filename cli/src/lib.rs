@@ -6,6 +6,8 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use clap::{Parser, Subcommand, ValueEnum};
+
+mod render;
 use effectc_compiler::{self as compiler, Diagnostic, Options, Output, Sources, Stage, Targets};
 
 #[derive(Parser)]
@@ -90,6 +92,8 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Render a scene headlessly to a PNG.
+    Render(render::RenderArgs),
 }
 
 /// Runs the command line. `args` includes the program name.
@@ -158,6 +162,7 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
         items: Vec::new(),
     };
     let code = match cli.command {
+        Command::Render(args) => render::run(&args, out, reporter.err),
         Command::Compile { args, output } => compile_all(&args, Some(&output), &mut reporter),
         Command::Check { args } => compile_all(&args, None, &mut reporter),
         Command::Reflect {

@@ -232,20 +232,20 @@ fn the_runtime_loads_a_written_bundle() {
         effectc(&["compile", "effects/cube_envmap.ron", "-o", &out]).0,
         0
     );
-    let loaded = effectc_runtime::load_bundle(&dir.path().join("cube_envmap.bundle.ron"))
+    let loaded = effectc_runtime::Effect::load_bundle(&dir.path().join("cube_envmap.bundle.ron"))
         .unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(loaded.bundle.name, "cube_envmap");
     assert_eq!(loaded.shaders.len(), 2);
     assert_eq!(
-        loaded.shaders[0].1.first(),
+        loaded.shaders[0].spirv.first(),
         Some(&0x0723_0203),
         "SPIR-V magic number"
     );
     // inverse() reaches WGSL through naga's polyfill.
     assert!(
-        loaded.shaders[0].0.contains("_naga_inverse_3x3"),
+        loaded.shaders[0].wgsl.contains("_naga_inverse_3x3"),
         "{}",
-        loaded.shaders[0].0
+        loaded.shaders[0].wgsl
     );
 }
 

@@ -1,0 +1,127 @@
+//! Effects as the runtime sees them: a bundle and its shader code, either read from the files
+//! `effectc compile` wrote or compiled in memory from an effect file by the compiler library.
+//!
+//! Consumes a `NAME.bundle.ron` or a `NAME.ron` effect; produces an [`Effect`].
+
+use std::path::{Path, PathBuf};
+
+use effectc_compiler::{Bundle, Stage};
+
+use crate::error::{Error, Result};
+
+/// One stage's code in both forms the compiler writes.
+#[derive(Clone, Debug)]
+pub struct ShaderCode {
+    pub stage: Stage,
+    pub entry_point: String,
+    pub wgsl: String,
+    pub spirv: Vec<u32>,
+}
+
+/// A compiled effect: its bundle (bindings, layout, render state) and its shaders.
+#[derive(Clone, Debug)]
+pub struct Effect {
+    pub bundle: Bundle,
+    pub shaders: Vec<ShaderCode>,
+    /// Where it came from: the effect file or the bundle file.
+    pub path: PathBuf,
+}
+
+impl Effect {
+    pub fn name(&self) -> &str {
+        &self.bundle.name
+    }
+
+    /// Compiles an effect file with the given features enabled.
+    ///
+    /// # Errors
+    /// The compile failed; the error carries the rendered diagnostics.
+    pub fn compile(path: &Path, features: &[String]) -> Result<Effect> {
+        let options = effectc_compiler::Options {
+            features: features.to_vec(),
+            ..Default::default()
+        };
+        let out = effectc_compiler::compile_effect(path, &options).map_err(|f| Error::Compile {
+            path: path.to_path_buf(),
+            diagnostics: f.sources.render(&f.diagnostics, false),
+        })?;
+        let file = |name: &str| {
+            out.files
+                .iter()
+                .find(|(n, _)| n == name)
+                .map(|(_, b)| b.clone())
+                .ok_or_else(|| Error::Invalid {
+                    message: format!("the compile of `{}` wrote no `{name}`", path.display()),
+                })
+        };
+        let mut shaders = Vec::new();
+        for s in &out.bundle.shaders {
+            shaders.push(ShaderCode {
+                stage: s.stage,
+                entry_point: s.entry_point.clone(),
+                wgsl: String::from_utf8_lossy(&file(&s.wgsl)?).into_owned(),
+                spirv: words(&file(&s.spirv)?, path)?,
+            });
+        }
+        Ok(Effect {
+            bundle: out.bundle,
+            shaders,
+            path: path.to_path_buf(),
+        })
+    }
+
+    /// Reads `NAME.bundle.ron` and the WGSL and SPIR-V files it names.
+    ///
+    /// # Errors
+    /// A file is missing or unreadable, the bundle does not parse, or a SPIR-V file is not
+    /// whole words.
+    pub fn load_bundle(path: &Path) -> Result<Effect> {
+        let read = |p: &Path| std::fs::read(p).map_err(|e| Error::read(p, e));
+        let text = String::from_utf8_lossy(&read(path)?).into_owned();
+        let bundle = Bundle::from_ron(&text).map_err(|e| Error::BundleFormat {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        let dir = path.parent().unwrap_or(Path::new("."));
+        let mut shaders = Vec::new();
+        for s in &bundle.shaders {
+            let spv_path = dir.join(&s.spirv);
+            shaders.push(ShaderCode {
+                stage: s.stage,
+                entry_point: s.entry_point.clone(),
+                wgsl: String::from_utf8_lossy(&read(&dir.join(&s.wgsl))?).into_owned(),
+                spirv: words(&read(&spv_path)?, &spv_path)?,
+            });
+        }
+        Ok(Effect {
+            bundle,
+            shaders,
+            path: path.to_path_buf(),
+        })
+    }
+
+    /// Compiles `NAME.ron`, or loads `NAME.bundle.ron`, by the file name.
+    ///
+    /// # Errors
+    /// As [`Effect::compile`] or [`Effect::load_bundle`].
+    pub fn open(path: &Path, features: &[String]) -> Result<Effect> {
+        if path.to_string_lossy().ends_with(".bundle.ron") {
+            Effect::load_bundle(path)
+        } else {
+            Effect::compile(path, features)
+        }
+    }
+}
+
+fn words(bytes: &[u8], path: &Path) -> Result<Vec<u32>> {
+    if bytes.len() % 4 != 0 {
+        return Err(Error::BundleFormat {
+            path: path.to_path_buf(),
+            message: format!("{} bytes is not a whole number of SPIR-V words", bytes.len()),
+        });
+    }
+    Ok(bytes
+        .chunks_exact(4)
+        .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect())
+}

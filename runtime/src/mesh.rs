@@ -1,0 +1,515 @@
+//! Meshes: built-in shapes, OBJ files, and what a mesh lacks computed on the CPU — texture
+//! coordinates by planar, cylindrical or spherical generation (with the seam fix), normals and
+//! tangents.
+//!
+//! Consumes a [`Shape`] or an OBJ file; produces a [`Mesh`] of indexed triangles. Conventions
+//! are OpenGL's: counter-clockwise front faces, v = 0 at the bottom of the texture. The round
+//! shapes have their axis (and the sphere its poles) along z, which is the axis the texgen
+//! effects of the library use; a scene turns them upright with its transform.
+
+use std::f32::consts::{PI, TAU};
+use std::path::Path;
+
+use glam::{Vec2, Vec3, Vec4};
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+
+/// Largest vertex (and index) count of one mesh.
+pub const MAX_MESH_VERTICES: usize = 1 << 22;
+
+/// Indexed triangles with optional attributes.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Mesh {
+    pub positions: Vec<Vec3>,
+    pub normals: Option<Vec<Vec3>>,
+    pub texcoords: Option<Vec<Vec2>>,
+    /// xyz the tangent along +u, w the handedness of (normal, tangent, bitangent along +v).
+    pub tangents: Option<Vec<Vec4>>,
+    pub indices: Vec<u32>,
+}
+
+/// A built-in shape, or an OBJ file.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum MeshSource {
+    /// An OBJ file, relative to the scene file.
+    Obj(String),
+    /// Axis-aligned cube centred on the origin, each face mapped 0..1.
+    Cube { size: f32 },
+    /// Square in the xy plane facing +z; `repeat` copies of the texture across it.
+    Plane { size: f32, repeat: f32 },
+    /// Latitude/longitude sphere with poles on ±z.
+    Sphere {
+        radius: f32,
+        segments: u32,
+        rings: u32,
+    },
+    /// Open-ended tube around z, with caps when `caps` is true.
+    Cylinder {
+        radius: f32,
+        height: f32,
+        segments: u32,
+        caps: bool,
+    },
+    /// Ring around z: `major` radius to the tube's centre, `minor` the tube's radius.
+    Torus {
+        major: f32,
+        minor: f32,
+        segments: u32,
+        sides: u32,
+    },
+    /// A six-sided barrel: a hexagonal prism around z with flat sides and caps.
+    Barrel { radius: f32, height: f32 },
+}
+
+/// Texture-coordinate generation on the CPU.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum TexGen {
+    /// `u = dot(s, (p, 1))`, `v = dot(t, (p, 1))` (GL_OBJECT_LINEAR).
+    Planar {
+        s: (f32, f32, f32, f32),
+        t: (f32, f32, f32, f32),
+    },
+    /// `u = atan(y, x) / 2π + 0.5`, `v = z / height + 0.5`.
+    Cylindrical { height: f32 },
+    /// `u = atan(y, x) / 2π + 0.5`, `v = asin(z / |p|) / π + 0.5`.
+    Spherical,
+}
+
+impl MeshSource {
+    /// Builds the shape, or reads the OBJ file relative to `dir`.
+    ///
+    /// # Errors
+    /// Non-positive sizes, too few or too many segments; an OBJ file that cannot be read.
+    pub fn build(&self, dir: &Path) -> Result<Mesh> {
+        let bad = |message: String| Error::Mesh {
+            mesh: format!("{self:?}"),
+            message,
+        };
+        let check = |v: f32, what: &str| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(bad(format!("{what} must be positive and finite, not {v}")))
+            }
+        };
+        let check_n = |n: u32, min: u32, what: &str| {
+            if (min..=4096).contains(&n) {
+                Ok(())
+            } else {
+                Err(bad(format!("{what} must be in {min}..=4096, not {n}")))
+            }
+        };
+        let mut b = Builder::default();
+        match *self {
+            MeshSource::Obj(ref file) => return Mesh::load_obj(&dir.join(file)),
+            MeshSource::Cube { size } => {
+                check(size, "size")?;
+                let h = size * 0.5;
+                // (normal, u axis, v axis) per face; u × v = normal keeps the winding CCW.
+                let faces = [
+                    (Vec3::X, Vec3::NEG_Z, Vec3::Y),
+                    (Vec3::NEG_X, Vec3::Z, Vec3::Y),
+                    (Vec3::Y, Vec3::X, Vec3::NEG_Z),
+                    (Vec3::NEG_Y, Vec3::X, Vec3::Z),
+                    (Vec3::Z, Vec3::X, Vec3::Y),
+                    (Vec3::NEG_Z, Vec3::NEG_X, Vec3::Y),
+                ];
+                for (n, u, v) in faces {
+                    b.quad(
+                        [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(s, t)| {
+                            let p = (n + u * (2.0 * s - 1.0) + v * (2.0 * t - 1.0)) * h;
+                            (p, n, Vec2::new(s, t))
+                        }),
+                    );
+                }
+            }
+            MeshSource::Plane { size, repeat } => {
+                check(size, "size")?;
+                check(repeat, "repeat")?;
+                let h = size * 0.5;
+                b.quad([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(s, t)| {
+                    (
+                        Vec3::new((2.0 * s - 1.0) * h, (2.0 * t - 1.0) * h, 0.0),
+                        Vec3::Z,
+                        Vec2::new(s, t) * repeat,
+                    )
+                }));
+            }
+            MeshSource::Sphere {
+                radius,
+                segments,
+                rings,
+            } => {
+                check(radius, "radius")?;
+                check_n(segments, 3, "segments")?;
+                check_n(rings, 2, "rings")?;
+                b.grid(segments, rings, |u, v| {
+                    let (phi, theta) = (u * TAU - PI, v * PI - PI * 0.5);
+                    let n = Vec3::new(theta.cos() * phi.cos(), theta.cos() * phi.sin(), theta.sin());
+                    (n * radius, n, Vec2::new(u, v))
+                });
+            }
+            MeshSource::Cylinder {
+                radius,
+                height,
+                segments,
+                caps,
+            } => {
+                check(radius, "radius")?;
+                check(height, "height")?;
+                check_n(segments, 3, "segments")?;
+                b.grid(segments, 1, |u, v| {
+                    let phi = u * TAU - PI;
+                    let n = Vec3::new(phi.cos(), phi.sin(), 0.0);
+                    (n * radius + Vec3::Z * (v - 0.5) * height, n, Vec2::new(u, v))
+                });
+                if caps {
+                    b.caps(radius, height, segments);
+                }
+            }
+            MeshSource::Torus {
+                major,
+                minor,
+                segments,
+                sides,
+            } => {
+                check(major, "major")?;
+                check(minor, "minor")?;
+                check_n(segments, 3, "segments")?;
+                check_n(sides, 3, "sides")?;
+                b.grid(segments, sides, |u, v| {
+                    let (phi, theta) = (u * TAU - PI, v * TAU - PI);
+                    let ring = Vec3::new(phi.cos(), phi.sin(), 0.0);
+                    let n = ring * -theta.cos() + Vec3::Z * -theta.sin();
+                    (ring * major + n * minor, n, Vec2::new(u, v))
+                });
+            }
+            MeshSource::Barrel { radius, height } => {
+                check(radius, "radius")?;
+                check(height, "height")?;
+                // Six flat sides, each its own quad so that normals stay flat.
+                for i in 0..6 {
+                    let (u0, u1) = (i as f32 / 6.0, (i + 1) as f32 / 6.0);
+                    let at = |u: f32| {
+                        let phi = u * TAU - PI;
+                        Vec3::new(phi.cos(), phi.sin(), 0.0) * radius
+                    };
+                    let n = ((at(u0) + at(u1)) * 0.5).normalize_or(Vec3::X);
+                    let z = Vec3::Z * height * 0.5;
+                    b.quad([
+                        (at(u0) - z, n, Vec2::new(u0, 0.0)),
+                        (at(u1) - z, n, Vec2::new(u1, 0.0)),
+                        (at(u1) + z, n, Vec2::new(u1, 1.0)),
+                        (at(u0) + z, n, Vec2::new(u0, 1.0)),
+                    ]);
+                }
+                b.caps(radius, height, 6);
+            }
+        }
+        let mut mesh = b.mesh;
+        mesh.compute_tangents();
+        Ok(mesh)
+    }
+}
+
+#[derive(Default)]
+struct Builder {
+    mesh: Mesh,
+}
+
+impl Builder {
+    fn push(&mut self, (p, n, uv): (Vec3, Vec3, Vec2)) -> u32 {
+        let m = &mut self.mesh;
+        m.positions.push(p);
+        m.normals.get_or_insert_with(Vec::new).push(n);
+        m.texcoords.get_or_insert_with(Vec::new).push(uv);
+        (m.positions.len() - 1) as u32
+    }
+
+    /// Two triangles from four corners in counter-clockwise order.
+    fn quad(&mut self, corners: [(Vec3, Vec3, Vec2); 4]) {
+        let i = corners.map(|c| self.push(c));
+        self.mesh.indices.extend([i[0], i[1], i[2], i[0], i[2], i[3]]);
+    }
+
+    /// A `(columns + 1) × (rows + 1)` vertex grid over (u, v) ∈ [0, 1]²; the u = 0 and u = 1
+    /// columns are separate vertices (the authored seam), as are the pole rows.
+    fn grid(&mut self, columns: u32, rows: u32, f: impl Fn(f32, f32) -> (Vec3, Vec3, Vec2)) {
+        let base = self.mesh.positions.len() as u32;
+        for r in 0..=rows {
+            for c in 0..=columns {
+                self.push(f(c as f32 / columns as f32, r as f32 / rows as f32));
+            }
+        }
+        let w = columns + 1;
+        for r in 0..rows {
+            for c in 0..columns {
+                let a = base + r * w + c;
+                self.mesh
+                    .indices
+                    .extend([a, a + 1, a + w + 1, a, a + w + 1, a + w]);
+            }
+        }
+    }
+
+    /// Flat caps at z = ±height/2, mapped planarly.
+    fn caps(&mut self, radius: f32, height: f32, segments: u32) {
+        for (z, n) in [(-0.5 * height, Vec3::NEG_Z), (0.5 * height, Vec3::Z)] {
+            let centre = self.push((Vec3::new(0.0, 0.0, z), n, Vec2::splat(0.5)));
+            let ring: Vec<u32> = (0..=segments)
+                .map(|i| {
+                    let phi = i as f32 / segments as f32 * TAU - PI;
+                    let (c, s) = (phi.cos(), phi.sin());
+                    self.push((
+                        Vec3::new(c * radius, s * radius, z),
+                        n,
+                        Vec2::new(0.5 + 0.5 * c, 0.5 + 0.5 * s),
+                    ))
+                })
+                .collect();
+            for w in ring.windows(2) {
+                if n.z > 0.0 {
+                    self.mesh.indices.extend([centre, w[0], w[1]]);
+                } else {
+                    self.mesh.indices.extend([centre, w[1], w[0]]);
+                }
+            }
+        }
+    }
+}
+
+impl Mesh {
+    /// Reads an OBJ file (all its objects, triangulated, one index per vertex).
+    ///
+    /// # Errors
+    /// The file cannot be read or parsed, or has more than [`MAX_MESH_VERTICES`] vertices.
+    pub fn load_obj(path: &Path) -> Result<Mesh> {
+        let bytes = std::fs::read(path).map_err(|e| Error::read(path, e))?;
+        let mut reader = std::io::BufReader::new(bytes.as_slice());
+        let options = tobj::LoadOptions {
+            single_index: true,
+            triangulate: true,
+            ignore_points: true,
+            ignore_lines: true,
+        };
+        let (models, _) = tobj::load_obj_buf(&mut reader, &options, |_| {
+            // Materials are not used: the effect decides how the surface looks.
+            Err(tobj::LoadError::OpenFileFailed)
+        })
+        .map_err(|e| Error::Mesh {
+            mesh: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        let mut mesh = Mesh::default();
+        let (mut has_n, mut has_uv) = (true, true);
+        for m in &models {
+            let m = &m.mesh;
+            has_n &= m.normals.len() == m.positions.len();
+            has_uv &= m.texcoords.len() / 2 == m.positions.len() / 3;
+        }
+        for m in &models {
+            let m = &m.mesh;
+            let base = mesh.positions.len() as u32;
+            let count = m.positions.len() / 3;
+            if mesh.positions.len() + count > MAX_MESH_VERTICES {
+                return Err(Error::Mesh {
+                    mesh: path.display().to_string(),
+                    message: format!(
+                        "more than {MAX_MESH_VERTICES} vertices (MAX_MESH_VERTICES)"
+                    ),
+                });
+            }
+            for p in m.positions.chunks_exact(3) {
+                mesh.positions.push(Vec3::new(p[0], p[1], p[2]));
+            }
+            if has_n {
+                let n = mesh.normals.get_or_insert_with(Vec::new);
+                n.extend(m.normals.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])));
+            }
+            if has_uv {
+                let t = mesh.texcoords.get_or_insert_with(Vec::new);
+                t.extend(m.texcoords.chunks_exact(2).map(|c| Vec2::new(c[0], c[1])));
+            }
+            for &i in &m.indices {
+                if i as usize >= count {
+                    return Err(Error::Mesh {
+                        mesh: path.display().to_string(),
+                        message: format!("index {i} is past the {count} vertices"),
+                    });
+                }
+                mesh.indices.push(base + i);
+            }
+        }
+        if mesh.indices.is_empty() {
+            return Err(Error::Mesh {
+                mesh: path.display().to_string(),
+                message: "no triangles".into(),
+            });
+        }
+        Ok(mesh)
+    }
+
+    pub fn triangle_count(&self) -> usize {
+        self.indices.len() / 3
+    }
+
+    /// Computes per-vertex normals as the area-weighted mean of the faces around each vertex.
+    /// A vertex whose faces are all degenerate gets +z rather than a zero or NaN normal.
+    pub fn compute_normals(&mut self) {
+        let mut n = vec![Vec3::ZERO; self.positions.len()];
+        for t in self.indices.chunks_exact(3) {
+            let [a, b, c] = [t[0], t[1], t[2]].map(|i| self.positions[i as usize]);
+            let face = (b - a).cross(c - a); // length = twice the area
+            if face.is_finite() {
+                for &i in t {
+                    n[i as usize] += face;
+                }
+            }
+        }
+        self.normals = Some(n.into_iter().map(|v| v.normalize_or(Vec3::Z)).collect());
+    }
+
+    /// Computes tangents from the texture coordinates (Lengyel's method), orthogonalised
+    /// against the normal, with the handedness in w. Needs normals and texture coordinates;
+    /// does nothing without them.
+    pub fn compute_tangents(&mut self) {
+        let (Some(normals), Some(uvs)) = (&self.normals, &self.texcoords) else {
+            return;
+        };
+        let mut tan = vec![Vec3::ZERO; self.positions.len()];
+        let mut bit = vec![Vec3::ZERO; self.positions.len()];
+        for t in self.indices.chunks_exact(3) {
+            let [i0, i1, i2] = [t[0], t[1], t[2]].map(|i| i as usize);
+            let (e1, e2) = (
+                self.positions[i1] - self.positions[i0],
+                self.positions[i2] - self.positions[i0],
+            );
+            let (d1, d2) = (uvs[i1] - uvs[i0], uvs[i2] - uvs[i0]);
+            let det = d1.x * d2.y - d2.x * d1.y;
+            if det.abs() < 1e-12 || !det.is_finite() {
+                continue;
+            }
+            let r = 1.0 / det;
+            let sdir = (e1 * d2.y - e2 * d1.y) * r;
+            let tdir = (e2 * d1.x - e1 * d2.x) * r;
+            for i in [i0, i1, i2] {
+                tan[i] += sdir;
+                bit[i] += tdir;
+            }
+        }
+        let tangents = (0..self.positions.len())
+            .map(|i| {
+                let n = normals[i];
+                let t = (tan[i] - n * n.dot(tan[i])).normalize_or(n.any_orthonormal_vector());
+                let w = if n.cross(t).dot(bit[i]) < 0.0 { -1.0 } else { 1.0 };
+                t.extend(w)
+            })
+            .collect();
+        self.tangents = Some(tangents);
+    }
+
+    /// Replaces the texture coordinates by generated ones. With `seam_fix`, a triangle that
+    /// straddles the wrap of `atan` (its u values spanning more than half a turn) gets copies
+    /// of its low-u vertices with u + 1, and a vertex on the axis (where atan(0, 0) gives no
+    /// meaningful u) gets a copy per triangle with the mean u of the triangle's other corners.
+    /// Without it, those triangles sweep the whole texture backwards: the visible seam.
+    pub fn generate_texcoords(&mut self, texgen: TexGen, seam_fix: bool) {
+        let around_axis = !matches!(texgen, TexGen::Planar { .. });
+        let uv_of = |p: Vec3| -> Vec2 {
+            match texgen {
+                TexGen::Planar { s, t } => {
+                    let p4 = p.extend(1.0);
+                    Vec2::new(p4.dot(Vec4::from(s)), p4.dot(Vec4::from(t)))
+                }
+                TexGen::Cylindrical { height } => {
+                    Vec2::new(p.y.atan2(p.x) / TAU + 0.5, p.z / height + 0.5)
+                }
+                TexGen::Spherical => {
+                    let r = p.length();
+                    let z = if r > 0.0 { (p.z / r).clamp(-1.0, 1.0) } else { 0.0 };
+                    Vec2::new(p.y.atan2(p.x) / TAU + 0.5, z.asin() / PI + 0.5)
+                }
+            }
+        };
+        let mut uvs: Vec<Vec2> = self.positions.iter().map(|&p| uv_of(p)).collect();
+        if around_axis && seam_fix {
+            let on_axis = |p: Vec3| {
+                let scale = p.abs().max_element().max(f32::MIN_POSITIVE);
+                p.x.hypot(p.y) <= scale * 1e-5
+            };
+            let mut shifted: std::collections::HashMap<u32, u32> = Default::default();
+            let mut indices = std::mem::take(&mut self.indices);
+            for t in indices.chunks_exact_mut(3) {
+                let axis: Vec<bool> = t.iter().map(|&i| on_axis(self.positions[i as usize])).collect();
+                let us: Vec<f32> = t
+                    .iter()
+                    .zip(&axis)
+                    .filter(|(_, a)| !**a)
+                    .map(|(&i, _)| uvs[i as usize].x)
+                    .collect();
+                let (lo, hi) = us
+                    .iter()
+                    .fold((f32::MAX, f32::MIN), |(l, h), &u| (l.min(u), h.max(u)));
+                let wraps = hi - lo > 0.5;
+                let mut corner_u = [0f32; 3];
+                for k in 0..3 {
+                    let i = t[k];
+                    let u = uvs[i as usize].x;
+                    if axis[k] {
+                        continue;
+                    }
+                    if wraps && u < 0.5 {
+                        let v = uvs[i as usize].y;
+                        let copy = match shifted.get(&i) {
+                            Some(&c) => c,
+                            None => {
+                                let c = self.duplicate_vertex(i, &mut uvs, Vec2::new(u + 1.0, v));
+                                shifted.insert(i, c);
+                                c
+                            }
+                        };
+                        t[k] = copy;
+                        corner_u[k] = u + 1.0;
+                    } else {
+                        corner_u[k] = u;
+                    }
+                }
+                let off: Vec<f32> = (0..3).filter(|&k| !axis[k]).map(|k| corner_u[k]).collect();
+                if !off.is_empty() && off.len() < 3 {
+                    let mean = off.iter().sum::<f32>() / off.len() as f32;
+                    for k in 0..3 {
+                        if axis[k] {
+                            let i = t[k];
+                            let v = uvs[i as usize].y;
+                            t[k] = self.duplicate_vertex(i, &mut uvs, Vec2::new(mean, v));
+                        }
+                    }
+                }
+            }
+            self.indices = indices;
+        }
+        self.texcoords = Some(uvs);
+        if self.normals.is_some() {
+            self.compute_tangents();
+        }
+    }
+
+    /// Appends a copy of vertex `i` with texture coordinate `uv`; returns its index.
+    fn duplicate_vertex(&mut self, i: u32, uvs: &mut Vec<Vec2>, uv: Vec2) -> u32 {
+        let i = i as usize;
+        self.positions.push(self.positions[i]);
+        if let Some(n) = &mut self.normals {
+            let v = n[i];
+            n.push(v);
+        }
+        if let Some(t) = &mut self.tangents {
+            let v = t[i];
+            t.push(v);
+        }
+        uvs.push(uv);
+        (self.positions.len() - 1) as u32
+    }
+}

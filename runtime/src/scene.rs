@@ -1,0 +1,523 @@
+//! Scenes: a RON file naming a camera, lights, an optional skybox and objects (mesh, effect,
+//! textures per unit, uniform values, transform), the output size and the clear colour.
+//!
+//! Consumes a scene file; produces a [`Scene`] ready to render. Loading compiles only the
+//! effects the scene names — each (effect, features) pair once, its pipeline shared by every
+//! object that uses it — so an effect of the library that is broken but unused cannot stop a
+//! scene. Textures and meshes are likewise made once per distinct source.
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use effectc_compiler::effect::Value;
+use glam::{EulerRot, Mat4, Quat, Vec3};
+use serde::{Deserialize, Serialize};
+
+use crate::effect::Effect;
+use crate::error::{Error, Result};
+use crate::frame::Frame;
+use crate::mesh::{MeshSource, TexGen};
+use crate::render::{self, Attachments, ColorFormat, Draw, GpuMesh, Pipeline, Samplers, Target, Via};
+use crate::texture::{self, Procedural, Texels, Texture};
+use crate::uniforms::{self, Uniforms};
+use crate::units::Units;
+use crate::Gpu;
+
+/// Largest number of objects in one scene.
+pub const MAX_OBJECTS: usize = 4096;
+
+/// A scene file as written.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields, rename = "Scene")]
+pub struct SceneFile {
+    #[serde(default)]
+    pub description: String,
+    pub output: Output,
+    /// Linear RGBA.
+    #[serde(default = "default_clear")]
+    pub clear: (f32, f32, f32, f32),
+    pub camera: Camera,
+    /// Light 0 and light 1 (`lightPosition0`, `lightColor0`, …).
+    #[serde(default)]
+    pub lights: Vec<Light>,
+    /// A sky drawn first, behind everything.
+    #[serde(default)]
+    pub skybox: Option<Skybox>,
+    #[serde(default)]
+    pub objects: Vec<Object>,
+}
+
+fn default_clear() -> (f32, f32, f32, f32) {
+    (0.0, 0.0, 0.0, 1.0)
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Output {
+    pub width: u32,
+    pub height: u32,
+    /// 1 or 4.
+    #[serde(default = "one")]
+    pub msaa: u32,
+}
+
+fn one() -> u32 {
+    1
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Camera {
+    pub position: (f32, f32, f32),
+    pub target: (f32, f32, f32),
+    #[serde(default = "y_up")]
+    pub up: (f32, f32, f32),
+    /// Vertical field of view in degrees.
+    #[serde(default = "fov")]
+    pub fov_y: f32,
+    #[serde(default = "near")]
+    pub near: f32,
+    #[serde(default = "far")]
+    pub far: f32,
+}
+
+fn y_up() -> (f32, f32, f32) {
+    (0.0, 1.0, 0.0)
+}
+fn fov() -> f32 {
+    60.0
+}
+fn near() -> f32 {
+    0.1
+}
+fn far() -> f32 {
+    100.0
+}
+
+impl Camera {
+    /// World to view: a right-handed look-at, the camera looking down its −z.
+    pub fn world_to_view(&self) -> Mat4 {
+        Mat4::look_at_rh(self.position.into(), self.target.into(), self.up.into())
+    }
+
+    /// View to clip for WebGPU's depth range [0, 1] (OpenGL's is [−1, 1]; classic shaders
+    /// take the matrix as a uniform and never see the difference).
+    pub fn view_to_clip(&self, aspect: f32) -> Mat4 {
+        Mat4::perspective_rh(self.fov_y.to_radians(), aspect, self.near, self.far)
+    }
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Light {
+    pub position: (f32, f32, f32),
+    #[serde(default = "white")]
+    pub color: (f32, f32, f32),
+}
+
+fn white() -> (f32, f32, f32) {
+    (1.0, 1.0, 1.0)
+}
+
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Skybox {
+    /// The skybox effect file, relative to the scene.
+    pub effect: String,
+    /// The cube map on its unit 0.
+    pub texture: TextureSource,
+}
+
+/// Where a texture comes from; file paths are relative to the scene file.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum TextureSource {
+    /// A 2D texture from a PNG or JPEG.
+    File(String),
+    /// A cube map from six images in GL order: +X −X +Y −Y +Z −Z.
+    CubeFaces([String; 6]),
+    /// A cube map from one horizontal-cross image.
+    CubeCross(String),
+    /// A generated texture.
+    Procedural(Procedural),
+}
+
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Object {
+    pub name: String,
+    pub mesh: MeshSource,
+    /// The effect file (`NAME.ron`) or a compiled bundle (`NAME.bundle.ron`), relative to the
+    /// scene file.
+    pub effect: String,
+    /// Effect features to enable.
+    #[serde(default)]
+    pub features: Vec<String>,
+    /// Texture unit → texture.
+    #[serde(default)]
+    pub textures: BTreeMap<u32, TextureSource>,
+    /// Uniform values by GLSL name; uniforms with a semantic are filled automatically.
+    #[serde(default)]
+    pub uniforms: BTreeMap<String, Value>,
+    #[serde(default)]
+    pub transform: Transform,
+    /// Replace the mesh's texture coordinates by generated ones.
+    #[serde(default)]
+    pub texgen: Option<TexGen>,
+    /// Duplicate vertices along the texgen seam (off: shows the artifact).
+    #[serde(default = "yes")]
+    pub seam_fix: bool,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// Model to world: scale, then rotate (Euler angles in degrees, x then y then z), then
+/// translate.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Transform {
+    pub translation: (f32, f32, f32),
+    pub rotation: (f32, f32, f32),
+    pub scale: (f32, f32, f32),
+}
+
+impl Default for Transform {
+    fn default() -> Self {
+        Transform {
+            translation: (0.0, 0.0, 0.0),
+            rotation: (0.0, 0.0, 0.0),
+            scale: (1.0, 1.0, 1.0),
+        }
+    }
+}
+
+impl Transform {
+    pub fn matrix(&self) -> Mat4 {
+        let (x, y, z) = self.rotation;
+        let r = Quat::from_euler(EulerRot::ZYX, z.to_radians(), y.to_radians(), x.to_radians());
+        Mat4::from_scale_rotation_translation(self.scale.into(), r, self.translation.into())
+    }
+}
+
+impl SceneFile {
+    /// Parses a scene file.
+    ///
+    /// # Errors
+    /// Not readable, or not a scene (with the line and column of the problem).
+    pub fn read(path: &Path) -> Result<SceneFile> {
+        let bytes = std::fs::read(path).map_err(|e| Error::read(path, e))?;
+        let text = String::from_utf8(bytes).map_err(|e| Error::SceneFormat {
+            path: path.to_path_buf(),
+            line: 1,
+            column: 1,
+            message: format!("not UTF-8: {e}"),
+        })?;
+        let scene: SceneFile = ron::Options::default()
+            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+            .from_str(&text)
+            .map_err(|e| Error::SceneFormat {
+                path: path.to_path_buf(),
+                line: e.position.line,
+                column: e.position.col,
+                message: e.code.to_string(),
+            })?;
+        if scene.objects.len() > MAX_OBJECTS {
+            return Err(Error::SceneFormat {
+                path: path.to_path_buf(),
+                line: 1,
+                column: 1,
+                message: format!(
+                    "{} objects; a scene holds at most {MAX_OBJECTS} (MAX_OBJECTS)",
+                    scene.objects.len()
+                ),
+            });
+        }
+        Ok(scene)
+    }
+}
+
+/// How a scene is rendered; `None` fields take the scene file's values.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Options {
+    pub via: Via,
+    pub width: Option<u32>,
+    pub height: Option<u32>,
+    pub msaa: Option<u32>,
+    pub format: ColorFormat,
+}
+
+/// What loading compiled.
+#[derive(Clone, Debug, Default)]
+pub struct LoadReport {
+    /// Each (effect, features) variant compiled, as `name` or `name[FEATURE,…]`.
+    pub variants: Vec<String>,
+    /// Distinct effects loaded.
+    pub effects: Vec<String>,
+    /// Effect files in the folders the scene's effects come from.
+    pub library: usize,
+}
+
+/// A scene with everything made on the GPU, ready to render any number of frames.
+pub struct Scene {
+    pub file: SceneFile,
+    pub path: PathBuf,
+    pub report: LoadReport,
+    draws: Vec<Draw>,
+    attachments: Attachments,
+}
+
+impl Scene {
+    /// Reads and prepares a scene: compiles the effects it names (once per variant), builds
+    /// their pipelines, makes its textures and meshes, binds units and uniforms.
+    ///
+    /// # Errors
+    /// The first problem found, naming the object it belongs to.
+    pub fn load(gpu: &Gpu, path: &Path, options: &Options) -> Result<Scene> {
+        let file = SceneFile::read(path)?;
+        Scene::from_file(gpu, file, path, options)
+    }
+
+    /// As [`Scene::load`], for a scene already parsed; `path` locates its relative files.
+    ///
+    /// # Errors
+    /// As [`Scene::load`].
+    pub fn from_file(gpu: &Gpu, file: SceneFile, path: &Path, options: &Options) -> Result<Scene> {
+        let dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+        let target = Target {
+            width: options.width.unwrap_or(file.output.width),
+            height: options.height.unwrap_or(file.output.height),
+            format: options.format,
+            msaa: options.msaa.unwrap_or(file.output.msaa),
+        };
+        let attachments = Attachments::new(gpu, target)?;
+        let mut objects = Vec::new();
+        if let Some(sky) = &file.skybox {
+            objects.push(Object {
+                name: "skybox".into(),
+                mesh: MeshSource::Cube { size: 2.0 },
+                effect: sky.effect.clone(),
+                features: vec![],
+                textures: BTreeMap::from([(0, sky.texture.clone())]),
+                uniforms: BTreeMap::new(),
+                transform: Transform::default(),
+                texgen: None,
+                seam_fix: true,
+            });
+        }
+        objects.extend(file.objects.iter().cloned());
+
+        let mut loader = Loader {
+            gpu,
+            dir: &dir,
+            via: options.via,
+            target,
+            pipelines: HashMap::new(),
+            textures: HashMap::new(),
+            meshes: HashMap::new(),
+            samplers: Samplers::default(),
+            report: LoadReport::default(),
+        };
+        let mut draws = Vec::new();
+        for o in &objects {
+            draws.push(loader.object(o).map_err(|e| e.in_object(&o.name))?);
+        }
+        let mut report = loader.report;
+        report.effects.sort();
+        report.effects.dedup();
+        let mut dirs: Vec<PathBuf> = objects
+            .iter()
+            .filter_map(|o| dir.join(&o.effect).parent().map(Path::to_path_buf))
+            .collect();
+        dirs.sort();
+        dirs.dedup();
+        report.library = dirs.iter().map(|d| count_effect_files(d)).sum();
+        Ok(Scene {
+            file,
+            path: path.to_path_buf(),
+            report,
+            draws,
+            attachments,
+        })
+    }
+
+    pub fn target(&self) -> Target {
+        self.attachments.target()
+    }
+
+    /// The per-frame state the semantics are filled from.
+    pub fn frame_state(&self) -> uniforms::Frame {
+        let t = self.target();
+        let cam = &self.file.camera;
+        let mut lights = [(Vec3::ZERO, Vec3::ZERO); 2];
+        for (slot, l) in lights.iter_mut().zip(&self.file.lights) {
+            *slot = (l.position.into(), l.color.into());
+        }
+        uniforms::Frame {
+            model_to_world: Mat4::IDENTITY,
+            world_to_view: cam.world_to_view(),
+            view_to_clip: cam.view_to_clip(t.width as f32 / t.height as f32),
+            camera_position: cam.position.into(),
+            lights,
+            time: 0.0,
+            viewport: (t.width as f32, t.height as f32),
+        }
+    }
+
+    /// Renders one frame.
+    ///
+    /// # Errors
+    /// wgpu reported an error, the device was lost, or the readback timed out.
+    pub fn render(&mut self, gpu: &Gpu) -> Result<Frame> {
+        let state = self.frame_state();
+        let c = self.file.clear;
+        render::render(
+            gpu,
+            &self.attachments,
+            [c.0, c.1, c.2, c.3].map(f64::from),
+            &mut self.draws,
+            &state,
+        )
+    }
+
+    /// Points the camera elsewhere (for tests and tools that look around a loaded scene).
+    pub fn set_camera(&mut self, camera: Camera) {
+        self.file.camera = camera;
+    }
+
+    pub fn draws(&self) -> &[Draw] {
+        &self.draws
+    }
+}
+
+fn count_effect_files(dir: &Path) -> usize {
+    std::fs::read_dir(dir)
+        .map(|entries| {
+            entries
+                .filter_map(|e| e.ok())
+                .filter(|e| {
+                    let n = e.file_name().to_string_lossy().into_owned();
+                    n.ends_with(".ron") && !n.ends_with(".bundle.ron")
+                })
+                .count()
+        })
+        .unwrap_or(0)
+}
+
+struct Loader<'a> {
+    gpu: &'a Gpu,
+    dir: &'a Path,
+    via: Via,
+    target: Target,
+    pipelines: HashMap<(PathBuf, Vec<String>), Arc<Pipeline>>,
+    textures: HashMap<(String, bool), Arc<Texture>>,
+    meshes: HashMap<String, Arc<GpuMesh>>,
+    samplers: Samplers,
+    report: LoadReport,
+}
+
+impl Loader<'_> {
+    fn object(&mut self, o: &Object) -> Result<Draw> {
+        let pipeline = self.pipeline(&o.effect, &o.features)?;
+        let effect = pipeline.effect.clone();
+        let name = effect.name().to_string();
+
+        let mut units = Units::new();
+        for (unit, source) in &o.textures {
+            let wants_mips = effect
+                .bundle
+                .textures
+                .iter()
+                .find(|t| t.unit == *unit)
+                .is_none_or(|t| t.mipmaps);
+            let texture = self.texture(source, wants_mips)?;
+            units.bind(*unit, texture)?;
+        }
+        units.check_all_used(&name, &effect.bundle.textures)?;
+
+        let mut uniforms = Uniforms::new(&name, effect.bundle.uniform_block.as_ref());
+        for (uniform, value) in &o.uniforms {
+            uniforms.set(uniform, value)?;
+        }
+        let model = o.transform.matrix();
+        let mesh = self.mesh(o)?;
+        let mut draw = Draw::new(
+            self.gpu,
+            &self.samplers,
+            &o.name,
+            pipeline,
+            mesh,
+            &units,
+            uniforms,
+        )?;
+        draw.model_to_world = model;
+        Ok(draw)
+    }
+
+    fn pipeline(&mut self, effect: &str, features: &[String]) -> Result<Arc<Pipeline>> {
+        let path = self.dir.join(effect);
+        let mut features = features.to_vec();
+        features.sort();
+        features.dedup();
+        let key = (path.clone(), features.clone());
+        if let Some(p) = self.pipelines.get(&key) {
+            return Ok(p.clone());
+        }
+        let compiled = Arc::new(Effect::open(&path, &features)?);
+        let name = compiled.name().to_string();
+        let pipeline = Arc::new(Pipeline::new(self.gpu, compiled, self.via, &self.target)?);
+        self.report.variants.push(if features.is_empty() {
+            name.clone()
+        } else {
+            format!("{name}[{}]", features.join(","))
+        });
+        self.report.effects.push(name);
+        self.pipelines.insert(key, pipeline.clone());
+        Ok(pipeline)
+    }
+
+    fn texture(&mut self, source: &TextureSource, mipmaps: bool) -> Result<Arc<Texture>> {
+        let key = (format!("{source:?}"), mipmaps);
+        if let Some(t) = self.textures.get(&key) {
+            return Ok(t.clone());
+        }
+        let texels: Texels = match source {
+            TextureSource::File(f) => texture::load_2d(&self.dir.join(f))?,
+            TextureSource::CubeFaces(faces) => {
+                let paths: Vec<PathBuf> = faces.iter().map(|f| self.dir.join(f)).collect();
+                let refs: Vec<&Path> = paths.iter().map(PathBuf::as_path).collect();
+                let refs: [&Path; 6] = refs.try_into().map_err(|_| Error::Invalid {
+                    message: "a cube map needs six faces".into(),
+                })?;
+                texture::load_cube_faces(&refs)?
+            }
+            TextureSource::CubeCross(f) => texture::load_cube_cross(&self.dir.join(f))?,
+            TextureSource::Procedural(p) => p.generate()?,
+        };
+        let texels = if mipmaps { texels.with_mipmaps() } else { texels };
+        let label = match source {
+            TextureSource::File(f) | TextureSource::CubeCross(f) => f.clone(),
+            TextureSource::CubeFaces(f) => f[0].clone(),
+            TextureSource::Procedural(p) => format!("{p:?}"),
+        };
+        let t = Arc::new(Texture::upload(self.gpu, &texels, &label)?);
+        self.textures.insert(key, t.clone());
+        Ok(t)
+    }
+
+    fn mesh(&mut self, o: &Object) -> Result<Arc<GpuMesh>> {
+        let key = format!("{:?} {:?} {}", o.mesh, o.texgen, o.seam_fix);
+        if let Some(m) = self.meshes.get(&key) {
+            return Ok(m.clone());
+        }
+        let mut mesh = o.mesh.build(self.dir)?;
+        if let Some(g) = o.texgen {
+            mesh.generate_texcoords(g, o.seam_fix);
+        }
+        let m = Arc::new(GpuMesh::upload(self.gpu, &mesh, &o.name)?);
+        self.meshes.insert(key, m.clone());
+        Ok(m)
+    }
+}

@@ -1,0 +1,203 @@
+//! Uniform values, set by name and checked against the bundle's reflected std140 layout, and
+//! the semantics the runtime fills from the scene (camera, model, lights).
+//!
+//! Consumes the bundle's [`UniformBlock`] and values; produces the bytes of the uniform buffer.
+
+use effectc_compiler::bundle::{UniformBlock, UniformMember};
+use effectc_compiler::effect::{UniformSemantic, Value};
+use glam::{Mat3, Mat4, Vec3};
+
+use crate::error::{Error, Result};
+
+/// What the scene knows that semantics are filled from.
+#[derive(Clone, Copy, Debug)]
+pub struct Frame {
+    pub model_to_world: Mat4,
+    /// Already rotation-only where the effect asks for it.
+    pub world_to_view: Mat4,
+    pub view_to_clip: Mat4,
+    pub camera_position: Vec3,
+    pub lights: [(Vec3, Vec3); 2],
+    pub time: f32,
+    pub viewport: (f32, f32),
+}
+
+/// The uniform block of one draw: bytes laid out as the bundle says.
+#[derive(Clone, Debug)]
+pub struct Uniforms {
+    effect: String,
+    members: Vec<UniformMember>,
+    bytes: Vec<u8>,
+}
+
+impl Uniforms {
+    /// A block holding every member's default (zero where none is given).
+    pub fn new(effect: &str, block: Option<&UniformBlock>) -> Uniforms {
+        let mut u = Uniforms {
+            effect: effect.into(),
+            members: block.map(|b| b.members.clone()).unwrap_or_default(),
+            bytes: vec![0; block.map_or(0, |b| b.size as usize)],
+        };
+        for m in u.members.clone() {
+            if let Some(v) = &m.default {
+                // A default of the wrong type was already rejected by the compiler.
+                let _ = u.write(&m, v);
+            }
+        }
+        u
+    }
+
+    pub fn bytes(&self) -> &[u8] {
+        &self.bytes
+    }
+
+    /// Whether the effect has a uniform of this name.
+    pub fn has(&self, name: &str) -> bool {
+        self.members.iter().any(|m| m.name == name)
+    }
+
+    /// Sets a uniform by its GLSL name (`frequency`, `light.color`, `weights[2]`).
+    ///
+    /// # Errors
+    /// The effect has no such uniform, or it has another type.
+    pub fn set(&mut self, name: &str, value: &Value) -> Result<()> {
+        let (base, index) = split_index(name);
+        let Some(m) = self.members.iter().find(|m| m.name == base).cloned() else {
+            let names: Vec<&str> = self.members.iter().map(|m| m.name.as_str()).collect();
+            return Err(Error::UnknownUniform {
+                effect: self.effect.clone(),
+                name: name.into(),
+                hint: if names.is_empty() {
+                    " (it has no uniforms)".into()
+                } else {
+                    format!(" (it has: {})", names.join(", "))
+                },
+            });
+        };
+        let mut m = m;
+        match (index, m.array) {
+            (Some(i), Some(a)) if i < a.count => {
+                m.offset += i * a.stride;
+                m.array = None;
+            }
+            (Some(i), Some(a)) => {
+                return Err(Error::UnknownUniform {
+                    effect: self.effect.clone(),
+                    name: name.into(),
+                    hint: format!(" (`{base}` has {} elements; index {i} is past the end)", a.count),
+                });
+            }
+            (Some(_), None) => {
+                return Err(Error::UniformType {
+                    effect: self.effect.clone(),
+                    name: name.into(),
+                    expected: format!("{} (not an array)", m.ty),
+                    found: "an index".into(),
+                });
+            }
+            (None, Some(a)) => {
+                return Err(Error::UniformType {
+                    effect: self.effect.clone(),
+                    name: name.into(),
+                    expected: format!("{}[{}] (set its elements as `{base}[i]`)", m.ty, a.count),
+                    found: value.glsl_type().into(),
+                });
+            }
+            (None, None) => {}
+        }
+        self.write(&m, value)
+    }
+
+    fn write(&mut self, m: &UniformMember, value: &Value) -> Result<()> {
+        let mismatch = || Error::UniformType {
+            effect: self.effect.clone(),
+            name: m.name.clone(),
+            expected: m.ty.clone(),
+            found: value.glsl_type().into(),
+        };
+        // (bytes, column stride): matrices are stored column by column, each column padded
+        // to 16 bytes (std140).
+        let words: Vec<u32> = match (m.ty.as_str(), value) {
+            ("float", Value::Float(f)) => vec![f.to_bits()],
+            ("int", Value::Int(i)) => vec![*i as u32],
+            ("uint", Value::UInt(u)) => vec![*u],
+            ("bool", Value::Bool(b)) => vec![u32::from(*b)],
+            ("vec2", Value::Vec2((a, b))) => [*a, *b].map(f32::to_bits).to_vec(),
+            ("vec3", Value::Vec3((a, b, c))) => [*a, *b, *c].map(f32::to_bits).to_vec(),
+            ("vec4", Value::Vec4((a, b, c, d))) => [*a, *b, *c, *d].map(f32::to_bits).to_vec(),
+            ("mat3", Value::Mat3(cols)) => {
+                let mut w = Vec::with_capacity(12);
+                for c in cols.chunks_exact(3) {
+                    w.extend([c[0], c[1], c[2], 0.0].map(f32::to_bits));
+                }
+                w.truncate(11);
+                w
+            }
+            ("mat4", Value::Mat4(cols)) => cols.map(f32::to_bits).to_vec(),
+            _ => return Err(mismatch()),
+        };
+        let start = m.offset as usize;
+        let end = start + words.len() * 4;
+        let Some(dst) = self.bytes.get_mut(start..end) else {
+            return Err(Error::Invalid {
+                message: format!(
+                    "effect `{}`: uniform `{}` at {start}..{end} lies outside its {}-byte block",
+                    self.effect,
+                    m.name,
+                    self.bytes.len()
+                ),
+            });
+        };
+        for (chunk, w) in dst.chunks_exact_mut(4).zip(words) {
+            chunk.copy_from_slice(&w.to_le_bytes());
+        }
+        Ok(())
+    }
+
+    /// Fills every member that has a semantic from the frame's state.
+    pub fn fill_semantics(&mut self, f: &Frame) {
+        let normal = Mat3::from_mat4(f.model_to_world).inverse().transpose();
+        for m in self.members.clone() {
+            let Some(s) = m.semantic else { continue };
+            let mat4 = |x: Mat4| Value::Mat4(x.to_cols_array());
+            let v = match s {
+                UniformSemantic::ModelToWorld => mat4(f.model_to_world),
+                UniformSemantic::WorldToView => mat4(f.world_to_view),
+                UniformSemantic::ViewToClip => mat4(f.view_to_clip),
+                UniformSemantic::ModelToView => mat4(f.world_to_view * f.model_to_world),
+                UniformSemantic::ModelToClip => {
+                    mat4(f.view_to_clip * f.world_to_view * f.model_to_world)
+                }
+                UniformSemantic::NormalMatrix if m.ty == "mat4" => mat4(Mat4::from_mat3(normal)),
+                UniformSemantic::NormalMatrix => Value::Mat3(normal.to_cols_array()),
+                UniformSemantic::CameraPosition => Value::Vec3(f.camera_position.into()),
+                UniformSemantic::LightPosition(i) => {
+                    Value::Vec3(f.lights.get(i as usize).map_or(Vec3::ZERO, |l| l.0).into())
+                }
+                UniformSemantic::LightColor(i) => {
+                    Value::Vec3(f.lights.get(i as usize).map_or(Vec3::ZERO, |l| l.1).into())
+                }
+                UniformSemantic::Time => Value::Float(f.time),
+                UniformSemantic::Viewport if m.ty == "vec4" => {
+                    Value::Vec4((0.0, 0.0, f.viewport.0, f.viewport.1))
+                }
+                UniformSemantic::Viewport => Value::Vec2(f.viewport),
+            };
+            // The compiler checked each semantic's type; a mismatch leaves the default.
+            let _ = self.write(&m, &v);
+        }
+    }
+}
+
+/// `weights[2]` → (`weights`, Some(2)); a struct path (`lights[1].color`) is a member name of
+/// its own and stays whole.
+fn split_index(name: &str) -> (&str, Option<u32>) {
+    if let Some(open) = name.rfind('[')
+        && name.ends_with(']')
+        && !name[open..].contains('.')
+        && let Ok(i) = name[open + 1..name.len() - 1].parse()
+    {
+        return (&name[..open], Some(i));
+    }
+    (name, None)
+}
