@@ -4,7 +4,7 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use effectc_runtime::{scene, Backend, Gpu, Scene, Via};
+use effectc_runtime::{Backend, Gpu, Scene, Via, scene};
 
 #[derive(clap::Args)]
 pub struct RenderArgs {

@@ -114,10 +114,13 @@ impl Effect {
 }
 
 fn words(bytes: &[u8], path: &Path) -> Result<Vec<u32>> {
-    if bytes.len() % 4 != 0 {
+    if !bytes.len().is_multiple_of(4) {
         return Err(Error::BundleFormat {
             path: path.to_path_buf(),
-            message: format!("{} bytes is not a whole number of SPIR-V words", bytes.len()),
+            message: format!(
+                "{} bytes is not a whole number of SPIR-V words",
+                bytes.len()
+            ),
         });
     }
     Ok(bytes

@@ -49,7 +49,12 @@ impl Frame {
         Some(match &self.pixels {
             Pixels::Rgba8(p) => {
                 let c = |v: u8| crate::texture::srgb_to_linear(f32::from(v) / 255.0);
-                [c(p[i]), c(p[i + 1]), c(p[i + 2]), f32::from(p[i + 3]) / 255.0]
+                [
+                    c(p[i]),
+                    c(p[i + 1]),
+                    c(p[i + 2]),
+                    f32::from(p[i + 3]) / 255.0,
+                ]
             }
             Pixels::Rgba32F(p) => [p[i], p[i + 1], p[i + 2], p[i + 3]],
         })
@@ -73,7 +78,10 @@ impl Frame {
                 path: path.to_path_buf(),
                 message: e.to_string(),
             })?;
-        let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        let dir = path
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
         let name = path
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())

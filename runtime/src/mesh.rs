@@ -130,13 +130,15 @@ impl MeshSource {
                 check(size, "size")?;
                 check(repeat, "repeat")?;
                 let h = size * 0.5;
-                b.quad([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(s, t)| {
-                    (
-                        Vec3::new((2.0 * s - 1.0) * h, (2.0 * t - 1.0) * h, 0.0),
-                        Vec3::Z,
-                        Vec2::new(s, t) * repeat,
-                    )
-                }));
+                b.quad(
+                    [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(s, t)| {
+                        (
+                            Vec3::new((2.0 * s - 1.0) * h, (2.0 * t - 1.0) * h, 0.0),
+                            Vec3::Z,
+                            Vec2::new(s, t) * repeat,
+                        )
+                    }),
+                );
             }
             MeshSource::Sphere {
                 radius,
@@ -148,7 +150,11 @@ impl MeshSource {
                 check_n(rings, 2, "rings")?;
                 b.grid(segments, rings, |u, v| {
                     let (phi, theta) = (u * TAU - PI, v * PI - PI * 0.5);
-                    let n = Vec3::new(theta.cos() * phi.cos(), theta.cos() * phi.sin(), theta.sin());
+                    let n = Vec3::new(
+                        theta.cos() * phi.cos(),
+                        theta.cos() * phi.sin(),
+                        theta.sin(),
+                    );
                     (n * radius, n, Vec2::new(u, v))
                 });
             }
@@ -164,7 +170,11 @@ impl MeshSource {
                 b.grid(segments, 1, |u, v| {
                     let phi = u * TAU - PI;
                     let n = Vec3::new(phi.cos(), phi.sin(), 0.0);
-                    (n * radius + Vec3::Z * (v - 0.5) * height, n, Vec2::new(u, v))
+                    (
+                        n * radius + Vec3::Z * (v - 0.5) * height,
+                        n,
+                        Vec2::new(u, v),
+                    )
                 });
                 if caps {
                     b.caps(radius, height, segments);
@@ -232,7 +242,9 @@ impl Builder {
     /// Two triangles from four corners in counter-clockwise order.
     fn quad(&mut self, corners: [(Vec3, Vec3, Vec2); 4]) {
         let i = corners.map(|c| self.push(c));
-        self.mesh.indices.extend([i[0], i[1], i[2], i[0], i[2], i[3]]);
+        self.mesh
+            .indices
+            .extend([i[0], i[1], i[2], i[0], i[2], i[3]]);
     }
 
     /// A `(columns + 1) × (rows + 1)` vertex grid over (u, v) ∈ [0, 1]²; the u = 0 and u = 1
@@ -317,9 +329,7 @@ impl Mesh {
             if mesh.positions.len() + count > MAX_MESH_VERTICES {
                 return Err(Error::Mesh {
                     mesh: path.display().to_string(),
-                    message: format!(
-                        "more than {MAX_MESH_VERTICES} vertices (MAX_MESH_VERTICES)"
-                    ),
+                    message: format!("more than {MAX_MESH_VERTICES} vertices (MAX_MESH_VERTICES)"),
                 });
             }
             for p in m.positions.chunks_exact(3) {
@@ -327,7 +337,11 @@ impl Mesh {
             }
             if has_n {
                 let n = mesh.normals.get_or_insert_with(Vec::new);
-                n.extend(m.normals.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])));
+                n.extend(
+                    m.normals
+                        .chunks_exact(3)
+                        .map(|c| Vec3::new(c[0], c[1], c[2])),
+                );
             }
             if has_uv {
                 let t = mesh.texcoords.get_or_insert_with(Vec::new);
@@ -404,7 +418,11 @@ impl Mesh {
             .map(|i| {
                 let n = normals[i];
                 let t = (tan[i] - n * n.dot(tan[i])).normalize_or(n.any_orthonormal_vector());
-                let w = if n.cross(t).dot(bit[i]) < 0.0 { -1.0 } else { 1.0 };
+                let w = if n.cross(t).dot(bit[i]) < 0.0 {
+                    -1.0
+                } else {
+                    1.0
+                };
                 t.extend(w)
             })
             .collect();
@@ -429,7 +447,11 @@ impl Mesh {
                 }
                 TexGen::Spherical => {
                     let r = p.length();
-                    let z = if r > 0.0 { (p.z / r).clamp(-1.0, 1.0) } else { 0.0 };
+                    let z = if r > 0.0 {
+                        (p.z / r).clamp(-1.0, 1.0)
+                    } else {
+                        0.0
+                    };
                     Vec2::new(p.y.atan2(p.x) / TAU + 0.5, z.asin() / PI + 0.5)
                 }
             }
@@ -443,7 +465,10 @@ impl Mesh {
             let mut shifted: std::collections::HashMap<u32, u32> = Default::default();
             let mut indices = std::mem::take(&mut self.indices);
             for t in indices.chunks_exact_mut(3) {
-                let axis: Vec<bool> = t.iter().map(|&i| on_axis(self.positions[i as usize])).collect();
+                let axis: Vec<bool> = t
+                    .iter()
+                    .map(|&i| on_axis(self.positions[i as usize]))
+                    .collect();
                 let us: Vec<f32> = t
                     .iter()
                     .zip(&axis)

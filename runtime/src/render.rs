@@ -7,21 +7,21 @@
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
+use effectc_compiler::Stage;
 use effectc_compiler::bundle::TextureBinding;
 use effectc_compiler::effect::{
     AttributeSemantic, BlendMode, CompareFunction, CullMode, MagFilter, MinFilter, SamplerState,
     TextureKind, WrapMode,
 };
-use effectc_compiler::Stage;
 use glam::Vec4;
 
+use crate::Gpu;
 use crate::effect::Effect;
 use crate::error::{Error, Result};
 use crate::frame::{Frame, Pixels};
 use crate::mesh::Mesh;
 use crate::uniforms::Uniforms;
 use crate::units::Units;
-use crate::Gpu;
 
 /// Which compiled form of the shaders wgpu is given.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -196,9 +196,7 @@ impl Pipeline {
                     return Err(Error::VertexInput {
                         effect: name,
                         input: input.name.clone(),
-                        message: format!(
-                            "is a {other}; meshes hold float attributes only"
-                        ),
+                        message: format!("is a {other}; meshes hold float attributes only"),
                     });
                 }
             };
@@ -264,14 +262,16 @@ impl Pipeline {
                     (s.stage, module, s.entry_point.clone())
                 })
                 .collect();
-            let uniform_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some(&format!("{name} uniforms")),
-                entries: &uniform_entries,
-            });
-            let texture_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some(&format!("{name} texture units")),
-                entries: &texture_entries,
-            });
+            let uniform_layout =
+                device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some(&format!("{name} uniforms")),
+                    entries: &uniform_entries,
+                });
+            let texture_layout =
+                device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some(&format!("{name} texture units")),
+                    entries: &texture_entries,
+                });
             let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some(&name),
                 bind_group_layouts: &[Some(&uniform_layout), Some(&texture_layout)],
@@ -560,13 +560,14 @@ impl Draw {
                     mapped_at_creation: false,
                 })
             });
-            let uniform_entries: Vec<wgpu::BindGroupEntry> = match (&b.uniform_block, &uniform_buffer) {
-                (Some(u), Some(buf)) => vec![wgpu::BindGroupEntry {
-                    binding: u.slot.binding,
-                    resource: buf.as_entire_binding(),
-                }],
-                _ => vec![],
-            };
+            let uniform_entries: Vec<wgpu::BindGroupEntry> =
+                match (&b.uniform_block, &uniform_buffer) {
+                    (Some(u), Some(buf)) => vec![wgpu::BindGroupEntry {
+                        binding: u.slot.binding,
+                        resource: buf.as_entire_binding(),
+                    }],
+                    _ => vec![],
+                };
             let mut texture_entries = Vec::new();
             for ((t, tex), sampler) in b.textures.iter().zip(&bound).zip(&sampler_list) {
                 texture_entries.push(wgpu::BindGroupEntry {
@@ -643,13 +644,18 @@ impl Attachments {
             ColorFormat::Float32 => 16,
         };
         // Rows of a texture-to-buffer copy are padded to 256 bytes.
-        let padded_row = (target.width * bytes_per_pixel).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+        let padded_row = (target.width * bytes_per_pixel)
+            .div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
             * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         gpu.scoped("(frame)", "the frame attachments", || {
             let copy = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
             let (color, resolve) = if target.msaa > 1 {
                 (
-                    texture(target.format.wgpu(), target.msaa, wgpu::TextureUsages::RENDER_ATTACHMENT),
+                    texture(
+                        target.format.wgpu(),
+                        target.msaa,
+                        wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    ),
                     Some(texture(target.format.wgpu(), 1, copy)),
                 )
             } else {
@@ -659,7 +665,11 @@ impl Attachments {
                 target,
                 color,
                 resolve,
-                depth: texture(DEPTH_FORMAT, target.msaa, wgpu::TextureUsages::RENDER_ATTACHMENT),
+                depth: texture(
+                    DEPTH_FORMAT,
+                    target.msaa,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT,
+                ),
                 readback: gpu.device.create_buffer(&wgpu::BufferDescriptor {
                     label: Some("effectc readback"),
                     size: u64::from(padded_row) * u64::from(target.height),
@@ -710,7 +720,9 @@ pub fn render(
         let depth_view = attachments.depth.create_view(&Default::default());
         let mut encoder = gpu
             .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("effectc frame") });
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("effectc frame"),
+            });
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("effectc frame"),
@@ -772,10 +784,8 @@ pub fn render(
         );
         gpu.queue.submit([encoder.finish()]);
     });
-    if let Err(e) = frame {
-        // A pipeline built for another target shows up here as a validation error.
-        return Err(e);
-    }
+    // A pipeline built for another target shows up here as a validation error.
+    frame?;
     read_back(gpu, attachments)
 }
 

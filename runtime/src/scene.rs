@@ -14,15 +14,17 @@ use effectc_compiler::effect::Value;
 use glam::{EulerRot, Mat4, Quat, Vec3};
 use serde::{Deserialize, Serialize};
 
+use crate::Gpu;
 use crate::effect::Effect;
 use crate::error::{Error, Result};
 use crate::frame::Frame;
 use crate::mesh::{MeshSource, TexGen};
-use crate::render::{self, Attachments, ColorFormat, Draw, GpuMesh, Pipeline, Samplers, Target, Via};
+use crate::render::{
+    self, Attachments, ColorFormat, Draw, GpuMesh, Pipeline, Samplers, Target, Via,
+};
 use crate::texture::{self, Procedural, Texels, Texture};
 use crate::uniforms::{self, Uniforms};
 use crate::units::Units;
-use crate::Gpu;
 
 /// Largest number of objects in one scene.
 pub const MAX_OBJECTS: usize = 4096;
@@ -197,7 +199,12 @@ impl Default for Transform {
 impl Transform {
     pub fn matrix(&self) -> Mat4 {
         let (x, y, z) = self.rotation;
-        let r = Quat::from_euler(EulerRot::ZYX, z.to_radians(), y.to_radians(), x.to_radians());
+        let r = Quat::from_euler(
+            EulerRot::ZYX,
+            z.to_radians(),
+            y.to_radians(),
+            x.to_radians(),
+        );
         Mat4::from_scale_rotation_translation(self.scale.into(), r, self.translation.into())
     }
 }
@@ -496,7 +503,11 @@ impl Loader<'_> {
             TextureSource::CubeCross(f) => texture::load_cube_cross(&self.dir.join(f))?,
             TextureSource::Procedural(p) => p.generate()?,
         };
-        let texels = if mipmaps { texels.with_mipmaps() } else { texels };
+        let texels = if mipmaps {
+            texels.with_mipmaps()
+        } else {
+            texels
+        };
         let label = match source {
             TextureSource::File(f) | TextureSource::CubeCross(f) => f.clone(),
             TextureSource::CubeFaces(f) => f[0].clone(),

@@ -72,11 +72,17 @@ impl Texels {
     }
 
     pub fn width(&self) -> u32 {
-        self.layers.first().and_then(|l| l.first()).map_or(0, |l| l.width)
+        self.layers
+            .first()
+            .and_then(|l| l.first())
+            .map_or(0, |l| l.width)
     }
 
     pub fn height(&self) -> u32 {
-        self.layers.first().and_then(|l| l.first()).map_or(0, |l| l.height)
+        self.layers
+            .first()
+            .and_then(|l| l.first())
+            .map_or(0, |l| l.height)
     }
 
     pub fn mip_levels(&self) -> u32 {
@@ -90,7 +96,11 @@ impl Texels {
 
     /// Bytes of the base level(s) alone.
     pub fn base_bytes(&self) -> usize {
-        self.layers.iter().filter_map(|l| l.first()).map(|l| l.rgba.len()).sum()
+        self.layers
+            .iter()
+            .filter_map(|l| l.first())
+            .map(|l| l.rgba.len())
+            .sum()
     }
 
     /// Replaces every layer's levels by a full chain down to 1×1, each level filtered from the
@@ -311,10 +321,13 @@ pub enum Procedural {
     /// Rounded bumps on a `count × count` lattice, as a grey height (or gloss) map.
     Bumps { size: u32, count: u32 },
     /// Cube map whose faces have distinct colours, a brightness gradient along s and t, and
-    /// their name (`+X` …) written near the (s, t) = (0, 0) corner.
+    /// their name (`+X` …), which reads correctly from inside the cube.
     CubeTest { size: u32 },
     /// Cube map of a sky over a checkered ground with a sun: something to see in a reflection.
     Sky { size: u32 },
+    /// The same sky as a sphere map (GL_SPHERE_MAP): what a mirror ball shows to a camera at
+    /// the origin looking down −z with y up. Outside the unit disc: black.
+    SkySphereMap { size: u32 },
 }
 
 fn white() -> (f32, f32, f32) {
@@ -350,7 +363,8 @@ impl Procedural {
             | Procedural::UvTest { size, .. }
             | Procedural::Bumps { size, .. }
             | Procedural::CubeTest { size }
-            | Procedural::Sky { size } => *size,
+            | Procedural::Sky { size }
+            | Procedural::SkySphereMap { size } => *size,
         }
     }
 
@@ -371,8 +385,14 @@ impl Procedural {
             let mut rgba = Vec::with_capacity((size * size * 4) as usize);
             for y in 0..size {
                 for x in 0..size {
-                    let c = f((x as f32 + 0.5) / size as f32, (y as f32 + 0.5) / size as f32);
-                    rgba.extend(c.to_array().map(|v| (linear_to_srgb(v) * 255.0 + 0.5) as u8));
+                    let c = f(
+                        (x as f32 + 0.5) / size as f32,
+                        (y as f32 + 0.5) / size as f32,
+                    );
+                    rgba.extend(
+                        c.to_array()
+                            .map(|v| (linear_to_srgb(v) * 255.0 + 0.5) as u8),
+                    );
                     rgba.push(255);
                 }
             }
@@ -459,6 +479,14 @@ impl Procedural {
                     .collect();
                 Texels::new_cube(array6(faces)?, Path::new("Sky"))?
             }
+            Procedural::SkySphereMap { .. } => {
+                Texels::new_2d(level(
+                    &|u, v| match sphere_map_direction(f64::from(u), f64::from(v)) {
+                        Some(r) => sky_colour(r),
+                        None => Vec3::ZERO,
+                    },
+                ))
+            }
         })
     }
 }
@@ -467,6 +495,20 @@ fn array6(faces: Vec<Level>) -> Result<[Level; 6]> {
     faces.try_into().map_err(|_| Error::Invalid {
         message: "a cube map needs six faces".into(),
     })
+}
+
+/// The eye-space reflection direction a sphere map stores at (u, v): the inverse of
+/// `uv = r.xy / m + 0.5`, `m = 2 √(rx² + ry² + (rz + 1)²)`. The ball's normal there is
+/// n = (2u − 1, 2v − 1, √(1 − x² − y²)), and the view ray (0, 0, −1) reflects to
+/// r = (2 nz nx, 2 nz ny, 2 nz² − 1). `None` outside the unit disc.
+pub fn sphere_map_direction(u: f64, v: f64) -> Option<DVec3> {
+    let (x, y) = (2.0 * u - 1.0, 2.0 * v - 1.0);
+    let zz = 1.0 - x * x - y * y;
+    if zz < 0.0 {
+        return None;
+    }
+    let z = zz.sqrt();
+    Some(DVec3::new(2.0 * z * x, 2.0 * z * y, 2.0 * z * z - 1.0))
 }
 
 /// The [`Procedural::Sky`] colour seen along a unit direction (y up).
@@ -510,14 +552,16 @@ fn glyph(c: char) -> [u8; 5] {
     }
 }
 
-/// Whether (s, t) falls on a stroke of `text` written in the face's first quarter (small s
-/// and t, with t = 0 the first row: the label reads upright when the face is shown with row 0
-/// on top).
+/// Whether (s, t) falls on a stroke of `text`, written near the face's (s, t) = (1, 0)
+/// corner and mirrored in s. Seen from inside the cube — a sky box — s runs right to left
+/// across the four side faces (GL's cube-map table is left-handed), so the label reads
+/// upright and unmirrored there, in the top left corner; a face that is swapped, mirrored or
+/// rotated shows a wrong, mirrored or turned label.
 fn glyph_at(text: &str, s: f32, t: f32) -> bool {
     let cell = 0.05; // one glyph pixel, in face units
     let (x0, y0) = (0.1, 0.1);
-    let (gx, gy) = ((s - x0) / cell, (t - y0) / cell);
-    if gx < 0.0 || gy < 0.0 || gy >= 5.0 {
+    let (gx, gy) = ((1.0 - s - x0) / cell, (t - y0) / cell);
+    if gx < 0.0 || !(0.0..5.0).contains(&gy) {
         return false;
     }
     let index = (gx / 4.0) as usize;

@@ -84,7 +84,10 @@ impl Uniforms {
                 return Err(Error::UnknownUniform {
                     effect: self.effect.clone(),
                     name: name.into(),
-                    hint: format!(" (`{base}` has {} elements; index {i} is past the end)", a.count),
+                    hint: format!(
+                        " (`{base}` has {} elements; index {i} is past the end)",
+                        a.count
+                    ),
                 });
             }
             (Some(_), None) => {

@@ -8,3 +8,4 @@ mod bad;
 mod common;
 mod effects;
 mod legalizer;
+mod render;
