@@ -58,7 +58,7 @@ fn render(args: &RenderArgs) -> effectc_runtime::Result<String> {
     frame.save_png(&args.output)?;
     let r = &scene.report;
     Ok(format!(
-        "rendered {} to {} ({}×{}, {} via {})\n{} of {} effects loaded: {}",
+        "rendered {} to {} ({}×{}, {} via {})\n{} of {} effects loaded: {}\n{}",
         args.scene.display(),
         args.output.display(),
         frame.width,
@@ -70,6 +70,7 @@ fn render(args: &RenderArgs) -> effectc_runtime::Result<String> {
         },
         r.effects.len(),
         r.library,
-        r.variants.join(", ")
+        r.variants.join(", "),
+        r.resources()
     ))
 }

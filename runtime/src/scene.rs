@@ -265,6 +265,29 @@ pub struct LoadReport {
     pub effects: Vec<String>,
     /// Effect files in the folders the scene's effects come from.
     pub library: usize,
+    /// Distinct textures made, and their bytes with and without their mip chains.
+    pub textures: usize,
+    pub texture_bytes: usize,
+    pub texture_base_bytes: usize,
+    /// Distinct samplers made from the effects' sampler states.
+    pub samplers: usize,
+}
+
+impl LoadReport {
+    /// `2 textures, 341 KiB with mip chains (1.33× their base levels), 2 samplers`.
+    pub fn resources(&self) -> String {
+        let ratio = if self.texture_base_bytes > 0 {
+            self.texture_bytes as f64 / self.texture_base_bytes as f64
+        } else {
+            1.0
+        };
+        format!(
+            "{} textures, {} KiB with mip chains ({ratio:.2}× their base levels), {} samplers",
+            self.textures,
+            self.texture_bytes.div_ceil(1024),
+            self.samplers
+        )
+    }
 }
 
 /// A scene with everything made on the GPU, ready to render any number of frames.
@@ -332,6 +355,7 @@ impl Scene {
             draws.push(loader.object(o).map_err(|e| e.in_object(&o.name))?);
         }
         let mut report = loader.report;
+        report.samplers = loader.samplers.len();
         report.effects.sort();
         report.effects.dedup();
         let mut dirs: Vec<PathBuf> = objects
@@ -514,6 +538,9 @@ impl Loader<'_> {
             TextureSource::Procedural(p) => format!("{p:?}"),
         };
         let t = Arc::new(Texture::upload(self.gpu, &texels, &label)?);
+        self.report.textures += 1;
+        self.report.texture_bytes += texels.bytes();
+        self.report.texture_base_bytes += texels.base_bytes();
         self.textures.insert(key, t.clone());
         Ok(t)
     }

@@ -9,3 +9,4 @@ mod common;
 mod effects;
 mod legalizer;
 mod render;
+mod runtime;

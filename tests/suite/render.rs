@@ -347,6 +347,12 @@ fn effectc_render_writes_the_showcase_png() {
         out.contains("3 of 12 effects loaded: skybox, cube_envmap_perpixel, multitexture"),
         "{out}"
     );
+    // The sky cube is made once for the skybox and the ball, which also share a sampler; the
+    // ground's two units differ in anisotropy, so three samplers in all.
+    assert!(
+        out.contains("3 textures, 2731 KiB with mip chains (1.33× their base levels), 3 samplers"),
+        "{out}"
+    );
     let img = image::open(&png).expect("a PNG").to_rgba8();
     assert_eq!(img.dimensions(), (160, 100));
 }
