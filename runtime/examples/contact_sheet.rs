@@ -22,6 +22,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .filter(|p| p.extension().is_some_and(|e| e == "ron"))
         .collect();
     scenes.sort();
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
+        // Quiets Mesa's Wayland probe. SAFETY: no other thread has been started yet.
+        unsafe { std::env::set_var("XDG_RUNTIME_DIR", std::env::temp_dir()) };
+    }
     let gpu = Gpu::new(Backend::Auto)?;
     let rows = (scenes.len() as u32).div_ceil(COLUMNS);
     let mut sheet = image::RgbaImage::new(CELL * COLUMNS, CELL * rows);

@@ -112,55 +112,13 @@ impl Uniforms {
     }
 
     fn write(&mut self, m: &UniformMember, value: &Value) -> Result<()> {
-        let mismatch = || Error::UniformType {
-            effect: self.effect.clone(),
-            name: m.name.clone(),
-            expected: m.ty.clone(),
-            found: value.glsl_type().into(),
-        };
-        // (bytes, column stride): matrices are stored column by column, each column padded
-        // to 16 bytes (std140).
-        let words: Vec<u32> = match (m.ty.as_str(), value) {
-            ("float", Value::Float(f)) => vec![f.to_bits()],
-            ("int", Value::Int(i)) => vec![*i as u32],
-            ("uint", Value::UInt(u)) => vec![*u],
-            ("bool", Value::Bool(b)) => vec![u32::from(*b)],
-            ("vec2", Value::Vec2((a, b))) => [*a, *b].map(f32::to_bits).to_vec(),
-            ("vec3", Value::Vec3((a, b, c))) => [*a, *b, *c].map(f32::to_bits).to_vec(),
-            ("vec4", Value::Vec4((a, b, c, d))) => [*a, *b, *c, *d].map(f32::to_bits).to_vec(),
-            ("mat3", Value::Mat3(cols)) => {
-                let mut w = Vec::with_capacity(12);
-                for c in cols.chunks_exact(3) {
-                    w.extend([c[0], c[1], c[2], 0.0].map(f32::to_bits));
-                }
-                w.truncate(11);
-                w
-            }
-            ("mat4", Value::Mat4(cols)) => cols.map(f32::to_bits).to_vec(),
-            _ => return Err(mismatch()),
-        };
-        let start = m.offset as usize;
-        let end = start + words.len() * 4;
-        let Some(dst) = self.bytes.get_mut(start..end) else {
-            return Err(Error::Invalid {
-                message: format!(
-                    "effect `{}`: uniform `{}` at {start}..{end} lies outside its {}-byte block",
-                    self.effect,
-                    m.name,
-                    self.bytes.len()
-                ),
-            });
-        };
-        for (chunk, w) in dst.chunks_exact_mut(4).zip(words) {
-            chunk.copy_from_slice(&w.to_le_bytes());
-        }
-        Ok(())
+        write(&mut self.bytes, &self.effect, m, value)
     }
 
     /// Fills every member that has a semantic from the frame's state.
     pub fn fill_semantics(&mut self, f: &Frame) {
         let normal = Mat3::from_mat4(f.model_to_world).inverse().transpose();
-        for m in self.members.clone() {
+        for m in &self.members {
             let Some(s) = m.semantic else { continue };
             let mat4 = |x: Mat4| Value::Mat4(x.to_cols_array());
             let v = match s {
@@ -187,9 +145,55 @@ impl Uniforms {
                 UniformSemantic::Viewport => Value::Vec2(f.viewport),
             };
             // The compiler checked each semantic's type; a mismatch leaves the default.
-            let _ = self.write(&m, &v);
+            let _ = write(&mut self.bytes, &self.effect, m, &v);
         }
     }
+}
+
+/// Stores `value` at the member's offset, if it has the member's type.
+fn write(bytes: &mut [u8], effect: &str, m: &UniformMember, value: &Value) -> Result<()> {
+    let mismatch = || Error::UniformType {
+        effect: effect.into(),
+        name: m.name.clone(),
+        expected: m.ty.clone(),
+        found: value.glsl_type().into(),
+    };
+    // Matrices are stored column by column, each column padded
+    // to 16 bytes (std140).
+    let words: Vec<u32> = match (m.ty.as_str(), value) {
+        ("float", Value::Float(f)) => vec![f.to_bits()],
+        ("int", Value::Int(i)) => vec![*i as u32],
+        ("uint", Value::UInt(u)) => vec![*u],
+        ("bool", Value::Bool(b)) => vec![u32::from(*b)],
+        ("vec2", Value::Vec2((a, b))) => [*a, *b].map(f32::to_bits).to_vec(),
+        ("vec3", Value::Vec3((a, b, c))) => [*a, *b, *c].map(f32::to_bits).to_vec(),
+        ("vec4", Value::Vec4((a, b, c, d))) => [*a, *b, *c, *d].map(f32::to_bits).to_vec(),
+        ("mat3", Value::Mat3(cols)) => {
+            let mut w = Vec::with_capacity(12);
+            for c in cols.chunks_exact(3) {
+                w.extend([c[0], c[1], c[2], 0.0].map(f32::to_bits));
+            }
+            w.truncate(11);
+            w
+        }
+        ("mat4", Value::Mat4(cols)) => cols.map(f32::to_bits).to_vec(),
+        _ => return Err(mismatch()),
+    };
+    let len = bytes.len();
+    let start = m.offset as usize;
+    let end = start + words.len() * 4;
+    let Some(dst) = bytes.get_mut(start..end) else {
+        return Err(Error::Invalid {
+            message: format!(
+                "effect `{}`: uniform `{}` at {start}..{end} lies outside its {}-byte block",
+                effect, m.name, len
+            ),
+        });
+    };
+    for (chunk, w) in dst.chunks_exact_mut(4).zip(words) {
+        chunk.copy_from_slice(&w.to_le_bytes());
+    }
+    Ok(())
 }
 
 /// `weights[2]` → (`weights`, Some(2)); a struct path (`lights[1].color`) is a member name of

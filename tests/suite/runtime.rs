@@ -16,14 +16,24 @@ fn level(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 4]) -> Level {
             rgba.extend(f(x, y));
         }
     }
-    Level { width: w, height: h, rgba }
+    Level {
+        width: w,
+        height: h,
+        rgba,
+    }
 }
 
 #[test]
 fn mipmaps_average_in_linear_light() {
     // Black and white texels average to linear 0.5, which is sRGB 188 — not 128, which a
     // filter on the stored bytes would give (a classic too-dark mip chain).
-    let base = level(2, 2, |x, y| if (x + y) % 2 == 0 { [0, 0, 0, 255] } else { [255, 255, 255, 255] });
+    let base = level(2, 2, |x, y| {
+        if (x + y) % 2 == 0 {
+            [0, 0, 0, 255]
+        } else {
+            [255, 255, 255, 255]
+        }
+    });
     let t = Texels::new_2d(base).with_mipmaps();
     assert_eq!(t.mip_levels(), 2);
     assert_eq!(t.layers[0][1].rgba, vec![188, 188, 188, 255]);
@@ -31,10 +41,15 @@ fn mipmaps_average_in_linear_light() {
 
 #[test]
 fn a_full_mip_chain_takes_four_thirds_of_the_base_level() {
-    let t = Procedural::Checker { size: 256, squares: 8, a: (1.0, 1.0, 1.0), b: (0.0, 0.0, 0.0) }
-        .generate()
-        .expect("checker")
-        .with_mipmaps();
+    let t = Procedural::Checker {
+        size: 256,
+        squares: 8,
+        a: (1.0, 1.0, 1.0),
+        b: (0.0, 0.0, 0.0),
+    }
+    .generate()
+    .expect("checker")
+    .with_mipmaps();
     assert_eq!(t.mip_levels(), 9);
     let ratio = t.bytes() as f64 / t.base_bytes() as f64;
     assert!((ratio - 4.0 / 3.0).abs() < 0.001, "{ratio}");
@@ -42,7 +57,11 @@ fn a_full_mip_chain_takes_four_thirds_of_the_base_level() {
     let odd = Texels::new_2d(level(7, 3, |_, _| [9, 9, 9, 255])).with_mipmaps();
     let sizes: Vec<(u32, u32)> = odd.layers[0].iter().map(|l| (l.width, l.height)).collect();
     assert_eq!(sizes, [(7, 3), (3, 1), (1, 1)]);
-    assert!(odd.layers[0].iter().all(|l| l.rgba.chunks(4).all(|p| p == [9, 9, 9, 255])));
+    assert!(
+        odd.layers[0]
+            .iter()
+            .all(|l| l.rgba.chunks(4).all(|p| p == [9, 9, 9, 255]))
+    );
 }
 
 #[test]
@@ -50,7 +69,13 @@ fn image_files_load_bottom_row_first_as_in_gl() {
     let dir = tempfile::tempdir().expect("temp dir");
     let path = dir.path().join("two_rows.png");
     // Top row red, bottom row blue, as stored in the file.
-    let rgba = [[255, 0, 0, 255], [255, 0, 0, 255], [0, 0, 255, 255], [0, 0, 255, 255]].concat();
+    let rgba = [
+        [255, 0, 0, 255],
+        [255, 0, 0, 255],
+        [0, 0, 255, 255],
+        [0, 0, 255, 255],
+    ]
+    .concat();
     image::save_buffer(&path, &rgba, 2, 2, image::ExtendedColorType::Rgba8).expect("png");
     let t = texture::load_2d(&path).expect("loads");
     // t = 0 (row 0) is the picture's bottom: blue.
@@ -88,9 +113,21 @@ fn a_cube_cross_and_six_faces_give_the_same_cube_map() {
     image::save_buffer(&p, &cross, 32, 24, image::ExtendedColorType::Rgba8).expect("png");
     assert_eq!(texture::load_cube_cross(&p).expect("cross"), cube);
 
-    image::save_buffer(&p, &cross[..32 * 20 * 4], 32, 20, image::ExtendedColorType::Rgba8).expect("png");
-    let err = texture::load_cube_cross(&p).expect_err("not 4:3").to_string();
-    assert!(err.contains("a horizontal cross is 4 × 3 square faces; this image is 32×20"), "{err}");
+    image::save_buffer(
+        &p,
+        &cross[..32 * 20 * 4],
+        32,
+        20,
+        image::ExtendedColorType::Rgba8,
+    )
+    .expect("png");
+    let err = texture::load_cube_cross(&p)
+        .expect_err("not 4:3")
+        .to_string();
+    assert!(
+        err.contains("a horizontal cross is 4 × 3 square faces; this image is 32×20"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -113,11 +150,21 @@ fn procedural_cube_faces_differ_and_the_sky_is_continuous() {
     assert_eq!(t.kind, TextureKind::Cube);
     for a in 0..6 {
         for b in a + 1..6 {
-            assert_ne!(t.layers[a][0].rgba, t.layers[b][0].rgba, "faces {a} and {b}");
+            assert_ne!(
+                t.layers[a][0].rgba, t.layers[b][0].rgba,
+                "faces {a} and {b}"
+            );
         }
     }
     assert!(Procedural::Grid { size: 0, cells: 1 }.generate().is_err());
-    assert!(Procedural::Grid { size: 100_000, cells: 1 }.generate().is_err());
+    assert!(
+        Procedural::Grid {
+            size: 100_000,
+            cells: 1
+        }
+        .generate()
+        .is_err()
+    );
 }
 
 /// Checks that a closed mesh's faces point away from the origin (CCW seen from outside).
@@ -135,13 +182,35 @@ fn built_in_shapes_face_outward_with_unit_normals_and_tangents() {
     let dir = std::path::Path::new(".");
     for shape in [
         MeshSource::Cube { size: 2.0 },
-        MeshSource::Sphere { radius: 1.0, segments: 16, rings: 8 },
-        MeshSource::Cylinder { radius: 1.0, height: 2.0, segments: 12, caps: true },
-        MeshSource::Barrel { radius: 1.0, height: 1.0 },
-        MeshSource::Plane { size: 2.0, repeat: 3.0 },
-        MeshSource::Torus { major: 1.0, minor: 0.25, segments: 16, sides: 8 },
+        MeshSource::Sphere {
+            radius: 1.0,
+            segments: 16,
+            rings: 8,
+        },
+        MeshSource::Cylinder {
+            radius: 1.0,
+            height: 2.0,
+            segments: 12,
+            caps: true,
+        },
+        MeshSource::Barrel {
+            radius: 1.0,
+            height: 1.0,
+        },
+        MeshSource::Plane {
+            size: 2.0,
+            repeat: 3.0,
+        },
+        MeshSource::Torus {
+            major: 1.0,
+            minor: 0.25,
+            segments: 16,
+            sides: 8,
+        },
     ] {
-        let m = shape.build(dir).unwrap_or_else(|e| panic!("{shape:?}: {e}"));
+        let m = shape
+            .build(dir)
+            .unwrap_or_else(|e| panic!("{shape:?}: {e}"));
         assert!(m.triangle_count() > 0);
         if !matches!(shape, MeshSource::Torus { .. } | MeshSource::Plane { .. }) {
             assert!(outward(&m), "{shape:?} has an inward face");
@@ -150,14 +219,25 @@ fn built_in_shapes_face_outward_with_unit_normals_and_tangents() {
         let tangents = m.tangents.as_ref().expect("tangents");
         for (n, t) in normals.iter().zip(tangents) {
             assert!((n.length() - 1.0).abs() < 1e-4, "{shape:?}: normal {n}");
-            assert!(t.truncate().dot(*n).abs() < 1e-4, "{shape:?}: tangent not orthogonal");
+            assert!(
+                t.truncate().dot(*n).abs() < 1e-4,
+                "{shape:?}: tangent not orthogonal"
+            );
             assert!(t.w == 1.0 || t.w == -1.0);
         }
     }
-    let err = MeshSource::Sphere { radius: -1.0, segments: 8, rings: 4 }
-        .build(dir)
-        .expect_err("negative radius");
-    assert!(err.to_string().contains("radius must be positive and finite, not -1"), "{err}");
+    let err = MeshSource::Sphere {
+        radius: -1.0,
+        segments: 8,
+        rings: 4,
+    }
+    .build(dir)
+    .expect_err("negative radius");
+    assert!(
+        err.to_string()
+            .contains("radius must be positive and finite, not -1"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -166,11 +246,18 @@ fn obj_files_load_and_get_normals() {
     let obj = "# a quad without normals or texture coordinates\n\
                v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
     std::fs::write(dir.path().join("quad.obj"), obj).expect("write");
-    let mut m = MeshSource::Obj("quad.obj".into()).build(dir.path()).expect("loads");
+    let mut m = MeshSource::Obj("quad.obj".into())
+        .build(dir.path())
+        .expect("loads");
     assert_eq!(m.triangle_count(), 2);
     assert!(m.normals.is_none() && m.texcoords.is_none());
     m.compute_normals();
-    assert!(m.normals.expect("normals").iter().all(|n| (*n - Vec3::Z).length() < 1e-6));
+    assert!(
+        m.normals
+            .expect("normals")
+            .iter()
+            .all(|n| (*n - Vec3::Z).length() < 1e-6)
+    );
 
     std::fs::write(dir.path().join("bad.obj"), "v 0 0 0\nf 1 2 3\n").expect("write");
     assert!(MeshSource::Obj("bad.obj".into()).build(dir.path()).is_err());
@@ -193,7 +280,13 @@ fn widest_u(m: &Mesh) -> f32 {
 fn the_seam_fix_duplicates_vertices_where_atan_wraps() {
     let dir = std::path::Path::new(".");
     for texgen in [TexGen::Spherical, TexGen::Cylindrical { height: 2.0 }] {
-        let mesh = MeshSource::Sphere { radius: 1.0, segments: 12, rings: 6 }.build(dir).expect("sphere");
+        let mesh = MeshSource::Sphere {
+            radius: 1.0,
+            segments: 12,
+            rings: 6,
+        }
+        .build(dir)
+        .expect("sphere");
         let mut broken = mesh.clone();
         broken.generate_texcoords(texgen, false);
         // Without the fix, the triangles across the seam sweep almost the whole texture.
@@ -203,12 +296,27 @@ fn the_seam_fix_duplicates_vertices_where_atan_wraps() {
         assert!(fixed.positions.len() > mesh.positions.len());
         // With it, no triangle spans more than its own angle (one segment, 1/12 of a turn),
         // except around the poles, which take the mean of their neighbours.
-        assert!(widest_u(&fixed) <= 1.0 / 12.0 + 1e-4, "{texgen:?}: {}", widest_u(&fixed));
-        assert!(fixed.texcoords.as_ref().expect("uv").iter().all(|uv| uv.is_finite()));
+        assert!(
+            widest_u(&fixed) <= 1.0 / 12.0 + 1e-4,
+            "{texgen:?}: {}",
+            widest_u(&fixed)
+        );
+        assert!(
+            fixed
+                .texcoords
+                .as_ref()
+                .expect("uv")
+                .iter()
+                .all(|uv| uv.is_finite())
+        );
     }
     // The generated u matches atan(y, x) / 2π + 0.5.
     let mut m = Mesh {
-        positions: vec![Vec3::new(0.0, 1.0, 0.0), Vec3::new(-1.0, 0.0, 0.5), Vec3::new(0.0, 0.0, 1.0)],
+        positions: vec![
+            Vec3::new(0.0, 1.0, 0.0),
+            Vec3::new(-1.0, 0.0, 0.5),
+            Vec3::new(0.0, 0.0, 1.0),
+        ],
         indices: vec![0, 1, 2],
         ..Default::default()
     };
@@ -228,7 +336,12 @@ fn degenerate_triangles_get_finite_normals() {
     m.compute_normals();
     m.texcoords = Some(vec![glam::Vec2::ZERO; 3]);
     m.compute_tangents();
-    assert!(m.normals.expect("normals").iter().all(|n| n.is_finite() && (n.length() - 1.0).abs() < 1e-6));
+    assert!(
+        m.normals
+            .expect("normals")
+            .iter()
+            .all(|n| n.is_finite() && (n.length() - 1.0).abs() < 1e-6)
+    );
     assert!(m.tangents.expect("tangents").iter().all(|t| t.is_finite()));
 }
 
@@ -241,16 +354,35 @@ fn uniforms_are_laid_out_as_the_bundle_says_and_checked_by_name_and_type() {
     .expect("gloss_map compiles");
     let block = out.bundle.uniform_block.as_ref().expect("a uniform block");
     let mut u = effectc_runtime::uniforms::Uniforms::new("gloss_map", Some(block));
-    let offset = |name: &str| block.members.iter().find(|m| m.name == name).expect(name).offset as usize;
+    let offset = |name: &str| {
+        block
+            .members
+            .iter()
+            .find(|m| m.name == name)
+            .expect(name)
+            .offset as usize
+    };
     // Defaults are in place.
     let shininess = offset("shininess");
     assert_eq!(&u.bytes()[shininess..shininess + 4], &32f32.to_le_bytes());
     u.set("shininess", &Value::Float(7.5)).expect("a float");
     assert_eq!(&u.bytes()[shininess..shininess + 4], &7.5f32.to_le_bytes());
-    let err = u.set("shininess", &Value::Int(3)).expect_err("wrong type").to_string();
-    assert_eq!(err, "effect `gloss_map`: uniform `shininess` is a float, but a int was given");
-    let err = u.set("glossines", &Value::Float(1.0)).expect_err("unknown").to_string();
-    assert!(err.starts_with("effect `gloss_map` has no uniform `glossines` (it has: modelToWorld,"), "{err}");
+    let err = u
+        .set("shininess", &Value::Int(3))
+        .expect_err("wrong type")
+        .to_string();
+    assert_eq!(
+        err,
+        "effect `gloss_map`: uniform `shininess` is a float, but a int was given"
+    );
+    let err = u
+        .set("glossines", &Value::Float(1.0))
+        .expect_err("unknown")
+        .to_string();
+    assert!(
+        err.starts_with("effect `gloss_map` has no uniform `glossines` (it has: modelToWorld,"),
+        "{err}"
+    );
 
     // RotationOnly-style view: the semantics write whole matrices, column-major.
     let m = glam::Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0));
@@ -264,11 +396,34 @@ fn uniforms_are_laid_out_as_the_bundle_says_and_checked_by_name_and_type() {
         viewport: (1.0, 1.0),
     });
     let o = offset("modelToWorld") + 48;
-    assert_eq!(&u.bytes()[o..o + 12], bytemuck_floats(&[1.0, 2.0, 3.0]).as_slice());
+    assert_eq!(
+        &u.bytes()[o..o + 12],
+        bytemuck_floats(&[1.0, 2.0, 3.0]).as_slice()
+    );
     let c = offset("cameraPosition");
-    assert_eq!(&u.bytes()[c..c + 12], bytemuck_floats(&[4.0, 5.0, 6.0]).as_slice());
+    assert_eq!(
+        &u.bytes()[c..c + 12],
+        bytemuck_floats(&[4.0, 5.0, 6.0]).as_slice()
+    );
 }
 
 fn bytemuck_floats(v: &[f32]) -> Vec<u8> {
     v.iter().flat_map(|f| f.to_le_bytes()).collect()
+}
+
+#[test]
+fn the_readme_scene_example_parses() {
+    let readme =
+        std::fs::read_to_string(crate::common::at_root().join("README.md")).expect("README");
+    let start = readme
+        .find("```ron\nScene(")
+        .expect("a ```ron scene block in the README")
+        + 7;
+    let end = start + readme[start..].find("```").expect("end of the block");
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("readme.ron");
+    std::fs::write(&path, &readme[start..end]).expect("write");
+    let scene = effectc_runtime::scene::SceneFile::read(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(scene.objects.len(), 1);
+    assert_eq!(scene.output.msaa, 4);
 }
