@@ -17,6 +17,7 @@ pub mod diag;
 pub mod effect;
 pub mod glsl;
 pub mod limits;
+pub mod numeric;
 pub mod plan;
 mod reflect;
 
@@ -513,6 +514,8 @@ fn compile_stages(
     let mut compiled = Vec::new();
     let mut legalized = Vec::new();
     let mut renames = Vec::new();
+    // Per compiled stage: the line map of its legalized text and that text's file id.
+    let mut printed_stages = Vec::new();
     for (stage, input) in stages {
         match input {
             StageInput::Glsl(parsed) => {
@@ -541,6 +544,7 @@ fn compile_stages(
                         legalized.push((stage, printed.text.clone()));
                         renames.push((stage, names));
                         compiled.push((stage, c));
+                        printed_stages.push((stage, Some(printed), file));
                     }
                     Err(mut e) => diags.append(&mut e),
                 }
@@ -555,7 +559,10 @@ fn compile_stages(
                 let result = backend::parse_wgsl(&text, file)
                     .and_then(|m| backend::compile(m, stage, options.targets, None, file));
                 match result {
-                    Ok(c) => compiled.push((stage, c)),
+                    Ok(c) => {
+                        compiled.push((stage, c));
+                        printed_stages.push((stage, None, file));
+                    }
                     Err(mut e) => diags.append(&mut e),
                 }
             }
@@ -567,6 +574,13 @@ fn compile_stages(
             sources,
         });
     }
+
+    let lint_input: Vec<_> = compiled
+        .iter()
+        .zip(&printed_stages)
+        .map(|((stage, c), (_, printed, file))| (*stage, &c.module, printed.as_ref(), *file))
+        .collect();
+    numeric::lint(&lint_input, &mut diags);
 
     let reflected = reflect::reflect(
         effect.map(|(e, _)| e),

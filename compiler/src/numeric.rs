@@ -1,0 +1,315 @@
+//! Numeric lints: patterns in the compiled naga IR that give NaN, lose precision or change the
+//! result without any error.
+//!
+//! Consumes the compiled modules of an effect (with the legalized text's line map, to put the
+//! warning on the user's line); produces warnings:
+//!
+//! - W0020 `asin`/`acos` of a value not clamped to [−1, 1]: rounding makes `z / length(p)`
+//!   1 + ε at a pole, and asin(1 + ε) is NaN.
+//! - W0021 `atan(y / x)` where `atan(y, x)` is meant: the quotient loses the quadrant and is
+//!   infinite at x = 0.
+//! - W0022 `reflect(I, N)` with an `N` that is not normalised: reflect assumes a unit normal.
+//! - W0023 a varying normalised in the vertex stage and used by `dot`, `reflect`, `refract`,
+//!   `faceforward` or `length` in the fragment stage without being normalised again:
+//!   interpolation shortens unit vectors between the vertices. (A lookup direction for a cube
+//!   map is not flagged: its length does not matter.)
+
+use naga::{Expression, Function, Handle, MathFunction, Module, Statement};
+
+use crate::diag::{Diagnostic, Span};
+use crate::glsl::analyze::Stage;
+use crate::glsl::show::Printed;
+
+/// Runs every numeric lint on the stages of one effect.
+pub fn lint(stages: &[(Stage, &Module, Option<&Printed>, usize)], diags: &mut Vec<Diagnostic>) {
+    let mut normalized_varyings = Vec::new();
+    for (stage, module, _, _) in stages {
+        if *stage == Stage::Vertex {
+            normalized_varyings = varyings_normalized(module);
+        }
+    }
+    for (stage, module, printed, file) in stages {
+        for (_, f) in module.functions.iter() {
+            let cx = Cx { module, f };
+            for (h, e) in f.expressions.iter() {
+                let Expression::Math { fun, arg, arg1, .. } = *e else {
+                    continue;
+                };
+                let at = |d: Diagnostic| located(d, f, h, *printed, *file);
+                match fun {
+                    MathFunction::Asin | MathFunction::Acos if !cx.clamped(arg, 0) => {
+                        let name = if fun == MathFunction::Asin {
+                            "asin"
+                        } else {
+                            "acos"
+                        };
+                        diags.push(at(Diagnostic::warning(
+                            "W0020",
+                            format!("`{name}` of a value that is not clamped to [-1, 1]"),
+                        )
+                        .with_note(format!(
+                            "rounding can take a ratio such as z / length(p) to 1 + ε, and {name}(1 + ε) is NaN: write {name}(clamp(x, -1.0, 1.0))"
+                        ))));
+                    }
+                    MathFunction::Atan
+                        if matches!(
+                            f.expressions[arg],
+                            Expression::Binary {
+                                op: naga::BinaryOperator::Divide,
+                                ..
+                            }
+                        ) =>
+                    {
+                        diags.push(at(Diagnostic::warning(
+                            "W0021",
+                            "`atan(y / x)` loses the quadrant and divides by zero at x = 0",
+                        )
+                        .with_note(
+                            "write atan(y, x): it covers the whole circle and is defined at x = 0",
+                        )));
+                    }
+                    MathFunction::Reflect => {
+                        if let Some(n) = arg1
+                            && !cx.normalized(n, 0)
+                        {
+                            diags.push(at(Diagnostic::warning(
+                                "W0022",
+                                "`reflect` with a normal that is not normalised",
+                            )
+                            .with_note("reflect(I, N) = I - 2 dot(N, I) N assumes |N| = 1; write reflect(I, normalize(N))")));
+                        }
+                    }
+                    _ => {}
+                }
+                if *stage == Stage::Fragment
+                    && matches!(
+                        fun,
+                        MathFunction::Dot
+                            | MathFunction::Reflect
+                            | MathFunction::Refract
+                            | MathFunction::FaceForward
+                            | MathFunction::Length
+                    )
+                {
+                    for a in [Some(arg), arg1].into_iter().flatten() {
+                        if let Some(name) = cx.raw_global(a, 0)
+                            && normalized_varyings.contains(&name)
+                        {
+                            diags.push(at(Diagnostic::warning(
+                                "W0023",
+                                format!("the varying `{name}` is normalised per vertex but used here without normalising it again"),
+                            )
+                            .with_note("interpolating unit vectors gives shorter ones between the vertices; write normalize(...) in the fragment stage")));
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn located(
+    d: Diagnostic,
+    f: &Function,
+    h: Handle<Expression>,
+    printed: Option<&Printed>,
+    file: usize,
+) -> Diagnostic {
+    let Some(range) = span_of(f, h, 0) else {
+        return d;
+    };
+    match printed.and_then(|p| p.origin(range.start)) {
+        Some(origin) => d.with_primary(Some(origin), "here"),
+        None => d.with_primary(Some(Span::new(file, range)), "here"),
+    }
+}
+
+/// The expression's span; naga's GLSL frontend gives built-in calls none, so for those the
+/// first argument's (which is on the same line).
+fn span_of(f: &Function, h: Handle<Expression>, depth: usize) -> Option<std::ops::Range<usize>> {
+    if let Some(r) = f
+        .expressions
+        .get_span(h)
+        .to_range()
+        .filter(|r| !r.is_empty())
+    {
+        return Some(r);
+    }
+    match f.expressions[h] {
+        Expression::Math { arg, arg1, .. } if depth < DEPTH => {
+            span_of(f, arg, depth + 1).or_else(|| arg1.and_then(|a| span_of(f, a, depth + 1)))
+        }
+        _ => None,
+    }
+}
+
+/// Names of the vertex stage's private globals (its outputs, as naga's GLSL frontend writes
+/// them) that are only ever assigned `normalize(...)`.
+fn varyings_normalized(module: &Module) -> Vec<String> {
+    let mut out = Vec::new();
+    for (g, var) in module.global_variables.iter() {
+        if var.space != naga::AddressSpace::Private {
+            continue;
+        }
+        let Some(name) = &var.name else { continue };
+        let mut stores = 0;
+        let mut all_normalized = true;
+        for (_, f) in module.functions.iter() {
+            let cx = Cx { module, f };
+            for_each_store(&f.body, &mut |pointer, value| {
+                if matches!(f.expressions[pointer], Expression::GlobalVariable(h) if h == g) {
+                    stores += 1;
+                    all_normalized &= cx.normalized(value, 0);
+                }
+            });
+        }
+        if stores > 0 && all_normalized {
+            out.push(name.clone());
+        }
+    }
+    out
+}
+
+fn for_each_store(block: &naga::Block, f: &mut dyn FnMut(Handle<Expression>, Handle<Expression>)) {
+    for s in block.iter() {
+        match s {
+            Statement::Store { pointer, value } => f(*pointer, *value),
+            Statement::Block(b) => for_each_store(b, f),
+            Statement::If { accept, reject, .. } => {
+                for_each_store(accept, f);
+                for_each_store(reject, f);
+            }
+            Statement::Loop {
+                body, continuing, ..
+            } => {
+                for_each_store(body, f);
+                for_each_store(continuing, f);
+            }
+            Statement::Switch { cases, .. } => {
+                for c in cases {
+                    for_each_store(&c.body, f);
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+struct Cx<'a> {
+    module: &'a Module,
+    f: &'a Function,
+}
+
+/// How far a value is followed through local variables (GLSL's `vec3 N = normalize(n);`).
+const DEPTH: usize = 8;
+
+impl Cx<'_> {
+    /// The values stored into a local variable (and its initialiser).
+    fn local_values(&self, lv: Handle<naga::LocalVariable>) -> Vec<Handle<Expression>> {
+        let mut values: Vec<Handle<Expression>> =
+            self.f.local_variables[lv].init.into_iter().collect();
+        for_each_store(&self.f.body, &mut |pointer, value| {
+            if matches!(self.f.expressions[pointer], Expression::LocalVariable(h) if h == lv) {
+                values.push(value);
+            }
+        });
+        values
+    }
+
+    /// Whether every value `e` can be is a property `p` of its defining expression, looking
+    /// through loads of local variables.
+    fn all_through_locals(
+        &self,
+        e: Handle<Expression>,
+        depth: usize,
+        p: &dyn Fn(&Self, Handle<Expression>, usize) -> bool,
+    ) -> Option<bool> {
+        if depth > DEPTH {
+            return Some(false);
+        }
+        if let Expression::Load { pointer } = self.f.expressions[e]
+            && let Expression::LocalVariable(lv) = self.f.expressions[pointer]
+        {
+            let values = self.local_values(lv);
+            return Some(!values.is_empty() && values.iter().all(|v| p(self, *v, depth + 1)));
+        }
+        None
+    }
+
+    fn normalized(&self, e: Handle<Expression>, depth: usize) -> bool {
+        if let Some(r) = self.all_through_locals(e, depth, &|cx, v, d| cx.normalized(v, d)) {
+            return r;
+        }
+        match self.f.expressions[e] {
+            Expression::Math {
+                fun: MathFunction::Normalize | MathFunction::FaceForward,
+                ..
+            } => true,
+            // reflect of unit vectors is a unit vector.
+            Expression::Math {
+                fun: MathFunction::Reflect,
+                arg,
+                arg1: Some(n),
+                ..
+            } => self.normalized(arg, depth + 1) && self.normalized(n, depth + 1),
+            Expression::Unary {
+                op: naga::UnaryOperator::Negate,
+                expr,
+            } => self.normalized(expr, depth + 1),
+            // A parameter is whatever the callers pass: not known here, so not flagged.
+            Expression::FunctionArgument(_) => true,
+            _ => false,
+        }
+    }
+
+    fn clamped(&self, e: Handle<Expression>, depth: usize) -> bool {
+        if let Some(r) = self.all_through_locals(e, depth, &|cx, v, d| cx.clamped(v, d)) {
+            return r;
+        }
+        match self.f.expressions[e] {
+            Expression::Math {
+                fun:
+                    MathFunction::Clamp | MathFunction::Saturate | MathFunction::Min | MathFunction::Max,
+                ..
+            } => true,
+            Expression::Literal(l) => match l {
+                naga::Literal::F32(v) => (-1.0..=1.0).contains(&v),
+                naga::Literal::F64(v) => (-1.0..=1.0).contains(&v),
+                _ => false,
+            },
+            Expression::Unary {
+                op: naga::UnaryOperator::Negate,
+                expr,
+            } => self.clamped(expr, depth + 1),
+            Expression::FunctionArgument(_) => true,
+            // Trigonometric values are within [-1, 1] already.
+            Expression::Math {
+                fun: MathFunction::Sin | MathFunction::Cos,
+                ..
+            } => true,
+            _ => false,
+        }
+    }
+
+    /// The name of the global `e` loads, directly or through a local copy, without any
+    /// operation in between.
+    fn raw_global(&self, e: Handle<Expression>, depth: usize) -> Option<String> {
+        if depth > DEPTH {
+            return None;
+        }
+        let Expression::Load { pointer } = self.f.expressions[e] else {
+            return None;
+        };
+        match self.f.expressions[pointer] {
+            Expression::GlobalVariable(g) => self.module.global_variables[g].name.clone(),
+            Expression::LocalVariable(lv) => {
+                let values = self.local_values(lv);
+                match values.as_slice() {
+                    [one] => self.raw_global(*one, depth + 1),
+                    _ => None,
+                }
+            }
+            _ => None,
+        }
+    }
+}
