@@ -28,6 +28,12 @@ pub struct RenderArgs {
     /// Which compiled shaders wgpu is given: wgsl or spirv.
     #[arg(long, default_value = "wgsl")]
     via: Via,
+    /// Render with the CPU reference renderer instead of wgpu (ground truth; slow).
+    #[arg(long)]
+    reference: bool,
+    /// The reference's samples per pixel are N × N.
+    #[arg(long, default_value_t = 8)]
+    samples: u32,
 }
 
 pub fn run(args: &RenderArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
@@ -45,6 +51,25 @@ pub fn run(args: &RenderArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
 }
 
 fn render(args: &RenderArgs) -> effectc_runtime::Result<String> {
+    if args.reference {
+        let file = scene::SceneFile::read(&args.scene)?;
+        let options = effectc_runtime::reference::Options {
+            samples: args.samples,
+            width: args.width,
+            height: args.height,
+        };
+        let frame = effectc_runtime::reference::render(&file, &args.scene, &options)?;
+        frame.save_png(&args.output)?;
+        return Ok(format!(
+            "rendered {} to {} ({}×{}, CPU reference, {}×{} samples per pixel)",
+            args.scene.display(),
+            args.output.display(),
+            frame.width,
+            frame.height,
+            options.samples.clamp(1, 64),
+            options.samples.clamp(1, 64)
+        ));
+    }
     let gpu = Gpu::new(args.backend)?;
     let options = scene::Options {
         via: args.via,

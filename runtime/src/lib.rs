@@ -16,6 +16,7 @@ pub mod error;
 pub mod frame;
 pub mod gpu;
 pub mod mesh;
+pub mod reference;
 pub mod render;
 pub mod scene;
 pub mod texture;

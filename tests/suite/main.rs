@@ -4,6 +4,7 @@
 //! `INSTA_UPDATE=always cargo test` (or `cargo insta review`) and commit the `.snap` files.
 
 mod acceptance;
+mod accuracy;
 mod bad;
 mod common;
 mod effects;

@@ -43,7 +43,7 @@ fn gpu_for(backend: Backend) -> Option<&'static Gpu> {
     }
 }
 
-fn gpu() -> Option<&'static Gpu> {
+pub fn gpu() -> Option<&'static Gpu> {
     gpu_for(Backend::Auto)
 }
 
@@ -109,6 +109,14 @@ fn flip(
     let map = nv_flip::flip(r, t, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
     let mut pool = nv_flip::FlipPool::from_image(&map);
     (pool.mean(), pool.get_percentile(0.99, false), map)
+}
+
+/// FLIP (mean, 99th percentile) of a frame against a reference frame.
+pub fn flip_frames(reference: &Frame, test: &Frame) -> (f32, f32) {
+    let r = image::RgbaImage::from_raw(reference.width, reference.height, reference.to_rgba8())
+        .expect("reference frame");
+    let (mean, p99, _) = flip(&r, &test.to_rgba8(), test.width, test.height);
+    (mean, p99)
 }
 
 fn failure_dir() -> PathBuf {

@@ -1,0 +1,121 @@
+//! Accuracy: GPU frames against the CPU reference renderer, and the hard cases
+//! (`*_stability_*`) that must stay numerically stable.
+
+use effectc_runtime::{ColorFormat, Frame, Scene, reference, scene};
+
+use crate::common::at_root;
+use crate::render::{flip_frames, gpu};
+
+/// The scenes the reference models, with the FLIP bound of the GPU frame against it
+/// (mean, 99th percentile): about 1.5 times what lavapipe measured (in the comment), so that a
+/// real regression fails while another rasterizer passes. The GPU filters with mip levels where
+/// the reference integrates the footprint (6 × 6 samples), and tessellates what the reference
+/// intersects exactly; each line says what dominates.
+const AGREEMENT: &[(&str, f32, f32, &str)] = &[
+    // measured 0.0131, 0.055
+    (
+        "skybox",
+        0.02,
+        0.1,
+        "bilinear against supersampled texels at the labels' edges",
+    ),
+    // measured 0.0261, 0.241
+    (
+        "texture",
+        0.04,
+        0.35,
+        "trilinear blur of the grid lines on the receding faces",
+    ),
+    // measured 0.0218, 0.252
+    (
+        "texgen_planar",
+        0.035,
+        0.35,
+        "trilinear blur of the grid lines",
+    ),
+    // measured 0.0239, 0.331
+    (
+        "texgen_cylindrical",
+        0.035,
+        0.45,
+        "48 flat segments against the true cylinder",
+    ),
+    // measured 0.0216, 0.274
+    (
+        "texgen_spherical",
+        0.035,
+        0.4,
+        "the pole, where the GPU's derivatives pick a coarse level",
+    ),
+    // measured 0.0285, 0.232
+    (
+        "cube_envmap",
+        0.045,
+        0.35,
+        "per-vertex reflection on a 24 × 12 sphere, the effect's own approximation",
+    ),
+    // measured 0.0246, 0.213
+    (
+        "cube_envmap_perpixel",
+        0.04,
+        0.3,
+        "interpolated normals of a 24 × 12 sphere",
+    ),
+    // measured 0.0193, 0.277
+    (
+        "sphere_envmap",
+        0.03,
+        0.4,
+        "the torus's tessellation and the sphere map's rim",
+    ),
+];
+
+pub fn reference_frame(name: &str, samples: u32) -> Frame {
+    let path = at_root().join(format!("effects/scenes/{name}.ron"));
+    let file = scene::SceneFile::read(&path).expect("scene");
+    reference::render(
+        &file,
+        &path,
+        &reference::Options {
+            samples,
+            ..Default::default()
+        },
+    )
+    .unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+#[test]
+fn gpu_frames_agree_with_the_reference() {
+    let Some(gpu) = gpu() else { return };
+    let mut failures = Vec::new();
+    for (name, max_mean, max_p99, why) in AGREEMENT {
+        let path = at_root().join(format!("effects/scenes/{name}.ron"));
+        let frame = Scene::load(gpu, &path, &Default::default())
+            .and_then(|mut s| s.render(gpu))
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let truth = reference_frame(name, 6);
+        let (mean, p99) = flip_frames(&truth, &frame);
+        eprintln!("{name}: GPU against reference: FLIP mean {mean:.4}, p99 {p99:.4}");
+        if mean > *max_mean || p99 > *max_p99 {
+            failures.push(format!("{name}: FLIP mean {mean:.4} (bound {max_mean}), p99 {p99:.4} (bound {max_p99}); the bound allows for {why}"));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Every component finite.
+pub fn assert_finite(frame: &Frame, what: &str) {
+    if let effectc_runtime::frame::Pixels::Rgba32F(p) = &frame.pixels {
+        let bad = p.iter().filter(|v| !v.is_finite()).count();
+        assert_eq!(bad, 0, "{what}: {bad} NaN or infinite components");
+    }
+}
+
+pub fn float_options(width: u32, height: u32) -> scene::Options {
+    scene::Options {
+        width: Some(width),
+        height: Some(height),
+        format: ColorFormat::Float32,
+        ..Default::default()
+    }
+}
