@@ -94,6 +94,8 @@ enum Command {
     },
     /// Render a scene headlessly to a PNG.
     Render(render::RenderArgs),
+    /// Render a scene under each quality setting and measure error against the reference and time.
+    Accuracy(render::AccuracyArgs),
 }
 
 /// Runs the command line. `args` includes the program name.
@@ -163,6 +165,7 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
     };
     let code = match cli.command {
         Command::Render(args) => render::run(&args, out, reporter.err),
+        Command::Accuracy(args) => render::run_accuracy(&args, out, reporter.err),
         Command::Compile { args, output } => compile_all(&args, Some(&output), &mut reporter),
         Command::Check { args } => compile_all(&args, None, &mut reporter),
         Command::Reflect {

@@ -99,3 +99,84 @@ fn render(args: &RenderArgs) -> effectc_runtime::Result<String> {
         r.resources()
     ))
 }
+
+#[derive(clap::Args)]
+pub struct AccuracyArgs {
+    /// The scene file (.ron); its effects must be ones the reference renderer models.
+    scene: PathBuf,
+    /// Output folder for accuracy.csv, accuracy.svg and the reference frame.
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Frames timed per setting (the median is reported).
+    #[arg(long, default_value_t = 31)]
+    frames: u32,
+    /// The reference's samples per pixel are N × N.
+    #[arg(long, default_value_t = 8)]
+    samples: u32,
+    /// Graphics API: vulkan, gl or auto.
+    #[arg(long, default_value = "auto")]
+    backend: Backend,
+}
+
+pub fn run_accuracy(args: &AccuracyArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
+    match accuracy(args) {
+        Ok(summary) => {
+            let _ = write!(out, "{summary}");
+            0
+        }
+        Err(e) => {
+            let _ = writeln!(err, "error: {e}");
+            1
+        }
+    }
+}
+
+fn accuracy(args: &AccuracyArgs) -> effectc_runtime::Result<String> {
+    use effectc_runtime::accuracy;
+    let gpu = Gpu::new(args.backend)?;
+    let options = accuracy::Options {
+        frames: args.frames,
+        samples: args.samples,
+    };
+    let (rows, truth) = accuracy::run(&gpu, &args.scene, &options)?;
+    let title = format!(
+        "{}: error against time ({})",
+        args.scene
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default(),
+        gpu.describe()
+    );
+    let svg = accuracy::plot_svg(&rows, &title)?;
+    let write_err = |e: std::io::Error| effectc_runtime::Error::Write {
+        path: args.output.clone(),
+        message: e.to_string(),
+    };
+    effectc_compiler::bundle::write_atomically(
+        &args.output,
+        &[
+            ("accuracy.csv".into(), accuracy::csv(&rows).into_bytes()),
+            ("accuracy.svg".into(), svg.into_bytes()),
+        ],
+    )
+    .map_err(write_err)?;
+    truth.save_png(&args.output.join("reference.png"))?;
+    let timing = if gpu
+        .adapter
+        .features()
+        .contains(wgpu::Features::TIMESTAMP_QUERY)
+    {
+        "GPU timestamps around the render pass"
+    } else {
+        "wall time of render and readback"
+    };
+    Ok(format!(
+        "{}\nmeasured on {}; frame time: median of {} frames, {timing}; reference: {}×{} samples per pixel\nwrote {}/accuracy.csv, accuracy.svg, reference.png\n",
+        accuracy::table(&rows),
+        gpu.describe(),
+        args.frames,
+        options.samples,
+        options.samples,
+        args.output.display()
+    ))
+}

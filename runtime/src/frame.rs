@@ -18,6 +18,8 @@ pub struct Frame {
     pub width: u32,
     pub height: u32,
     pub pixels: Pixels,
+    /// Time the GPU spent in the render pass, where the adapter has timestamp queries.
+    pub gpu_ms: Option<f64>,
 }
 
 impl Frame {

@@ -10,6 +10,7 @@
 //! binds) → [`render::render`] (draws → [`Frame`]). [`scene`] drives all of it from a RON file;
 //! [`gpu`] owns the device and turns wgpu's errors into [`Error`]s.
 
+pub mod accuracy;
 pub mod cube;
 pub mod effect;
 pub mod error;

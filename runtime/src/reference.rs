@@ -255,6 +255,7 @@ pub fn render(file: &SceneFile, path: &Path, options: &Options) -> Result<Frame>
         width,
         height,
         pixels: Pixels::Rgba32F(rows.concat()),
+        gpu_ms: None,
     })
 }
 

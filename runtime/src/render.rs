@@ -615,6 +615,15 @@ pub struct Attachments {
     depth: wgpu::Texture,
     readback: wgpu::Buffer,
     padded_row: u32,
+    timestamps: Option<Timestamps>,
+}
+
+/// Two timestamps around the render pass, resolved and read back with the frame.
+struct Timestamps {
+    queries: wgpu::QuerySet,
+    resolve: wgpu::Buffer,
+    readback: wgpu::Buffer,
+    period_ns: f32,
 }
 
 impl Attachments {
@@ -677,6 +686,30 @@ impl Attachments {
                     mapped_at_creation: false,
                 }),
                 padded_row,
+                timestamps: gpu
+                    .device
+                    .features()
+                    .contains(wgpu::Features::TIMESTAMP_QUERY)
+                    .then(|| Timestamps {
+                        queries: gpu.device.create_query_set(&wgpu::QuerySetDescriptor {
+                            label: Some("effectc pass time"),
+                            ty: wgpu::QueryType::Timestamp,
+                            count: 2,
+                        }),
+                        resolve: gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                            label: Some("effectc pass time"),
+                            size: 16,
+                            usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+                            mapped_at_creation: false,
+                        }),
+                        readback: gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                            label: Some("effectc pass time"),
+                            size: 16,
+                            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                            mapped_at_creation: false,
+                        }),
+                        period_ns: gpu.queue.get_timestamp_period(),
+                    }),
             }
         })
     }
@@ -748,7 +781,13 @@ pub fn render(
                     }),
                     stencil_ops: None,
                 }),
-                timestamp_writes: None,
+                timestamp_writes: attachments.timestamps.as_ref().map(|t| {
+                    wgpu::RenderPassTimestampWrites {
+                        query_set: &t.queries,
+                        beginning_of_pass_write_index: Some(0),
+                        end_of_pass_write_index: Some(1),
+                    }
+                }),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
@@ -782,6 +821,10 @@ pub fn render(
                 depth_or_array_layers: 1,
             },
         );
+        if let Some(t) = &attachments.timestamps {
+            encoder.resolve_query_set(&t.queries, 0..2, &t.resolve, 0);
+            encoder.copy_buffer_to_buffer(&t.resolve, 0, &t.readback, 0, 16);
+        }
         gpu.queue.submit([encoder.finish()]);
     });
     // A pipeline built for another target shows up here as a validation error.
@@ -795,7 +838,26 @@ fn read_back(gpu: &Gpu, a: &Attachments) -> Result<Frame> {
     slice.map_async(wgpu::MapMode::Read, move |r| {
         let _ = tx.send(r);
     });
+    let (ttx, trx) = std::sync::mpsc::channel();
+    if let Some(t) = &a.timestamps {
+        t.readback
+            .slice(..)
+            .map_async(wgpu::MapMode::Read, move |r| {
+                let _ = ttx.send(r);
+            });
+    }
     gpu.wait("reading the frame back")?;
+    let gpu_ms = a.timestamps.as_ref().and_then(|t| {
+        trx.recv_timeout(crate::gpu::GPU_TIMEOUT).ok()?.ok()?;
+        let ms = {
+            let view = t.readback.slice(..).get_mapped_range().ok()?;
+            let at =
+                |i: usize| u64::from_le_bytes(view[i * 8..i * 8 + 8].try_into().unwrap_or([0; 8]));
+            at(1).saturating_sub(at(0)) as f64 * f64::from(t.period_ns) / 1e6
+        };
+        t.readback.unmap();
+        Some(ms)
+    });
     match rx.recv_timeout(crate::gpu::GPU_TIMEOUT) {
         Ok(Ok(())) => {}
         Ok(Err(e)) => {
@@ -838,5 +900,6 @@ fn read_back(gpu: &Gpu, a: &Attachments) -> Result<Frame> {
         width: t.width,
         height: t.height,
         pixels,
+        gpu_ms,
     })
 }

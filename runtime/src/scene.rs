@@ -10,7 +10,7 @@ use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use effectc_compiler::effect::Value;
+use effectc_compiler::effect::{MagFilter, MinFilter, Value};
 use glam::{EulerRot, Mat4, Quat, Vec3};
 use serde::{Deserialize, Serialize};
 
@@ -254,6 +254,12 @@ pub struct Options {
     pub height: Option<u32>,
     pub msaa: Option<u32>,
     pub format: ColorFormat,
+    /// Replaces every texture's filters (min, mag, anisotropy), keeping wrap and LOD clamp;
+    /// mip chains are made for every texture. For accuracy ladders.
+    pub filter: Option<(MinFilter, MagFilter, u32)>,
+    /// Interpolates every float varying without perspective correction (`@interpolate(linear)`
+    /// in the WGSL); only with `Via::Wgsl`.
+    pub affine: bool,
 }
 
 /// What loading compiled.
@@ -339,10 +345,17 @@ impl Scene {
         }
         objects.extend(file.objects.iter().cloned());
 
+        if options.affine && options.via != Via::Wgsl {
+            return Err(Error::Invalid {
+                message: "affine interpolation is applied to the WGSL; render it via WGSL".into(),
+            });
+        }
         let mut loader = Loader {
             gpu,
             dir: &dir,
             via: options.via,
+            filter: options.filter,
+            affine: options.affine,
             target,
             pipelines: HashMap::new(),
             textures: HashMap::new(),
@@ -441,6 +454,8 @@ struct Loader<'a> {
     gpu: &'a Gpu,
     dir: &'a Path,
     via: Via,
+    filter: Option<(MinFilter, MagFilter, u32)>,
+    affine: bool,
     target: Target,
     pipelines: HashMap<(PathBuf, Vec<String>), Arc<Pipeline>>,
     textures: HashMap<(String, bool), Arc<Texture>>,
@@ -496,7 +511,21 @@ impl Loader<'_> {
         if let Some(p) = self.pipelines.get(&key) {
             return Ok(p.clone());
         }
-        let compiled = Arc::new(Effect::open(&path, &features)?);
+        let mut compiled = Effect::open(&path, &features)?;
+        if let Some((min, mag, anisotropy)) = self.filter {
+            for t in &mut compiled.bundle.textures {
+                t.sampler_state.min = min;
+                t.sampler_state.mag = mag;
+                t.sampler_state.anisotropy = anisotropy;
+                t.mipmaps = true;
+            }
+        }
+        if self.affine {
+            for s in &mut compiled.shaders {
+                s.wgsl = crate::accuracy::affine_wgsl(s.stage, &s.wgsl);
+            }
+        }
+        let compiled = Arc::new(compiled);
         let name = compiled.name().to_string();
         let pipeline = Arc::new(Pipeline::new(self.gpu, compiled, self.via, &self.target)?);
         self.report.variants.push(if features.is_empty() {

@@ -356,6 +356,19 @@ impl Procedural {
         }
     }
 
+    /// Changes the texture's size (for the accuracy ladder's texture-size settings).
+    pub fn set_size(&mut self, new: u32) {
+        match self {
+            Procedural::Checker { size, .. }
+            | Procedural::Grid { size, .. }
+            | Procedural::UvTest { size, .. }
+            | Procedural::Bumps { size, .. }
+            | Procedural::CubeTest { size }
+            | Procedural::Sky { size }
+            | Procedural::SkySphereMap { size } => *size = new,
+        }
+    }
+
     fn size(&self) -> u32 {
         match self {
             Procedural::Checker { size, .. }

@@ -119,3 +119,127 @@ pub fn float_options(width: u32, height: u32) -> scene::Options {
         ..Default::default()
     }
 }
+
+#[test]
+fn effectc_accuracy_writes_the_csv_and_the_plot() {
+    // The ladder's figures are measured, not asserted (they belong to the machine); this
+    // checks the command's output.
+    if gpu().is_none() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().to_string_lossy().into_owned();
+    let (code, stdout, err) = crate::common::effectc(&[
+        "accuracy",
+        "effects/scenes/checker_horizon.ron",
+        "-o",
+        &out,
+        "--frames",
+        "2",
+        "--samples",
+        "2",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let csv = std::fs::read_to_string(dir.path().join("accuracy.csv")).expect("accuracy.csv");
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("setting,flip_mean,psnr_db,max_error,frame_ms,relative_time")
+    );
+    let settings: Vec<&str> = lines.filter_map(|l| l.split(',').next()).collect();
+    for s in [
+        "nearest",
+        "linear",
+        "nearest_mipmap_nearest",
+        "linear_mipmap_nearest",
+        "nearest_mipmap_linear",
+        "linear_mipmap_linear",
+        "aniso2",
+        "aniso4",
+        "aniso8",
+        "aniso16",
+        "perspective",
+        "affine",
+        "msaa1",
+        "msaa4",
+        "texture64",
+        "texture256",
+        "texture1024",
+    ] {
+        assert!(settings.contains(&s), "{s} missing from {settings:?}");
+    }
+    let svg = std::fs::read_to_string(dir.path().join("accuracy.svg")).expect("accuracy.svg");
+    assert!(svg.starts_with("<svg") && svg.contains("Pareto frontier") && svg.contains("aniso16"));
+    assert!(stdout.contains("on the Pareto frontier"), "{stdout}");
+    // A scene the reference does not model is a clear error.
+    let (code, _, err) = crate::common::effectc(&[
+        "accuracy",
+        "effects/scenes/bump_map.ron",
+        "-o",
+        &out,
+        "--frames",
+        "1",
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("object `cube`: the reference renderer does not model effect `bump_map`"),
+        "{err}"
+    );
+}
+
+#[test]
+fn the_env_map_ladder_offers_vertex_fragment_cube_and_sphere() {
+    let names = |scene: &str| -> Vec<String> {
+        let file = scene::SceneFile::read(&at_root().join(format!("effects/scenes/{scene}.ron")))
+            .expect("scene");
+        effectc_runtime::accuracy::settings(&file)
+            .into_iter()
+            .map(|s| s.name)
+            .collect()
+    };
+    let per_vertex = names("cube_envmap");
+    let per_fragment = names("cube_envmap_perpixel");
+    for s in ["per_vertex", "per_fragment"] {
+        assert!(
+            per_vertex.iter().any(|n| n == s),
+            "{s} missing from {per_vertex:?}"
+        );
+        assert!(
+            per_fragment.iter().any(|n| n == s),
+            "{s} missing from {per_fragment:?}"
+        );
+    }
+    for s in ["cube", "sphere", "msaa4"] {
+        assert!(
+            per_fragment.iter().any(|n| n == s),
+            "{s} missing from {per_fragment:?}"
+        );
+    }
+    // The checker plane has no environment map: no such settings.
+    assert!(!names("checker_horizon").iter().any(|n| n == "sphere"));
+}
+
+#[test]
+fn affine_interpolation_qualifies_float_varyings_only() {
+    use effectc_compiler::Stage;
+    let vert = "struct VertexOutput {\n    @location(0) uv: vec2<f32>,\n    @location(1) @interpolate(flat) id: u32,\n    @builtin(position) gl_Position: vec4<f32>,\n}\n@vertex \nfn main(@location(0) position: vec3<f32>) -> VertexOutput {\n";
+    let out = effectc_runtime::accuracy::affine_wgsl(Stage::Vertex, vert);
+    assert!(
+        out.contains("@location(0) @interpolate(linear) uv: vec2<f32>"),
+        "{out}"
+    );
+    assert!(
+        out.contains("@location(1) @interpolate(flat) id: u32"),
+        "{out}"
+    );
+    assert!(
+        out.contains("fn main(@location(0) position: vec3<f32>)"),
+        "vertex inputs stay: {out}"
+    );
+    let frag = "fn main(@location(0) uv: vec2<f32>) -> FragmentOutput {\n";
+    let out = effectc_runtime::accuracy::affine_wgsl(Stage::Fragment, frag);
+    assert!(
+        out.contains("fn main(@location(0) @interpolate(linear) uv: vec2<f32>) -> FragmentOutput"),
+        "{out}"
+    );
+}
