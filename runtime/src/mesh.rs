@@ -37,8 +37,14 @@ pub enum MeshSource {
     Obj(String),
     /// Axis-aligned cube centred on the origin, each face mapped 0..1.
     Cube { size: f32 },
-    /// Square in the xy plane facing +z; `repeat` copies of the texture across it.
-    Plane { size: f32, repeat: f32 },
+    /// Square in the xy plane facing +z; `repeat` copies of the texture across it, made of
+    /// `segments × segments` cells (default 1).
+    Plane {
+        size: f32,
+        repeat: f32,
+        #[serde(default = "one_segment")]
+        segments: u32,
+    },
     /// Latitude/longitude sphere with poles on ±z.
     Sphere {
         radius: f32,
@@ -126,19 +132,22 @@ impl MeshSource {
                     );
                 }
             }
-            MeshSource::Plane { size, repeat } => {
+            MeshSource::Plane {
+                size,
+                repeat,
+                segments,
+            } => {
                 check(size, "size")?;
                 check(repeat, "repeat")?;
+                check_n(segments, 1, "segments")?;
                 let h = size * 0.5;
-                b.quad(
-                    [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(s, t)| {
-                        (
-                            Vec3::new((2.0 * s - 1.0) * h, (2.0 * t - 1.0) * h, 0.0),
-                            Vec3::Z,
-                            Vec2::new(s, t) * repeat,
-                        )
-                    }),
-                );
+                b.grid(segments, segments, |s, t| {
+                    (
+                        Vec3::new((2.0 * s - 1.0) * h, (2.0 * t - 1.0) * h, 0.0),
+                        Vec3::Z,
+                        Vec2::new(s, t) * repeat,
+                    )
+                });
             }
             MeshSource::Sphere {
                 radius,
@@ -223,6 +232,10 @@ impl MeshSource {
         mesh.compute_tangents();
         Ok(mesh)
     }
+}
+
+fn one_segment() -> u32 {
+    1
 }
 
 #[derive(Default)]
@@ -520,6 +533,47 @@ impl Mesh {
         if self.normals.is_some() {
             self.compute_tangents();
         }
+    }
+
+    /// Moves each triangle's texture coordinates by whole repeats so that the smallest is in
+    /// [0, 1) (copying vertices shared with triangles that move differently). Under `Repeat`
+    /// the texels are the same, and the derivatives too, but the values the rasterizer
+    /// interpolates stay small: at 10⁴ repeats an f32 coordinate has only about 10 bits left
+    /// for the position inside a repeat, and the texture visibly snaps to a coarse lattice.
+    /// It fixes nothing within a triangle that itself spans many repeats: subdivide first.
+    pub fn reduce_texcoords(&mut self) {
+        let Some(mut uvs) = self.texcoords.take() else {
+            return;
+        };
+        let mut copies: std::collections::HashMap<(u32, i64, i64), u32> = Default::default();
+        let mut indices = std::mem::take(&mut self.indices);
+        for t in indices.chunks_exact_mut(3) {
+            let lo = t
+                .iter()
+                .fold(Vec2::splat(f32::MAX), |m, &i| m.min(uvs[i as usize]));
+            if !lo.is_finite() {
+                continue;
+            }
+            let shift = lo.floor();
+            if shift == Vec2::ZERO {
+                continue;
+            }
+            let key = |i: u32| (i, shift.x as i64, shift.y as i64);
+            for k in t.iter_mut() {
+                let i = *k;
+                *k = match copies.get(&key(i)) {
+                    Some(&c) => c,
+                    None => {
+                        let uv = uvs[i as usize] - shift;
+                        let c = self.duplicate_vertex(i, &mut uvs, uv);
+                        copies.insert(key(i), c);
+                        c
+                    }
+                };
+            }
+        }
+        self.indices = indices;
+        self.texcoords = Some(uvs);
     }
 
     /// Appends a copy of vertex `i` with texture coordinate `uv`; returns its index.

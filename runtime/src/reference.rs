@@ -214,7 +214,7 @@ pub fn render(file: &SceneFile, path: &Path, options: &Options) -> Result<Frame>
 
     let cam = &file.camera;
     let aspect = f64::from(width) / f64::from(height);
-    let view = DMat4::look_at_rh(dvec3(cam.position), dvec3(cam.target), dvec3(cam.up));
+    let view = cam.world_to_view_f64();
     let eye = dvec3(cam.position);
     let view_inv = view.inverse();
     let tan_half = (f64::from(cam.fov_y).to_radians() * 0.5).tan();
@@ -481,7 +481,7 @@ fn intersect(shape: &MeshSource, o: DVec3, d: DVec3) -> Option<Hit> {
     match *shape {
         MeshSource::Sphere { radius, .. } => sphere(o, d, f64::from(radius)),
         MeshSource::Cube { size } => cube_hit(o, d, f64::from(size) * 0.5),
-        MeshSource::Plane { size, repeat } => {
+        MeshSource::Plane { size, repeat, .. } => {
             let h = f64::from(size) * 0.5;
             // One-sided, as the culled mesh is: seen from +z only.
             if d.z >= 0.0 || o.z <= 0.0 {

@@ -72,7 +72,13 @@ fn one() -> u32 {
 #[serde(deny_unknown_fields)]
 pub struct Camera {
     pub position: (f32, f32, f32),
+    /// The point looked at (default: the origin).
+    #[serde(default)]
     pub target: (f32, f32, f32),
+    /// The direction looked along, instead of `target`. Far from the origin a target cannot
+    /// say a direction precisely (at 10⁶ an f32 is only good to 0.06), a direction can.
+    #[serde(default)]
+    pub direction: Option<(f32, f32, f32)>,
     #[serde(default = "y_up")]
     pub up: (f32, f32, f32),
     /// Vertical field of view in degrees.
@@ -98,9 +104,22 @@ fn far() -> f32 {
 }
 
 impl Camera {
-    /// World to view: a right-handed look-at, the camera looking down its −z.
+    /// World to view: a right-handed look-at, the camera looking down its −z; computed in
+    /// f64, so that the rotation part does not lose precision far from the origin.
     pub fn world_to_view(&self) -> Mat4 {
-        Mat4::look_at_rh(self.position.into(), self.target.into(), self.up.into())
+        self.world_to_view_f64().as_mat4()
+    }
+
+    /// [`Camera::world_to_view`] in f64 (the reference renderer's).
+    pub fn world_to_view_f64(&self) -> glam::DMat4 {
+        let d =
+            |v: (f32, f32, f32)| glam::DVec3::new(f64::from(v.0), f64::from(v.1), f64::from(v.2));
+        let eye = d(self.position);
+        let dir = match self.direction {
+            Some(v) => d(v),
+            None => d(self.target) - eye,
+        };
+        glam::DMat4::look_to_rh(eye, dir.normalize_or(glam::DVec3::NEG_Z), d(self.up))
     }
 
     /// View to clip for WebGPU's depth range [0, 1] (OpenGL's is [−1, 1]; classic shaders
@@ -170,6 +189,10 @@ pub struct Object {
     /// Duplicate vertices along the texgen seam (off: shows the artifact).
     #[serde(default = "yes")]
     pub seam_fix: bool,
+    /// Shift each triangle's texture coordinates by whole repeats to keep them small
+    /// (precision at many repeats; see `Mesh::reduce_texcoords`).
+    #[serde(default)]
+    pub reduce_texcoords: bool,
 }
 
 fn yes() -> bool {
@@ -341,6 +364,7 @@ impl Scene {
                 transform: Transform::default(),
                 texgen: None,
                 seam_fix: true,
+                reduce_texcoords: false,
             });
         }
         objects.extend(file.objects.iter().cloned());
@@ -575,13 +599,19 @@ impl Loader<'_> {
     }
 
     fn mesh(&mut self, o: &Object) -> Result<Arc<GpuMesh>> {
-        let key = format!("{:?} {:?} {}", o.mesh, o.texgen, o.seam_fix);
+        let key = format!(
+            "{:?} {:?} {} {}",
+            o.mesh, o.texgen, o.seam_fix, o.reduce_texcoords
+        );
         if let Some(m) = self.meshes.get(&key) {
             return Ok(m.clone());
         }
         let mut mesh = o.mesh.build(self.dir)?;
         if let Some(g) = o.texgen {
             mesh.generate_texcoords(g, o.seam_fix);
+        }
+        if o.reduce_texcoords {
+            mesh.reduce_texcoords();
         }
         let m = Arc::new(GpuMesh::upload(self.gpu, &mesh, &o.name)?);
         self.meshes.insert(key, m.clone());

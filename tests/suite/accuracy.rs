@@ -116,6 +116,7 @@ pub fn float_options(width: u32, height: u32) -> scene::Options {
         width: Some(width),
         height: Some(height),
         format: ColorFormat::Float32,
+        msaa: Some(1),
         ..Default::default()
     }
 }

@@ -11,3 +11,4 @@ mod effects;
 mod legalizer;
 mod render;
 mod runtime;
+mod stability;

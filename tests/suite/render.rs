@@ -302,6 +302,7 @@ fn the_skybox_shows_the_face_it_looks_at() {
         s.set_camera(scene::Camera {
             position: eye,
             target: (eye.0 + dir.0, eye.1 + dir.1, eye.2 + dir.2),
+            direction: None,
             up: *up,
             fov_y: 60.0,
             near: 0.1,

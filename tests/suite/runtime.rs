@@ -200,6 +200,7 @@ fn built_in_shapes_face_outward_with_unit_normals_and_tangents() {
         MeshSource::Plane {
             size: 2.0,
             repeat: 3.0,
+            segments: 2,
         },
         MeshSource::Torus {
             major: 1.0,
