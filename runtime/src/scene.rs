@@ -460,6 +460,30 @@ impl Scene {
     }
 }
 
+/// The features an object's bindings call for: a texture bound to a unit that the effect
+/// declares only with feature `F` enables `F` (binding a gloss map selects the `GLOSS`
+/// variant). Read from the effect file; a bundle, compiled already, implies nothing.
+fn implied_features(effect: &Path, o: &Object) -> Vec<String> {
+    if effect.to_string_lossy().ends_with(".bundle.ron") {
+        return Vec::new();
+    }
+    let Ok(text) = std::fs::read_to_string(effect) else {
+        return Vec::new();
+    };
+    let mut sources = effectc_compiler::Sources::new();
+    let file = sources.add(effect.display().to_string(), text.clone());
+    let Ok(decl) = effectc_compiler::effect::parse(&text, file) else {
+        // The compile reports the problem, with its position.
+        return Vec::new();
+    };
+    decl.textures
+        .values()
+        .filter(|t| o.textures.contains_key(&t.unit))
+        .filter_map(|t| t.feature.clone())
+        .filter(|f| !f.starts_with('!'))
+        .collect()
+}
+
 fn count_effect_files(dir: &Path) -> usize {
     std::fs::read_dir(dir)
         .map(|entries| {
@@ -490,7 +514,9 @@ struct Loader<'a> {
 
 impl Loader<'_> {
     fn object(&mut self, o: &Object) -> Result<Draw> {
-        let pipeline = self.pipeline(&o.effect, &o.features)?;
+        let mut features = o.features.clone();
+        features.extend(implied_features(&self.dir.join(&o.effect), o));
+        let pipeline = self.pipeline(&o.effect, &features)?;
         let effect = pipeline.effect.clone();
         let name = effect.name().to_string();
 

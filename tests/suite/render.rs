@@ -531,3 +531,22 @@ fn a_broken_effect_the_scene_does_not_use_does_not_stop_it() {
         "{err}"
     );
 }
+
+#[test]
+fn binding_a_gloss_map_selects_the_gloss_variant() {
+    // No object of the gloss scene names a feature: the texture on unit 1 (declared with
+    // feature GLOSS) selects that variant for the left sphere; the right one gets the other.
+    if gpu().is_none() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("temp dir");
+    let png = dir.path().join("gloss.png");
+    let (code, out, err) = effectc(&[
+        "render",
+        "effects/scenes/gloss_map.ron",
+        "-o",
+        &png.to_string_lossy(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("1 of 12 effects loaded: gloss_map[GLOSS], gloss_map"), "{out}");
+}
