@@ -37,9 +37,18 @@ pub struct RenderArgs {
 }
 
 pub fn run(args: &RenderArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
-    match render(args) {
+    finish(render(args), out, err)
+}
+
+/// Prints the summary or the error; the exit code.
+fn finish(
+    result: effectc_runtime::Result<String>,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> u8 {
+    match result {
         Ok(summary) => {
-            let _ = writeln!(out, "{summary}");
+            let _ = writeln!(out, "{}", summary.trim_end());
             0
         }
         Err(e) => {
@@ -119,16 +128,7 @@ pub struct AccuracyArgs {
 }
 
 pub fn run_accuracy(args: &AccuracyArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
-    match accuracy(args) {
-        Ok(summary) => {
-            let _ = write!(out, "{summary}");
-            0
-        }
-        Err(e) => {
-            let _ = writeln!(err, "error: {e}");
-            1
-        }
-    }
+    finish(accuracy(args), out, err)
 }
 
 fn accuracy(args: &AccuracyArgs) -> effectc_runtime::Result<String> {
