@@ -41,11 +41,7 @@ pub fn run(args: &RenderArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
 }
 
 /// Prints the summary or the error; the exit code.
-fn finish(
-    result: effectc_runtime::Result<String>,
-    out: &mut dyn Write,
-    err: &mut dyn Write,
-) -> u8 {
+fn finish(result: effectc_runtime::Result<String>, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
     match result {
         Ok(summary) => {
             let _ = writeln!(out, "{}", summary.trim_end());

@@ -9,6 +9,7 @@ mod bad;
 mod common;
 mod effects;
 mod legalizer;
+mod property;
 mod render;
 mod runtime;
 mod stability;

@@ -548,5 +548,8 @@ fn binding_a_gloss_map_selects_the_gloss_variant() {
         &png.to_string_lossy(),
     ]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("1 of 12 effects loaded: gloss_map[GLOSS], gloss_map"), "{out}");
+    assert!(
+        out.contains("1 of 12 effects loaded: gloss_map[GLOSS], gloss_map"),
+        "{out}"
+    );
 }
