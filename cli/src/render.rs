@@ -31,6 +31,9 @@ pub struct RenderArgs {
     /// Render with the CPU reference renderer instead of wgpu (ground truth; slow).
     #[arg(long)]
     reference: bool,
+    /// Fail when any object fails to load, instead of rendering the rest and warning.
+    #[arg(long)]
+    strict: bool,
     /// The reference's samples per pixel are N × N.
     #[arg(long, default_value_t = 8)]
     samples: u32,
@@ -40,11 +43,18 @@ pub fn run(args: &RenderArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
     finish(render(args), out, err)
 }
 
-/// Prints the summary or the error; the exit code.
-fn finish(result: effectc_runtime::Result<String>, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
+/// Prints the summary (and the warnings, to `err`) or the error; the exit code.
+fn finish(
+    result: effectc_runtime::Result<(String, Vec<String>)>,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> u8 {
     match result {
-        Ok(summary) => {
+        Ok((summary, warnings)) => {
             let _ = writeln!(out, "{}", summary.trim_end());
+            for w in warnings {
+                let _ = writeln!(err, "warning: {w}");
+            }
             0
         }
         Err(e) => {
@@ -55,7 +65,7 @@ fn finish(result: effectc_runtime::Result<String>, out: &mut dyn Write, err: &mu
     }
 }
 
-fn render(args: &RenderArgs) -> effectc_runtime::Result<String> {
+fn render(args: &RenderArgs) -> effectc_runtime::Result<(String, Vec<String>)> {
     if args.reference {
         let file = scene::SceneFile::read(&args.scene)?;
         let options = effectc_runtime::reference::Options {
@@ -65,14 +75,17 @@ fn render(args: &RenderArgs) -> effectc_runtime::Result<String> {
         };
         let frame = effectc_runtime::reference::render(&file, &args.scene, &options)?;
         frame.save_png(&args.output)?;
-        return Ok(format!(
-            "rendered {} to {} ({}×{}, CPU reference, {}×{} samples per pixel)",
-            args.scene.display(),
-            args.output.display(),
-            frame.width,
-            frame.height,
-            options.samples.clamp(1, 64),
-            options.samples.clamp(1, 64)
+        return Ok((
+            format!(
+                "rendered {} to {} ({}×{}, CPU reference, {}×{} samples per pixel)",
+                args.scene.display(),
+                args.output.display(),
+                frame.width,
+                frame.height,
+                options.samples.clamp(1, 64),
+                options.samples.clamp(1, 64)
+            ),
+            Vec::new(),
         ));
     }
     let gpu = Gpu::new(args.backend)?;
@@ -81,27 +94,38 @@ fn render(args: &RenderArgs) -> effectc_runtime::Result<String> {
         width: args.width,
         height: args.height,
         msaa: args.msaa,
+        lenient: !args.strict,
         ..Default::default()
     };
     let mut scene = Scene::load(&gpu, &args.scene, &options)?;
     let frame = scene.render(&gpu)?;
     frame.save_png(&args.output)?;
     let r = &scene.report;
-    Ok(format!(
-        "rendered {} to {} ({}×{}, {} via {})\n{} of {} effects loaded: {}\n{}",
-        args.scene.display(),
-        args.output.display(),
-        frame.width,
-        frame.height,
-        gpu.describe(),
-        match args.via {
-            Via::Wgsl => "WGSL",
-            Via::Spirv => "SPIR-V",
-        },
-        r.effects.len(),
-        r.library,
-        r.variants.join(", "),
-        r.resources()
+    let warnings = r
+        .failed
+        .iter()
+        .map(|(object, why)| {
+            format!("object `{object}` left out: {why} (with --strict this fails the render)")
+        })
+        .collect();
+    Ok((
+        format!(
+            "rendered {} to {} ({}×{}, {} via {})\n{} of {} effects loaded: {}\n{}",
+            args.scene.display(),
+            args.output.display(),
+            frame.width,
+            frame.height,
+            gpu.describe(),
+            match args.via {
+                Via::Wgsl => "WGSL",
+                Via::Spirv => "SPIR-V",
+            },
+            r.effects.len(),
+            r.library,
+            r.variants.join(", "),
+            r.resources()
+        ),
+        warnings,
     ))
 }
 
@@ -124,7 +148,7 @@ pub struct AccuracyArgs {
 }
 
 pub fn run_accuracy(args: &AccuracyArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
-    finish(accuracy(args), out, err)
+    finish(accuracy(args).map(|s| (s, Vec::new())), out, err)
 }
 
 fn accuracy(args: &AccuracyArgs) -> effectc_runtime::Result<String> {

@@ -283,6 +283,10 @@ pub struct Options {
     /// Interpolates every float varying without perspective correction (`@interpolate(linear)`
     /// in the WGSL); only with `Via::Wgsl`.
     pub affine: bool,
+    /// An object that cannot be loaded (its effect does not compile, a unit is wrong, a file
+    /// is missing) is left out and listed in [`LoadReport::failed`] instead of failing the
+    /// scene. Off by default: library callers get the error.
+    pub lenient: bool,
 }
 
 /// What loading compiled.
@@ -300,6 +304,8 @@ pub struct LoadReport {
     pub texture_base_bytes: usize,
     /// Distinct samplers made from the effects' sampler states.
     pub samplers: usize,
+    /// Objects left out of a lenient load, with why.
+    pub failed: Vec<(String, String)>,
 }
 
 impl LoadReport {
@@ -388,10 +394,18 @@ impl Scene {
             report: LoadReport::default(),
         };
         let mut draws = Vec::new();
+        let mut failed = Vec::new();
         for o in &objects {
-            draws.push(loader.object(o).map_err(|e| e.in_object(&o.name))?);
+            match loader.object(o) {
+                Ok(d) => draws.push(d),
+                // The device itself failing is never one object's problem.
+                Err(e @ (Error::DeviceLost { .. } | Error::Timeout { .. })) => return Err(e),
+                Err(e) if options.lenient => failed.push((o.name.clone(), e.to_string())),
+                Err(e) => return Err(e.in_object(&o.name)),
+            }
         }
         let mut report = loader.report;
+        report.failed = failed;
         report.samplers = loader.samplers.len();
         report.effects.sort();
         report.effects.dedup();

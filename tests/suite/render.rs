@@ -381,6 +381,7 @@ fn render_error(body: &str) -> String {
     let png = dir.path().join("frame.png");
     let (code, out, err) = effectc(&[
         "render",
+        "--strict",
         &path.to_string_lossy(),
         "-o",
         &png.to_string_lossy(),
@@ -521,6 +522,7 @@ fn a_broken_effect_the_scene_does_not_use_does_not_stop_it() {
     assert!(out.contains("1 of 12 effects loaded: texture"), "{out}");
     let (code, _, err) = effectc(&[
         "render",
+        "--strict",
         &lib.join("scenes/bump_map.ron").to_string_lossy(),
         "-o",
         &png.to_string_lossy(),
@@ -528,6 +530,18 @@ fn a_broken_effect_the_scene_does_not_use_does_not_stop_it() {
     assert_eq!(code, 1);
     assert!(
         err.contains("object `cube`: effect") && err.contains("bump_map.ron` does not compile"),
+        "{err}"
+    );
+    // Without --strict the object is left out with a warning, and the frame is still written.
+    let (code, _, err) = effectc(&[
+        "render",
+        &lib.join("scenes/bump_map.ron").to_string_lossy(),
+        "-o",
+        &png.to_string_lossy(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("warning: object `cube` left out: effect"),
         "{err}"
     );
 }
@@ -552,4 +566,33 @@ fn binding_a_gloss_map_selects_the_gloss_variant() {
         out.contains("1 of 12 effects loaded: gloss_map[GLOSS], gloss_map"),
         "{out}"
     );
+}
+
+#[test]
+fn a_broken_object_does_not_blank_the_scene() {
+    if gpu().is_none() {
+        return;
+    }
+    // Two crates; the second binds a cube map to a 2D unit. It is left out, the first is drawn.
+    let body = textured_cube("0: Procedural(Grid(size: 8, cells: 2))", "").replace(
+        "    )],\n)",
+        "    ), (\n        name: \"broken\",\n        mesh: Cube(size: 1.0),\n        effect: \"EFFECTS/texture.ron\",\n        textures: { 0: Procedural(Sky(size: 8)) },\n        transform: (translation: (0.0, 1.5, 0.0)),\n    )],\n)",
+    );
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = scene_file(dir.path(), &body);
+    let png = dir.path().join("frame.png");
+    let (code, _, err) = effectc(&[
+        "render",
+        &path.to_string_lossy(),
+        "-o",
+        &png.to_string_lossy(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("warning: object `broken` left out: effect `texture`: unit 0"),
+        "{err}"
+    );
+    let img = image::open(&png).expect("a frame").to_rgba8();
+    let clear = img.get_pixel(0, 0);
+    assert!(img.pixels().any(|p| p != clear), "the good crate is drawn");
 }
