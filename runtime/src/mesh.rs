@@ -108,6 +108,26 @@ impl MeshSource {
                 Err(bad(format!("{what} must be in {min}..=4096, not {n}")))
             }
         };
+        // Vertices the shape will have, checked before anything is allocated.
+        let grid = |c: u32, r: u32| (u64::from(c) + 1) * (u64::from(r) + 1);
+        let vertices = match *self {
+            MeshSource::Obj(_) | MeshSource::Cube { .. } | MeshSource::Barrel { .. } => 0,
+            MeshSource::Plane { segments, .. } => grid(segments, segments),
+            MeshSource::Sphere {
+                segments, rings, ..
+            } => grid(segments, rings),
+            MeshSource::Cylinder { segments, .. } => {
+                grid(segments, 1) + 2 * (u64::from(segments) + 2)
+            }
+            MeshSource::Torus {
+                segments, sides, ..
+            } => grid(segments, sides),
+        };
+        if vertices > MAX_MESH_VERTICES as u64 {
+            return Err(bad(format!(
+                "{vertices} vertices; a mesh has at most {MAX_MESH_VERTICES} (MAX_MESH_VERTICES)"
+            )));
+        }
         let mut b = Builder::default();
         match *self {
             MeshSource::Obj(ref file) => return Mesh::load_obj(&dir.join(file)),

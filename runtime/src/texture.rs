@@ -207,10 +207,22 @@ pub fn decode_image(path: &Path) -> Result<Level> {
         path: path.to_path_buf(),
         message,
     };
-    let reader = image::ImageReader::open(path)
-        .map_err(|e| Error::read(path, e))?
-        .with_guessed_format()
-        .map_err(|e| Error::read(path, e))?;
+    let open = || {
+        image::ImageReader::open(path)
+            .map_err(|e| Error::read(path, e))?
+            .with_guessed_format()
+            .map_err(|e| Error::read(path, e))
+    };
+    // The header first: a decompression bomb is refused before anything is decoded.
+    let (w, h) = open()?
+        .into_dimensions()
+        .map_err(|e| image_err(e.to_string()))?;
+    if w > MAX_TEXTURE_SIZE || h > MAX_TEXTURE_SIZE {
+        return Err(image_err(format!(
+            "{w}×{h} is larger than {MAX_TEXTURE_SIZE}×{MAX_TEXTURE_SIZE} (MAX_TEXTURE_SIZE)"
+        )));
+    }
+    let reader = open()?;
     let mut limits = image::Limits::default();
     limits.max_image_width = Some(MAX_TEXTURE_SIZE);
     limits.max_image_height = Some(MAX_TEXTURE_SIZE);

@@ -428,3 +428,62 @@ fn the_readme_scene_example_parses() {
     assert_eq!(scene.objects.len(), 1);
     assert_eq!(scene.output.msaa, 4);
 }
+
+#[test]
+fn runtime_limits_name_themselves() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    // An image whose header claims more than MAX_TEXTURE_SIZE: refused before decoding.
+    let wide = dir.path().join("wide.png");
+    image::save_buffer(
+        &wide,
+        &vec![0u8; 9000 * 4],
+        9000,
+        1,
+        image::ExtendedColorType::Rgba8,
+    )
+    .expect("png");
+    let err = texture::load_2d(&wide).expect_err("too wide").to_string();
+    assert!(
+        err.contains("9000×1 is larger than 8192×8192 (MAX_TEXTURE_SIZE)"),
+        "{err}"
+    );
+    // A procedural texture over the limit.
+    let err = Procedural::Checker {
+        size: 9000,
+        squares: 2,
+        a: (1.0, 1.0, 1.0),
+        b: (0.0, 0.0, 0.0),
+    }
+    .generate()
+    .expect_err("too large")
+    .to_string();
+    assert!(err.contains("MAX_TEXTURE_SIZE"), "{err}");
+    // A mesh over MAX_MESH_VERTICES, refused before it is built.
+    let err = MeshSource::Sphere {
+        radius: 1.0,
+        segments: 4096,
+        rings: 4096,
+    }
+    .build(dir.path())
+    .expect_err("too many vertices")
+    .to_string();
+    assert!(
+        err.contains("16785409 vertices; a mesh has at most 4194304 (MAX_MESH_VERTICES)"),
+        "{err}"
+    );
+    // A scene over MAX_OBJECTS.
+    let object = "(name: \"o\", mesh: Cube(size: 1.0), effect: \"e.ron\"),";
+    let scene = format!(
+        "Scene(output: (width: 8, height: 8), camera: (position: (0.0, 0.0, 1.0)), objects: [{}])",
+        object.repeat(effectc_runtime::scene::MAX_OBJECTS + 1)
+    );
+    let path = dir.path().join("many.ron");
+    std::fs::write(&path, scene).expect("write");
+    let err = effectc_runtime::scene::SceneFile::read(&path)
+        .expect_err("too many")
+        .to_string();
+    assert!(
+        err.contains("4097 objects; a scene holds at most 4096 (MAX_OBJECTS)"),
+        "{err}"
+    );
+}
