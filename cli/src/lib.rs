@@ -63,6 +63,9 @@ struct CompileArgs {
     /// Treat warnings as errors.
     #[arg(long)]
     deny_warnings: bool,
+    /// Compile every input even where the output folder's cache says it is unchanged.
+    #[arg(long)]
+    force: bool,
 }
 
 #[derive(Subcommand)]
@@ -239,12 +242,25 @@ fn compile_all(args: &CompileArgs, output: Option<&Path>, reporter: &mut Reporte
         deny_warnings: args.deny_warnings,
     };
     let mut failed = 0;
+    let mut unchanged = 0;
     for path in &args.paths {
+        if let Some(dir) = output
+            && !args.force
+            && compiler::cache::is_fresh(dir, path, &options)
+        {
+            unchanged += 1;
+            continue;
+        }
         match compile_one(path, args.stage.map(to_stage), &options) {
             Ok(out) => {
                 reporter.report(&out.warnings, &out.sources);
+                let mut files = out.files.clone();
+                // Effects with warnings are compiled again each time, so the warnings show.
+                if out.warnings.is_empty() {
+                    files.push(compiler::cache::manifest(path, &options, &out));
+                }
                 if let Some(dir) = output
-                    && let Err(e) = compiler::bundle::write_atomically(dir, &out.files)
+                    && let Err(e) = compiler::bundle::write_atomically(dir, &files)
                 {
                     let _ = writeln!(
                         reporter.err,
@@ -264,9 +280,14 @@ fn compile_all(args: &CompileArgs, output: Option<&Path>, reporter: &mut Reporte
     if !reporter.json && args.paths.len() > 1 {
         let _ = writeln!(
             reporter.err,
-            "{} of {} compiled{}",
+            "{} of {} compiled{}{}",
             args.paths.len() - failed,
             args.paths.len(),
+            if unchanged > 0 {
+                format!(" ({unchanged} unchanged, not compiled again)")
+            } else {
+                String::new()
+            },
             if failed > 0 {
                 format!(", {failed} failed")
             } else {

@@ -160,13 +160,25 @@ pub fn vertex_format(ty: &str) -> Option<&'static str> {
 /// # Errors
 /// The folder cannot be created or a file cannot be written.
 pub fn write_atomically(dir: &Path, files: &[(String, Vec<u8>)]) -> std::io::Result<()> {
+    // Unique per process and per call, so concurrent writers never share a temporary file.
+    static CALLS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     std::fs::create_dir_all(dir)?;
     let mut temps = Vec::new();
     let result = (|| {
         for (name, bytes) in files {
-            let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+            // `name` may have a folder (`.effectc-cache/x.ron`): the temporary goes beside its
+            // target, so the rename never crosses file systems.
+            let target = dir.join(name);
+            let parent = target.parent().unwrap_or(dir);
+            std::fs::create_dir_all(parent)?;
+            let base = target
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            let tmp = parent.join(format!(".{base}.{}.{call}.tmp", std::process::id()));
             let mut f = std::fs::File::create(&tmp)?;
-            temps.push((tmp.clone(), dir.join(name)));
+            temps.push((tmp.clone(), target));
             f.write_all(bytes)?;
             f.sync_all()?;
         }

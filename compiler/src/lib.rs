@@ -13,6 +13,7 @@
 
 pub mod backend;
 pub mod bundle;
+pub mod cache;
 pub mod diag;
 pub mod effect;
 pub mod glsl;
@@ -60,7 +61,13 @@ pub struct Output {
     pub legalized: Vec<(Stage, String)>,
     pub warnings: Vec<Diagnostic>,
     pub sources: Sources,
+    /// Every file read (the effect, its stages, their includes) with the text read.
+    pub read: Vec<(PathBuf, String)>,
 }
+
+/// A source that went into the content hash: (name relative to the effect, text, the path it
+/// was read from — none for inline code).
+type HashInput = (String, String, Option<PathBuf>);
 
 /// A failed compile: nothing is to be written.
 #[derive(Debug)]
@@ -402,7 +409,8 @@ fn compile_effect_inner(path: &Path, options: &Options) -> Result<Output, Failur
             sources,
         });
     }
-    let mut hash_inputs: Vec<(String, String)> = vec![(relative(path, &dir), text.clone())];
+    let mut hash_inputs: Vec<HashInput> =
+        vec![(relative(path, &dir), text.clone(), Some(path.to_path_buf()))];
     compile_stages(
         &name,
         Some((&effect, &locator)),
@@ -478,7 +486,7 @@ fn compile_stages(
     options: &Options,
     features: &BTreeSet<String>,
     mut sources: Sources,
-    hash_inputs: &mut Vec<(String, String)>,
+    hash_inputs: &mut Vec<HashInput>,
     dir: &Path,
     single: bool,
 ) -> Result<Output, Failure> {
@@ -520,7 +528,7 @@ fn compile_stages(
         match input {
             StageInput::Glsl(parsed) => {
                 for (p, t) in &parsed.inputs {
-                    hash_inputs.push((relative(p, dir), t.clone()));
+                    hash_inputs.push((relative(p, dir), t.clone(), Some(p.clone())));
                 }
                 let Some(info) = infos.iter().find(|i| i.stage == stage) else {
                     continue;
@@ -551,10 +559,10 @@ fn compile_stages(
             }
             StageInput::Wgsl { text, file, inputs } => {
                 for (p, t) in &inputs {
-                    hash_inputs.push((relative(p, dir), t.clone()));
+                    hash_inputs.push((relative(p, dir), t.clone(), Some(p.clone())));
                 }
                 if inputs.is_empty() {
-                    hash_inputs.push((format!("inline {}", stage.short()), text.clone()));
+                    hash_inputs.push((format!("inline {}", stage.short()), text.clone(), None));
                 }
                 let result = backend::parse_wgsl(&text, file)
                     .and_then(|m| backend::compile(m, stage, options.targets, None, file));
@@ -613,7 +621,7 @@ fn compile_stages(
         hasher.update(f.as_bytes());
     }
     hasher.update(format!("{:?}", options.targets).as_bytes());
-    for (p, t) in hash_inputs.iter() {
+    for (p, t, _) in hash_inputs.iter() {
         hasher.update(b"\0file\0");
         hasher.update(p.as_bytes());
         hasher.update(b"\0");
@@ -693,6 +701,10 @@ fn compile_stages(
         legalized,
         warnings: diags,
         sources,
+        read: hash_inputs
+            .iter()
+            .filter_map(|(_, text, path)| path.clone().map(|p| (p, text.clone())))
+            .collect(),
     })
 }
 

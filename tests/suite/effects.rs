@@ -124,9 +124,13 @@ fn cli_compile_writes_the_five_files() {
     let out = dir.path().to_string_lossy().into_owned();
     let (code, _, err) = effectc(&["compile", "effects/skybox.ron", "-o", &out]);
     assert_eq!(code, 0, "{err}");
+    // Beside them, the cache's folder (hidden, as `ls` shows the outputs).
+    assert!(dir.path().join(effectc_compiler::cache::CACHE_DIR).is_dir());
     let mut written: Vec<String> = std::fs::read_dir(dir.path())
         .expect("out dir")
-        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
+        .filter_map(|e| e.ok())
+        .filter(|e| e.path().is_file())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
         .collect();
     written.sort();
     assert_eq!(
@@ -160,7 +164,11 @@ fn a_failed_compile_leaves_earlier_outputs_untouched() {
     let src = tempfile::tempdir().expect("temp dir");
     // A copy of the skybox effect, compiled once, then broken and compiled again.
     for f in ["skybox.ron", "skybox.vert", "skybox.frag"] {
-        std::fs::copy(Path::new("effects").join(f), src.path().join(f)).expect("copy");
+        std::fs::copy(
+            crate::common::at_root().join("effects").join(f),
+            src.path().join(f),
+        )
+        .expect("copy");
     }
     let effect = src.path().join("skybox.ron").to_string_lossy().into_owned();
     let out = dir.path().to_string_lossy().into_owned();

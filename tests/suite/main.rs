@@ -6,6 +6,7 @@
 mod acceptance;
 mod accuracy;
 mod bad;
+mod cache;
 mod common;
 mod effects;
 mod legalizer;

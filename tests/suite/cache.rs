@@ -1,0 +1,198 @@
+//! The output folder's cache and concurrent compiles into one folder.
+
+use std::path::Path;
+use std::process::Command;
+
+use crate::common::{at_root, effectc};
+
+fn library() -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(at_root().join("effects"))
+        .expect("effects")
+        .filter_map(|e| e.ok())
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "ron"))
+        .map(|p| p.to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+fn compile_into(dir: &Path, extra: &[&str]) -> (u8, String) {
+    let out = dir.to_string_lossy().into_owned();
+    let mut args = vec!["compile"];
+    args.extend_from_slice(extra);
+    let lib = library();
+    args.extend(lib.iter().map(String::as_str));
+    args.extend(["-o", &out]);
+    let (code, _, err) = effectc(&args);
+    (code, err)
+}
+
+/// Every file of a folder (not the cache), by name.
+fn outputs(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
+        .expect("outputs")
+        .filter_map(|e| e.ok())
+        .filter(|e| e.path().is_file())
+        .map(|e| {
+            (
+                e.file_name().to_string_lossy().into_owned(),
+                std::fs::read(e.path()).expect("read"),
+            )
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn an_unchanged_library_is_not_compiled_again() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (code, err) = compile_into(dir.path(), &[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("12 of 12 compiled\n"), "{err}");
+    let first = outputs(dir.path());
+    let (_, err) = compile_into(dir.path(), &[]);
+    assert!(
+        err.contains("12 of 12 compiled (12 unchanged, not compiled again)"),
+        "{err}"
+    );
+
+    // An edited output is detected and rebuilt.
+    std::fs::write(dir.path().join("texture.frag.wgsl"), "garbage").expect("write");
+    let (_, err) = compile_into(dir.path(), &[]);
+    assert!(err.contains("(11 unchanged"), "{err}");
+    // A corrupted cache entry too.
+    let cache = dir.path().join(effectc_compiler::cache::CACHE_DIR);
+    let entry = std::fs::read_dir(&cache)
+        .expect("cache")
+        .flatten()
+        .next()
+        .expect("an entry")
+        .path();
+    std::fs::write(&entry, "not a manifest (").expect("write");
+    let (_, err) = compile_into(dir.path(), &[]);
+    assert!(err.contains("(11 unchanged"), "{err}");
+    assert_eq!(
+        outputs(dir.path()),
+        first,
+        "rebuilt outputs are the same bytes"
+    );
+    // --force compiles everything.
+    let (_, err) = compile_into(dir.path(), &["--force"]);
+    assert!(err.contains("12 of 12 compiled\n"), "{err}");
+}
+
+#[test]
+fn a_changed_input_is_compiled_again() {
+    let src = tempfile::tempdir().expect("temp dir");
+    for f in ["texture.ron", "texture.vert", "texture.frag"] {
+        std::fs::copy(at_root().join("effects").join(f), src.path().join(f)).expect("copy");
+    }
+    let out = tempfile::tempdir().expect("temp dir");
+    let effect = src
+        .path()
+        .join("texture.ron")
+        .to_string_lossy()
+        .into_owned();
+    let o = out.path().to_string_lossy().into_owned();
+    let run = || effectc(&["compile", &effect, &effect, "-o", &o]).2;
+    run();
+    assert!(run().contains("(2 unchanged"));
+    let frag = src.path().join("texture.frag");
+    let text = std::fs::read_to_string(&frag).expect("read");
+    std::fs::write(
+        &frag,
+        text.replace("texture(diffuseMap, uv)", "texture(diffuseMap, uv * 2.0)"),
+    )
+    .expect("write");
+    let err = run();
+    assert!(
+        err.contains("2 of 2 compiled\n") || err.contains("(1 unchanged"),
+        "{err}"
+    );
+    let wgsl = std::fs::read_to_string(out.path().join("texture.frag.wgsl")).expect("wgsl");
+    assert!(wgsl.contains("2f"), "the new source was compiled: {wgsl}");
+}
+
+/// Not a test on its own: the body of the child processes of the concurrency test, which run
+/// this test binary with `EFFECTC_CHILD_ARGS` set. Without it, it does nothing.
+#[test]
+fn child_process_runs_effectc() {
+    let Some(args) = std::env::var_os("EFFECTC_CHILD_ARGS") else {
+        return;
+    };
+    let args: Vec<String> = args
+        .to_string_lossy()
+        .split('\u{1f}')
+        .map(String::from)
+        .collect();
+    let code = effectc(&args.iter().map(String::as_str).collect::<Vec<_>>()).0;
+    std::process::exit(i32::from(code));
+}
+
+#[test]
+fn concurrent_compiles_into_one_folder_never_corrupt_it() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let expected = {
+        let alone = tempfile::tempdir().expect("temp dir");
+        compile_into(alone.path(), &[]);
+        outputs(alone.path())
+    };
+    let exe = std::env::current_exe().expect("the test binary");
+    let out = dir.path().to_string_lossy().into_owned();
+    let mut args = vec!["compile".to_string(), "--force".into()];
+    args.extend(library());
+    args.extend(["-o".into(), out]);
+    let joined = args.join("\u{1f}");
+    for round in 0..2 {
+        let children: Vec<_> = (0..4)
+            .map(|_| {
+                Command::new(&exe)
+                    .args([
+                        "--exact",
+                        "cache::child_process_runs_effectc",
+                        "--test-threads=1",
+                        "-q",
+                    ])
+                    .env("EFFECTC_CHILD_ARGS", &joined)
+                    .current_dir(at_root())
+                    .spawn()
+                    .expect("spawn")
+            })
+            .collect();
+        for mut c in children {
+            let status = c.wait().expect("wait");
+            assert!(
+                status.success(),
+                "a child failed in round {round}: {status}"
+            );
+        }
+        assert_eq!(
+            outputs(dir.path()),
+            expected,
+            "round {round}: every output whole and right"
+        );
+        let leftovers: Vec<_> = walk(dir.path())
+            .into_iter()
+            .filter(|p| p.ends_with(".tmp"))
+            .collect();
+        assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+    }
+    // The cache the racing writers left is consistent.
+    let (_, err) = compile_into(dir.path(), &[]);
+    assert!(err.contains("(12 unchanged"), "{err}");
+}
+
+fn walk(dir: &Path) -> Vec<String> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            out.extend(walk(&p));
+        } else {
+            out.push(p.to_string_lossy().into_owned());
+        }
+    }
+    out
+}
