@@ -357,7 +357,7 @@ fn compare(c: CompareFunction) -> wgpu::CompareFunction {
 /// Samplers made from sampler states, each made once.
 #[derive(Default)]
 pub struct Samplers {
-    cache: Mutex<HashMap<[u32; 9], Arc<wgpu::Sampler>>>,
+    cache: Mutex<HashMap<[u32; 8], Arc<wgpu::Sampler>>>,
 }
 
 impl Samplers {
@@ -373,7 +373,6 @@ impl Samplers {
             s.anisotropy,
             s.lod.min.to_bits(),
             s.lod.max.to_bits(),
-            0,
         ];
         let Ok(mut cache) = self.cache.lock() else {
             return Arc::new(create_sampler(gpu, s));
