@@ -63,6 +63,10 @@ impl Locator {
     fn walk(&mut self, t: &[Token], pos: &mut usize, path: &str, depth: usize) {
         let Some(tok) = t.get(*pos) else { return };
         if depth > 64 {
+            // Past the depth limit tokens are skipped one by one: every call must consume at
+            // least one, or the caller's loop would spin on the same token forever (a fuzzer
+            // found that hang with 100 nested `{`).
+            *pos += 1;
             return;
         }
         match tok.kind {
