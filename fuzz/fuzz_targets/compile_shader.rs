@@ -4,7 +4,7 @@
 
 use libfuzzer_sys::fuzz_target;
 
-fuzz_target!(|data: &[u8]| {
+fuzz_target!(init: known_panics::install(), |data: &[u8]| {
     thread_local! {
         static DIR: std::path::PathBuf = {
             let d = std::env::temp_dir().join(format!("effectc-fuzz-{}", std::process::id()));
@@ -24,3 +24,6 @@ fuzz_target!(|data: &[u8]| {
     };
     let _ = effectc_compiler::compile_shader(&path, None, &options);
 });
+
+#[path = "known_panics.rs"]
+mod known_panics;

@@ -9,8 +9,14 @@ use effectc_compiler::glsl::{analyze, parse, rewrite};
 use effectc_compiler::{Sources, Stage, plan};
 use libfuzzer_sys::fuzz_target;
 
-fuzz_target!(|data: &[u8]| {
+fuzz_target!(init: known_panics::install(), |data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
+    // effectc runs the legalizer under catch_unwind (E0901); so does this target, and only
+    // panics other than the known one are findings.
+    let _ = std::panic::catch_unwind(|| legalize(text));
+});
+
+fn legalize(text: &str) {
     for stage in [Stage::Vertex, Stage::Fragment] {
         let mut sources = Sources::new();
         let input = parse::Input::Inline {
@@ -25,4 +31,7 @@ fuzz_target!(|data: &[u8]| {
         let plan = plan::plan(None, &[&info], &BTreeSet::new(), &mut diags);
         let _ = rewrite::rewrite(parsed, &info, &plan);
     }
-});
+}
+
+#[path = "known_panics.rs"]
+mod known_panics;

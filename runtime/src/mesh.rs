@@ -469,26 +469,8 @@ impl Mesh {
     /// Without it, those triangles sweep the whole texture backwards: the visible seam.
     pub fn generate_texcoords(&mut self, texgen: TexGen, seam_fix: bool) {
         let around_axis = !matches!(texgen, TexGen::Planar { .. });
-        let uv_of = |p: Vec3| -> Vec2 {
-            match texgen {
-                TexGen::Planar { s, t } => {
-                    let p4 = p.extend(1.0);
-                    Vec2::new(p4.dot(Vec4::from(s)), p4.dot(Vec4::from(t)))
-                }
-                TexGen::Cylindrical { height } => {
-                    Vec2::new(p.y.atan2(p.x) / TAU + 0.5, p.z / height + 0.5)
-                }
-                TexGen::Spherical => {
-                    let r = p.length();
-                    let z = if r > 0.0 {
-                        (p.z / r).clamp(-1.0, 1.0)
-                    } else {
-                        0.0
-                    };
-                    Vec2::new(p.y.atan2(p.x) / TAU + 0.5, z.asin() / PI + 0.5)
-                }
-            }
-        };
+        // One definition of the mappings, the reference renderer's, evaluated in f64.
+        let uv_of = |p: Vec3| crate::reference::texgen_uv(texgen, p.as_dvec3()).as_vec2();
         let mut uvs: Vec<Vec2> = self.positions.iter().map(|&p| uv_of(p)).collect();
         if around_axis && seam_fix {
             let on_axis = |p: Vec3| {
