@@ -542,7 +542,10 @@ fn nesting_in_text(text: &str) -> Option<Early> {
             b')' | b']' | b'}' => depth = depth.saturating_sub(1),
             _ => {}
         }
-        match bytes[i] {
+        // A comment that runs to the end of the text leaves `i` at (or past) the end; the
+        // fuzzer found the index out of bounds this check prevents.
+        let Some(&c) = bytes.get(i) else { break };
+        match c {
             b';' | b'{' | b'}' => operators = 0,
             // `a += b`, `a <= b` count twice: the limit is generous enough for that.
             c if is_operator_byte(c) => {
