@@ -185,19 +185,7 @@ pub fn render(file: &SceneFile, path: &Path, options: &Options) -> Result<Frame>
         if let Some(i) = image_index.get(&key) {
             return Ok(*i);
         }
-        let texels = match source {
-            TextureSource::File(f) => texture::load_2d(&dir.join(f))?,
-            TextureSource::CubeFaces(faces) => {
-                let paths: Vec<_> = faces.iter().map(|f| dir.join(f)).collect();
-                let refs: Vec<&Path> = paths.iter().map(|p| p.as_path()).collect();
-                let refs: [&Path; 6] = refs.try_into().map_err(|_| Error::Invalid {
-                    message: "a cube map needs six faces".into(),
-                })?;
-                texture::load_cube_faces(&refs)?
-            }
-            TextureSource::CubeCross(f) => texture::load_cube_cross(&dir.join(f))?,
-            TextureSource::Procedural(p) => p.generate()?,
-        };
+        let texels = source.load(dir)?;
         images.push(Image::new(&texels));
         image_index.insert(key, images.len() - 1);
         Ok(images.len() - 1)

@@ -164,6 +164,24 @@ pub enum TextureSource {
     Procedural(Procedural),
 }
 
+impl TextureSource {
+    /// The base level(s) it describes; file names are relative to `dir`.
+    ///
+    /// # Errors
+    /// A file cannot be read or decoded, or a procedural size is out of range.
+    pub fn load(&self, dir: &Path) -> Result<Texels> {
+        Ok(match self {
+            TextureSource::File(f) => texture::load_2d(&dir.join(f))?,
+            TextureSource::CubeFaces(faces) => {
+                let paths = faces.clone().map(|f| dir.join(f));
+                texture::load_cube_faces(&paths.each_ref().map(PathBuf::as_path))?
+            }
+            TextureSource::CubeCross(f) => texture::load_cube_cross(&dir.join(f))?,
+            TextureSource::Procedural(p) => p.generate()?,
+        })
+    }
+}
+
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Object {
@@ -607,19 +625,7 @@ impl Loader<'_> {
         if let Some(t) = self.textures.get(&key) {
             return Ok(t.clone());
         }
-        let texels: Texels = match source {
-            TextureSource::File(f) => texture::load_2d(&self.dir.join(f))?,
-            TextureSource::CubeFaces(faces) => {
-                let paths: Vec<PathBuf> = faces.iter().map(|f| self.dir.join(f)).collect();
-                let refs: Vec<&Path> = paths.iter().map(PathBuf::as_path).collect();
-                let refs: [&Path; 6] = refs.try_into().map_err(|_| Error::Invalid {
-                    message: "a cube map needs six faces".into(),
-                })?;
-                texture::load_cube_faces(&refs)?
-            }
-            TextureSource::CubeCross(f) => texture::load_cube_cross(&self.dir.join(f))?,
-            TextureSource::Procedural(p) => p.generate()?,
-        };
+        let texels = source.load(self.dir)?;
         let texels = if mipmaps {
             texels.with_mipmaps()
         } else {
