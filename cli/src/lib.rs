@@ -25,6 +25,10 @@ struct Cli {
     /// Colour diagnostics: auto (on a terminal), always, never.
     #[arg(long, value_enum, default_value_t = Color::Auto, global = true)]
     color: Color,
+    /// Let effects and scenes read files outside their root folder (absolute paths, `..`
+    /// above the root, symlinks leading out). Off: such a path is an error naming it.
+    #[arg(long, global = true)]
+    allow_outside: bool,
 }
 
 #[derive(Clone, Copy, ValueEnum, PartialEq)]
@@ -166,11 +170,20 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
         color,
         items: Vec::new(),
     };
+    let access = if cli.allow_outside {
+        compiler::confine::Access::Anywhere
+    } else {
+        compiler::confine::Access::Confined
+    };
     let code = match cli.command {
-        Command::Render(args) => render::run(&args, out, reporter.err),
-        Command::Accuracy(args) => render::run_accuracy(&args, out, reporter.err),
-        Command::Compile { args, output } => compile_all(&args, Some(&output), &mut reporter),
-        Command::Check { args } => compile_all(&args, None, &mut reporter),
+        Command::Render(args) => render::run(&args, cli.allow_outside, out, reporter.err),
+        Command::Accuracy(args) => {
+            render::run_accuracy(&args, cli.allow_outside, out, reporter.err)
+        }
+        Command::Compile { args, output } => {
+            compile_all(&args, Some(&output), &access, &mut reporter)
+        }
+        Command::Check { args } => compile_all(&args, None, &access, &mut reporter),
         Command::Reflect {
             path,
             stage,
@@ -179,6 +192,7 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
         } => {
             let options = Options {
                 features,
+                access,
                 ..Options::default()
             };
             match compile_one(&path, stage.map(to_stage), &options) {
@@ -228,7 +242,12 @@ fn compile_one(
     }
 }
 
-fn compile_all(args: &CompileArgs, output: Option<&Path>, reporter: &mut Reporter) -> u8 {
+fn compile_all(
+    args: &CompileArgs,
+    output: Option<&Path>,
+    access: &compiler::confine::Access,
+    reporter: &mut Reporter,
+) -> u8 {
     let targets = match Targets::parse(&args.target) {
         Ok(t) => t,
         Err(e) => {
@@ -240,6 +259,7 @@ fn compile_all(args: &CompileArgs, output: Option<&Path>, reporter: &mut Reporte
         targets,
         features: args.features.clone(),
         deny_warnings: args.deny_warnings,
+        access: access.clone(),
     };
     let mut failed = 0;
     let mut unchanged = 0;

@@ -39,8 +39,8 @@ pub struct RenderArgs {
     samples: u32,
 }
 
-pub fn run(args: &RenderArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
-    finish(render(args), out, err)
+pub fn run(args: &RenderArgs, allow_outside: bool, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
+    finish(render(args, allow_outside), out, err)
 }
 
 /// Prints the summary (and the warnings, to `err`) or the error; the exit code.
@@ -65,13 +65,17 @@ fn finish(
     }
 }
 
-fn render(args: &RenderArgs) -> effectc_runtime::Result<(String, Vec<String>)> {
+fn render(
+    args: &RenderArgs,
+    allow_outside: bool,
+) -> effectc_runtime::Result<(String, Vec<String>)> {
     if args.reference {
         let file = scene::SceneFile::read(&args.scene)?;
         let options = effectc_runtime::reference::Options {
             samples: args.samples,
             width: args.width,
             height: args.height,
+            allow_outside,
         };
         let frame = effectc_runtime::reference::render(&file, &args.scene, &options)?;
         frame.save_png(&args.output)?;
@@ -95,6 +99,7 @@ fn render(args: &RenderArgs) -> effectc_runtime::Result<(String, Vec<String>)> {
         height: args.height,
         msaa: args.msaa,
         lenient: !args.strict,
+        allow_outside,
         ..Default::default()
     };
     let mut scene = Scene::load(&gpu, &args.scene, &options)?;
@@ -147,16 +152,26 @@ pub struct AccuracyArgs {
     backend: Backend,
 }
 
-pub fn run_accuracy(args: &AccuracyArgs, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
-    finish(accuracy(args).map(|s| (s, Vec::new())), out, err)
+pub fn run_accuracy(
+    args: &AccuracyArgs,
+    allow_outside: bool,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> u8 {
+    finish(
+        accuracy(args, allow_outside).map(|s| (s, Vec::new())),
+        out,
+        err,
+    )
 }
 
-fn accuracy(args: &AccuracyArgs) -> effectc_runtime::Result<String> {
+fn accuracy(args: &AccuracyArgs, allow_outside: bool) -> effectc_runtime::Result<String> {
     use effectc_runtime::accuracy;
     let gpu = Gpu::new(args.backend)?;
     let options = accuracy::Options {
         frames: args.frames,
         samples: args.samples,
+        allow_outside,
     };
     let (rows, truth) = accuracy::run(&gpu, &args.scene, &options)?;
     let title = format!(

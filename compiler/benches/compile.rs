@@ -63,7 +63,7 @@ fn parse_stages(l: &Loaded, sources: &mut Sources) -> Vec<(Stage, parse::Parsed)
             let p = stage_file(l, s);
             (
                 s,
-                parse::parse(parse::Input::File(&p), &[], sources)
+                parse::parse(parse::Input::File(&p), &[], sources, None)
                     .unwrap_or_else(|_| panic!("parses")),
             )
         })

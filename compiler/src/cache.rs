@@ -33,8 +33,8 @@ fn sha256(bytes: &[u8]) -> String {
 
 fn options_key(options: &Options) -> String {
     format!(
-        "{:?} features={:?} deny_warnings={}",
-        options.targets, options.features, options.deny_warnings
+        "{:?} features={:?} deny_warnings={} access={:?}",
+        options.targets, options.features, options.deny_warnings, options.access
     )
 }
 

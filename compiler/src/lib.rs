@@ -14,6 +14,7 @@
 pub mod backend;
 pub mod bundle;
 pub mod cache;
+pub mod confine;
 pub mod diag;
 pub mod effect;
 pub mod glsl;
@@ -47,6 +48,8 @@ pub struct Options {
     pub features: Vec<String>,
     /// Treat warnings as errors.
     pub deny_warnings: bool,
+    /// Which files the effect may read (its root folder tree unless `--allow-outside`).
+    pub access: confine::Access,
 }
 
 /// A successful compile: the files to write and what they describe.
@@ -181,6 +184,11 @@ fn guarded(path: &Path, f: impl FnOnce() -> Result<Output, Failure>) -> Result<O
     })
 }
 
+/// The error for a path that confinement refuses.
+fn outside(v: &confine::Violation) -> Diagnostic {
+    Diagnostic::error("E0030", v.to_string()).with_note(confine::Violation::help())
+}
+
 fn read_text(path: &Path, limit: usize) -> Result<String, Diagnostic> {
     let meta = std::fs::metadata(path).map_err(|e| {
         Diagnostic::error("E0002", format!("cannot read `{}`: {e}", path.display()))
@@ -238,7 +246,7 @@ fn stage_origin(
 
 fn load_stage(
     source: &StageSource,
-    dir: &Path,
+    folder: &confine::Folder,
     effect_name: &str,
     stage: Stage,
     defines: &[String],
@@ -269,7 +277,9 @@ fn load_stage(
                     _ => {}
                 }
             }
-            let p = dir.join(rel);
+            let p = folder.resolve(rel).map_err(|v| {
+                outside(&v).with_primary(origin.and_then(|o| o.entry.clone()), "named here")
+            })?;
             let lang = if rel.ends_with(".wgsl") {
                 Language::Wgsl
             } else {
@@ -283,17 +293,19 @@ fn load_stage(
     let inline_name = format!("{effect_name}.ron ({} stage)", stage.short());
     match (lang, &path, source) {
         (Language::Glsl, Some(p), _) => {
-            glsl::parse::parse(Input::File(p), defines, sources).map(StageInput::Glsl)
+            glsl::parse::parse(Input::File(p), defines, sources, folder.root.as_ref())
+                .map(StageInput::Glsl)
         }
         (Language::Glsl, None, StageSource::Glsl(text)) => glsl::parse::parse(
             Input::Inline {
                 text,
-                dir,
+                dir: &folder.dir,
                 name: &inline_name,
                 origin: origin.and_then(|o| o.inline),
             },
             defines,
             sources,
+            folder.root.as_ref(),
         )
         .map(StageInput::Glsl),
         (Language::Wgsl, Some(p), _) => {
@@ -348,6 +360,7 @@ fn compile_effect_inner(path: &Path, options: &Options) -> Result<Output, Failur
         .file_stem()
         .map(|s| s.to_string_lossy().to_string())
         .unwrap_or_else(|| effect.name.clone());
+    let folder = confine::Folder::of_file(path, &options.access);
     let dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
 
     let mut diags = Vec::new();
@@ -392,7 +405,7 @@ fn compile_effect_inner(path: &Path, options: &Options) -> Result<Output, Failur
         let origin = stage_origin(&locator, &text, key, src);
         match load_stage(
             src,
-            &dir,
+            &folder,
             &name,
             stage,
             &defines,
@@ -450,10 +463,11 @@ fn compile_shader_inner(
         }
     };
     let dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+    let folder = confine::Folder::of_file(path, &options.access);
     let source = StageSource::File(name.clone());
     let input = match load_stage(
         &source,
-        &dir,
+        &folder,
         &name,
         stage,
         &options.features,

@@ -15,6 +15,10 @@ pub const MAX_NESTING: usize = 256;
 pub const MAX_STATEMENT_OPERATORS: usize = 2048;
 /// Texture units a stage may use: WebGPU's maxSampledTexturesPerShaderStage.
 pub const MAX_UNITS: u32 = 16;
+/// Loose uniforms in an effect's shared block (an array or a struct counts as one). GL drivers
+/// give a stage about 1024 uniform vectors; effectc refuses more names than that, before the
+/// block is laid out.
+pub const MAX_UNIFORMS: usize = 1024;
 /// Stack for the compiling thread: deeply nested expressions recurse in parsers.
 pub const STACK_BYTES: usize = 256 << 20;
 /// Size of the uniform block: WebGPU's default maxUniformBufferBindingSize.

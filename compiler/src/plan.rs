@@ -12,7 +12,7 @@ use crate::diag::Diagnostic;
 use crate::effect::{Effect, Locator, TextureKind, ViewMode, WrapMode};
 use crate::glsl::analyze::{SamplerType, Stage, StageInfo};
 use crate::glsl::rewrite::{Plan, location_count};
-use crate::limits::MAX_UNITS;
+use crate::limits::{MAX_UNIFORMS, MAX_UNITS};
 
 /// Builds the plan; errors and warnings go to `diags`.
 pub fn plan(
@@ -31,10 +31,25 @@ pub fn plan(
         None => {
             let mut next = 0;
             for s in stages.iter().flat_map(|s| &s.samplers) {
-                if !plan.units.contains_key(&s.name) {
-                    plan.units.insert(s.name.clone(), next);
-                    next += 1;
+                if plan.units.contains_key(&s.name) {
+                    continue;
                 }
+                if next == MAX_UNITS {
+                    diags.push(
+                        Diagnostic::error(
+                            "E0105",
+                            format!(
+                                "`{}` is texture {}; WebGPU has {MAX_UNITS} textures per stage (MAX_UNITS)",
+                                s.name,
+                                next + 1
+                            ),
+                        )
+                        .with_primary(s.span.clone(), "one texture too many"),
+                    );
+                    break;
+                }
+                plan.units.insert(s.name.clone(), next);
+                next += 1;
             }
         }
     }
@@ -57,6 +72,21 @@ pub fn plan(
                     .with_secondary(b.span.clone(), "and here"),
                 ),
                 Some(_) => {}
+                None if plan.block.len() == MAX_UNIFORMS => {
+                    diags.push(
+                        Diagnostic::error(
+                            "E0144",
+                            format!(
+                                "`{}` is uniform {}; an effect has at most {MAX_UNIFORMS} (MAX_UNIFORMS)",
+                                u.name,
+                                MAX_UNIFORMS + 1
+                            ),
+                        )
+                        .with_primary(u.span.clone(), "one uniform too many")
+                        .with_note("an array or a struct counts as one; group many values in arrays"),
+                    );
+                    return plan;
+                }
                 None => plan.block.push(u.clone()),
             }
         }

@@ -25,7 +25,7 @@ fn legalize(text: &str) {
             dir: Path::new("/nonexistent"),
             name: "fuzz.glsl",
         };
-        let Ok(parsed) = parse::parse(input, &[], &mut sources) else { continue };
+        let Ok(parsed) = parse::parse(input, &[], &mut sources, None) else { continue };
         let Ok(info) = analyze::analyze(&parsed, stage) else { continue };
         let mut diags = Vec::new();
         let plan = plan::plan(None, &[&info], &BTreeSet::new(), &mut diags);

@@ -65,6 +65,8 @@ pub struct Options {
     pub frames: u32,
     /// The reference's N (N × N samples per pixel).
     pub samples: u32,
+    /// As [`scene::Options::allow_outside`].
+    pub allow_outside: bool,
 }
 
 impl Default for Options {
@@ -72,6 +74,7 @@ impl Default for Options {
         Options {
             frames: 31,
             samples: 8,
+            allow_outside: false,
         }
     }
 }
@@ -255,6 +258,7 @@ pub fn run(gpu: &Gpu, path: &Path, options: &Options) -> Result<(Vec<Row>, Frame
     let file = SceneFile::read(path)?;
     let reference_options = reference::Options {
         samples: options.samples,
+        allow_outside: options.allow_outside,
         ..Default::default()
     };
     let truth = reference::render(&file, path, &reference_options)?;
@@ -270,7 +274,11 @@ pub fn run(gpu: &Gpu, path: &Path, options: &Options) -> Result<(Vec<Row>, Frame
         } else {
             &truth
         };
-        let mut scene = Scene::from_file(gpu, s.file.clone(), path, &s.options)
+        let setting_options = scene::Options {
+            allow_outside: options.allow_outside,
+            ..s.options
+        };
+        let mut scene = Scene::from_file(gpu, s.file.clone(), path, &setting_options)
             .map_err(|e| setting_error(&s.name, e))?;
         // The first frame compiles the driver's shaders; it is not timed.
         let frame = scene.render(gpu).map_err(|e| setting_error(&s.name, e))?;

@@ -5,6 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
+use effectc_compiler::confine::{Access, Folder};
 use effectc_compiler::{Bundle, Stage};
 
 use crate::error::{Error, Result};
@@ -37,8 +38,17 @@ impl Effect {
     /// # Errors
     /// The compile failed; the error carries the rendered diagnostics.
     pub fn compile(path: &Path, features: &[String]) -> Result<Effect> {
+        Effect::compile_with(path, features, &Access::Confined)
+    }
+
+    /// As [`Effect::compile`], reading the files `access` allows.
+    ///
+    /// # Errors
+    /// As [`Effect::compile`].
+    pub fn compile_with(path: &Path, features: &[String], access: &Access) -> Result<Effect> {
         let options = effectc_compiler::Options {
             features: features.to_vec(),
+            access: access.clone(),
             ..Default::default()
         };
         let out = effectc_compiler::compile_effect(path, &options).map_err(|f| Error::Compile {
@@ -76,20 +86,29 @@ impl Effect {
     /// A file is missing or unreadable, the bundle does not parse, or a SPIR-V file is not
     /// whole words.
     pub fn load_bundle(path: &Path) -> Result<Effect> {
+        Effect::load_bundle_with(path, &Access::Confined)
+    }
+
+    /// As [`Effect::load_bundle`]; the files the bundle names must be where `access` allows.
+    ///
+    /// # Errors
+    /// As [`Effect::load_bundle`], and a shader file outside the bundle's root folder.
+    pub fn load_bundle_with(path: &Path, access: &Access) -> Result<Effect> {
         let read = |p: &Path| std::fs::read(p).map_err(|e| Error::read(p, e));
         let text = String::from_utf8_lossy(&read(path)?).into_owned();
         let bundle = Bundle::from_ron(&text).map_err(|e| Error::BundleFormat {
             path: path.to_path_buf(),
             message: e.to_string(),
         })?;
-        let dir = path.parent().unwrap_or(Path::new("."));
+        let folder = Folder::of_file(path, access);
         let mut shaders = Vec::new();
         for s in &bundle.shaders {
-            let spv_path = dir.join(&s.spirv);
+            let spv_path = folder.resolve(&s.spirv).map_err(Error::outside)?;
+            let wgsl_path = folder.resolve(&s.wgsl).map_err(Error::outside)?;
             shaders.push(ShaderCode {
                 stage: s.stage,
                 entry_point: s.entry_point.clone(),
-                wgsl: String::from_utf8_lossy(&read(&dir.join(&s.wgsl))?).into_owned(),
+                wgsl: String::from_utf8_lossy(&read(&wgsl_path)?).into_owned(),
                 spirv: words(&read(&spv_path)?, &spv_path)?,
             });
         }
@@ -105,10 +124,18 @@ impl Effect {
     /// # Errors
     /// As [`Effect::compile`] or [`Effect::load_bundle`].
     pub fn open(path: &Path, features: &[String]) -> Result<Effect> {
+        Effect::open_with(path, features, &Access::Confined)
+    }
+
+    /// As [`Effect::open`], reading the files `access` allows.
+    ///
+    /// # Errors
+    /// As [`Effect::compile_with`] or [`Effect::load_bundle_with`].
+    pub fn open_with(path: &Path, features: &[String], access: &Access) -> Result<Effect> {
         if path.to_string_lossy().ends_with(".bundle.ron") {
-            Effect::load_bundle(path)
+            Effect::load_bundle_with(path, access)
         } else {
-            Effect::compile(path, features)
+            Effect::compile_with(path, features, access)
         }
     }
 }

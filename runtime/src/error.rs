@@ -26,6 +26,10 @@ pub enum Error {
 
     #[error("cannot read `{path}`: {message}")]
     Read { path: PathBuf, message: String },
+    /// A path in a scene, effect or bundle that leaves its root folder (see
+    /// [`effectc_compiler::confine`]); nothing was opened.
+    #[error("{0} (an input reads only files below its root folder; --allow-outside lifts this)")]
+    Outside(effectc_compiler::confine::Violation),
     #[error("cannot write `{path}`: {message}")]
     Write { path: PathBuf, message: String },
     #[error("`{path}` is not an effectc bundle: {message}")]
@@ -108,6 +112,10 @@ impl Error {
             object: object.to_string(),
             source: Box::new(self),
         }
+    }
+
+    pub(crate) fn outside(v: effectc_compiler::confine::Violation) -> Error {
+        Error::Outside(v)
     }
 
     pub(crate) fn read(path: impl Into<PathBuf>, e: impl std::fmt::Display) -> Error {

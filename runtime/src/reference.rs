@@ -16,6 +16,7 @@
 use std::collections::HashMap;
 use std::path::Path;
 
+use effectc_compiler::confine::{Access, Folder};
 use effectc_compiler::effect::{SamplerState, Value, WrapMode};
 use glam::{DMat3, DMat4, DVec2, DVec3, DVec4, Vec4};
 use rayon::prelude::*;
@@ -34,6 +35,8 @@ pub struct Options {
     pub samples: u32,
     pub width: Option<u32>,
     pub height: Option<u32>,
+    /// As [`crate::scene::Options::allow_outside`].
+    pub allow_outside: bool,
 }
 
 impl Default for Options {
@@ -42,6 +45,7 @@ impl Default for Options {
             samples: 8,
             width: None,
             height: None,
+            allow_outside: false,
         }
     }
 }
@@ -169,6 +173,20 @@ struct Hit {
 /// made.
 pub fn render(file: &SceneFile, path: &Path, options: &Options) -> Result<Frame> {
     let dir = path.parent().unwrap_or(Path::new("."));
+    let access = if options.allow_outside {
+        Access::Anywhere
+    } else {
+        Access::Confined
+    };
+    let folder = Folder::of_file(path, &access);
+    if let Some(s) = &file.skybox {
+        for name in std::iter::once(s.effect.as_str()).chain(s.texture.files()) {
+            folder.resolve(name).map_err(Error::outside)?;
+        }
+    }
+    for o in &file.objects {
+        crate::scene::confine_object(&folder, o).map_err(|e| e.in_object(&o.name))?;
+    }
     let width = options.width.unwrap_or(file.output.width);
     let height = options.height.unwrap_or(file.output.height);
     if width == 0 || height == 0 || width > 8192 || height > 8192 {
@@ -197,7 +215,7 @@ pub fn render(file: &SceneFile, path: &Path, options: &Options) -> Result<Frame>
     }
     let mut objects = Vec::new();
     for o in &file.objects {
-        objects.push(prepare(o, dir, &mut image_for).map_err(|e| e.in_object(&o.name))?);
+        objects.push(prepare(o, dir, &access, &mut image_for).map_err(|e| e.in_object(&o.name))?);
     }
 
     let cam = &file.camera;
@@ -254,10 +272,11 @@ fn dvec3(v: (f32, f32, f32)) -> DVec3 {
 fn prepare(
     o: &Object,
     dir: &Path,
+    access: &Access,
     image_for: &mut dyn FnMut(&TextureSource) -> Result<usize>,
 ) -> Result<Prepared> {
     let effect_path = dir.join(&o.effect);
-    let effect = crate::Effect::open(&effect_path, &o.features)?;
+    let effect = crate::Effect::open_with(&effect_path, &o.features, access)?;
     let name = effect.name().to_string();
     let uniform = |n: &str| -> Option<Value> {
         o.uniforms.get(n).cloned().or_else(|| {

@@ -10,6 +10,7 @@ use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use effectc_compiler::confine::{Access, Folder};
 use effectc_compiler::effect::{MagFilter, MinFilter, Value};
 use glam::{EulerRot, Mat4, Quat, Vec3};
 use serde::{Deserialize, Serialize};
@@ -165,6 +166,15 @@ pub enum TextureSource {
 }
 
 impl TextureSource {
+    /// The file names it reads, as written.
+    pub fn files(&self) -> Vec<&str> {
+        match self {
+            TextureSource::File(f) | TextureSource::CubeCross(f) => vec![f.as_str()],
+            TextureSource::CubeFaces(faces) => faces.iter().map(String::as_str).collect(),
+            TextureSource::Procedural(_) => Vec::new(),
+        }
+    }
+
     /// The base level(s) it describes; file names are relative to `dir`.
     ///
     /// # Errors
@@ -305,6 +315,39 @@ pub struct Options {
     /// is missing) is left out and listed in [`LoadReport::failed`] instead of failing the
     /// scene. Off by default: library callers get the error.
     pub lenient: bool,
+    /// Lets the scene and its effects read files outside their root folders
+    /// (see [`effectc_compiler::confine`]); off, such a path is an [`Error::Outside`].
+    pub allow_outside: bool,
+}
+
+impl Options {
+    /// What the scene's files may reach.
+    pub fn access(&self) -> Access {
+        if self.allow_outside {
+            Access::Anywhere
+        } else {
+            Access::Confined
+        }
+    }
+}
+
+/// Checks every path an object names (effect, texture files, OBJ mesh) against the scene's
+/// root before anything is opened.
+///
+/// # Errors
+/// The first path outside the root, with the rule it breaks.
+pub fn confine_object(folder: &Folder, o: &Object) -> Result<()> {
+    let mut names = vec![o.effect.as_str()];
+    for t in o.textures.values() {
+        names.extend(t.files());
+    }
+    if let MeshSource::Obj(f) = &o.mesh {
+        names.push(f);
+    }
+    for n in names {
+        folder.resolve(n).map_err(Error::outside)?;
+    }
+    Ok(())
 }
 
 /// What loading compiled.
@@ -369,6 +412,7 @@ impl Scene {
     /// As [`Scene::load`].
     pub fn from_file(gpu: &Gpu, file: SceneFile, path: &Path, options: &Options) -> Result<Scene> {
         let dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+        let folder = Folder::of_file(path, &options.access());
         let target = Target {
             width: options.width.unwrap_or(file.output.width),
             height: options.height.unwrap_or(file.output.height),
@@ -401,6 +445,8 @@ impl Scene {
         let mut loader = Loader {
             gpu,
             dir: &dir,
+            folder: &folder,
+            access: options.access(),
             via: options.via,
             filter: options.filter,
             affine: options.affine,
@@ -533,6 +579,9 @@ fn count_effect_files(dir: &Path) -> usize {
 struct Loader<'a> {
     gpu: &'a Gpu,
     dir: &'a Path,
+    folder: &'a Folder,
+    /// What the effects may read.
+    access: Access,
     via: Via,
     filter: Option<(MinFilter, MagFilter, u32)>,
     affine: bool,
@@ -546,6 +595,7 @@ struct Loader<'a> {
 
 impl Loader<'_> {
     fn object(&mut self, o: &Object) -> Result<Draw> {
+        confine_object(self.folder, o)?;
         let mut features = o.features.clone();
         features.extend(implied_features(&self.dir.join(&o.effect), o));
         let pipeline = self.pipeline(&o.effect, &features)?;
@@ -593,7 +643,7 @@ impl Loader<'_> {
         if let Some(p) = self.pipelines.get(&key) {
             return Ok(p.clone());
         }
-        let mut compiled = Effect::open(&path, &features)?;
+        let mut compiled = Effect::open_with(&path, &features, &self.access)?;
         if let Some((min, mag, anisotropy)) = self.filter {
             for t in &mut compiled.bundle.textures {
                 t.sampler_state.min = min;

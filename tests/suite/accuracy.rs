@@ -111,12 +111,15 @@ pub fn assert_finite(frame: &Frame, what: &str) {
     }
 }
 
+/// RGBA32F frames without MSAA. Scenes built in test code name their temporary files by
+/// absolute path, so these may read outside the scene's root.
 pub fn float_options(width: u32, height: u32) -> scene::Options {
     scene::Options {
         width: Some(width),
         height: Some(height),
         format: ColorFormat::Float32,
         msaa: Some(1),
+        allow_outside: true,
         ..Default::default()
     }
 }

@@ -8,6 +8,7 @@ mod accuracy;
 mod bad;
 mod cache;
 mod common;
+mod confine;
 mod effects;
 mod legalizer;
 mod property;

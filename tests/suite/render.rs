@@ -366,10 +366,20 @@ fn effectc_render_writes_the_showcase_png() {
     assert_eq!(img.dimensions(), (160, 100));
 }
 
-/// Writes a scene into a temporary folder, its effects named by absolute path.
+/// Writes a scene into a temporary folder beside a copy of the effect library (a scene reads
+/// only below its own folder), its effects named as `EFFECTS/NAME.ron`.
 fn scene_file(dir: &Path, body: &str) -> PathBuf {
-    let effects = at_root().join("effects");
-    let text = body.replace("EFFECTS", &effects.to_string_lossy());
+    let effects = dir.join("effects");
+    std::fs::create_dir_all(&effects).expect("effects folder");
+    for e in std::fs::read_dir(at_root().join("effects"))
+        .expect("effects")
+        .flatten()
+    {
+        if e.path().is_file() {
+            std::fs::copy(e.path(), effects.join(e.file_name())).expect("copy effect");
+        }
+    }
+    let text = body.replace("EFFECTS", "effects");
     let path = dir.join("scene.ron");
     std::fs::write(&path, text).expect("write scene");
     path

@@ -47,6 +47,7 @@ fn both_against(
             samples: 4,
             width: Some(size),
             height: Some(size),
+            allow_outside: true,
         },
     )
     .unwrap_or_else(|e| panic!("{name}: {e}"));

@@ -20,6 +20,7 @@ use glsl_lang_pp::processor::event::Event;
 use glsl_lang_pp::processor::fs::{FileSystem, Processor};
 use glsl_lang_pp::processor::nodes::{Define, DefineObject, ExtensionBehavior, ExtensionName};
 
+use crate::confine::{Root, Violation};
 use crate::diag::{Diagnostic, FileId, Sources, Span};
 use crate::limits;
 
@@ -77,16 +78,26 @@ pub enum Input<'a> {
     },
 }
 
-/// Reads files for the preprocessor, remembering each and refusing oversized ones.
+/// Reads files for the preprocessor, remembering each, refusing oversized ones and, under a
+/// root, refusing paths outside it before they are opened.
 #[derive(Default, Clone)]
 struct TrackedFs {
     read: Rc<RefCell<Vec<(PathBuf, String)>>>,
+    root: Option<Root>,
+    refused: Rc<RefCell<Option<Violation>>>,
 }
 
 impl FileSystem for TrackedFs {
     type Error = std::io::Error;
 
     fn canonicalize(&self, path: &Path) -> Result<PathBuf, Self::Error> {
+        if let Some(root) = &self.root
+            && let Err(v) = root.check(path, &path.display().to_string())
+        {
+            let message = v.to_string();
+            *self.refused.borrow_mut() = Some(v);
+            return Err(std::io::Error::other(message));
+        }
         std::fs::canonicalize(path)
     }
 
@@ -122,8 +133,12 @@ pub fn parse(
     input: Input<'_>,
     defines: &[String],
     sources: &mut Sources,
+    root: Option<&Root>,
 ) -> Result<Parsed, Diagnostic> {
-    let fs = TrackedFs::default();
+    let fs = TrackedFs {
+        root: root.cloned(),
+        ..TrackedFs::default()
+    };
     let mut processor = Processor::new_with_fs(fs.clone());
     let (display, dir) = match &input {
         Input::File(p) => (
@@ -168,7 +183,12 @@ pub fn parse(
             (Some(text), true) => nesting_in_text(text),
             _ => prepass(file.process(state(defines))),
         };
-        if let Some(e) = found {
+        if let Some(mut e) = found {
+            if let Some(v) = fs.refused.borrow().as_ref() {
+                e.code = "E0030";
+                e.message = v.to_string();
+                e.note = Some(Violation::help());
+            }
             pass1_error = Some(e);
         }
     }
@@ -226,6 +246,7 @@ pub fn parse(
                 message,
                 at: Some((err.current_file().map(u32::from).unwrap_or(0), start, end)),
                 label: "here",
+                note: None,
             })
         }
     };
@@ -278,7 +299,10 @@ pub fn parse(
             inputs,
         }),
         Err(early) => {
-            let diag = Diagnostic::error(early.code, early.message);
+            let mut diag = Diagnostic::error(early.code, early.message);
+            if let Some(note) = early.note {
+                diag = diag.with_note(note);
+            }
             let at = early.at.and_then(|(f, start, end)| {
                 files
                     .get(&f)
@@ -307,6 +331,7 @@ struct Early {
     message: String,
     at: Option<(u32, usize, usize)>,
     label: &'static str,
+    note: Option<String>,
 }
 
 impl Early {
@@ -320,6 +345,7 @@ impl Early {
             message: message.into(),
             at,
             label: "here",
+            note: None,
         }
     }
 }
@@ -361,13 +387,16 @@ where
     let mut operators = 0usize;
     let mut last_include = None;
     let mut conditionals = Vec::new();
-    let mut macro_sizes: HashMap<String, u64> = HashMap::new();
+    let mut macros = MacroSizes::default();
     for event in events {
         match event {
             Ok(Event::Token {
                 token,
                 masked: false,
             }) => {
+                if let Some((name, at)) = macros.refresh(limits::MAX_TOKENS as u64) {
+                    return Some(macro_too_large(&name, at, true));
+                }
                 tokens += 1;
                 match token.text() {
                     "(" | "{" | "[" => depth += 1,
@@ -431,25 +460,11 @@ where
                                 f.body().text().to_string()
                             }
                         };
-                        let size = expansion_estimate(&body, &macro_sizes);
-                        if size > limits::MAX_TOKENS as u64 {
-                            let mut e = Early::new(
-                                "E0012",
-                                format!(
-                                    "limit exceeded: the macro `{}` expands to more than {} tokens (MAX_TOKENS)",
-                                    define.name(),
-                                    limits::MAX_TOKENS
-                                ),
-                                at,
-                            );
-                            e.label = "a macro that expands without bound";
-                            return Some(e);
+                        if macros.define(define.name(), &body, at) > limits::MAX_TOKENS as u64 {
+                            return Some(macro_too_large(define.name(), at, false));
                         }
-                        macro_sizes.insert(define.name().to_string(), size);
                     }
-                    D::Undef(u) => {
-                        macro_sizes.remove(u.ident.as_str());
-                    }
+                    D::Undef(u) => macros.undefine(u.ident.as_str()),
                     _ => {}
                 }
             }
@@ -598,28 +613,150 @@ fn too_long(at: Option<(u32, usize, usize)>) -> Early {
     e
 }
 
-/// Tokens a macro body expands to, counting already-defined macros by their own expansion.
-fn expansion_estimate(body: &str, sizes: &HashMap<String, u64>) -> u64 {
-    let mut total: u64 = 0;
-    let mut word = String::new();
-    let flush = |word: &mut String, total: &mut u64| {
-        if !word.is_empty() {
-            *total = total.saturating_add(sizes.get(word.as_str()).copied().unwrap_or(1));
-            word.clear();
-        }
-    };
-    for c in body.chars() {
-        if c.is_alphanumeric() || c == '_' {
-            word.push(c);
-        } else {
-            flush(&mut word, &mut total);
-            if !c.is_whitespace() {
-                total = total.saturating_add(1);
+/// The error for a macro whose estimated expansion is over MAX_TOKENS.
+fn macro_too_large(name: &str, at: Option<(u32, usize, usize)>, grown: bool) -> Early {
+    let mut e = Early::new(
+        "E0012",
+        format!(
+            "limit exceeded: the macro `{name}` expands to more than {} tokens (MAX_TOKENS)",
+            limits::MAX_TOKENS
+        ),
+        at,
+    );
+    e.label = "a macro that expands without bound";
+    if grown {
+        e.note = Some("it grew with the macros defined after it".into());
+    }
+    e
+}
+
+/// Where an early error is: (glsl-lang file, start, end).
+type At = (u32, usize, usize);
+
+/// A macro body as the estimate sees it: its identifiers, its other tokens, where it is defined.
+type MacroBody = (Vec<String>, u64, Option<At>);
+
+/// Estimates of what each macro expands to, so a macro bomb is refused before it is expanded.
+///
+/// The preprocessor expands a macro where it is used, with the definitions current there, so
+/// a macro defined before the macros it names grows when they are defined. Such a definition
+/// marks the estimates stale, and they are recomputed before the next text that could use
+/// them. An estimate only refuses early: the token count (MAX_TOKENS) is the bound.
+#[derive(Default)]
+struct MacroSizes {
+    /// Per macro: the identifiers in its body, its other tokens, and where it is defined.
+    bodies: HashMap<String, MacroBody>,
+    /// Definition order, to report the first macro that is too large.
+    order: Vec<String>,
+    sizes: HashMap<String, u64>,
+    /// Identifiers some body names.
+    named: std::collections::HashSet<String>,
+    stale: bool,
+    /// Steps spent recomputing; past [`MacroSizes::BUDGET`] the estimates stop.
+    work: u64,
+}
+
+impl MacroSizes {
+    const BUDGET: u64 = 20_000_000;
+
+    /// Records a definition; its estimate with the definitions current now.
+    fn define(&mut self, name: &str, body: &str, at: Option<(u32, usize, usize)>) -> u64 {
+        let mut words = Vec::new();
+        let mut others = 0u64;
+        let mut word = String::new();
+        for c in body.chars().chain(std::iter::once(' ')) {
+            if c.is_alphanumeric() || c == '_' {
+                word.push(c);
+            } else {
+                if !word.is_empty() {
+                    words.push(std::mem::take(&mut word));
+                }
+                if !c.is_whitespace() {
+                    others += 1;
+                }
             }
         }
+        if self.named.contains(name) {
+            self.stale = true;
+        }
+        self.named.extend(words.iter().cloned());
+        let estimate = words.iter().fold(others, |total, w| {
+            total.saturating_add(self.sizes.get(w).copied().unwrap_or(1))
+        });
+        self.bodies.insert(name.to_string(), (words, others, at));
+        self.order.retain(|n| n != name);
+        self.order.push(name.to_string());
+        self.sizes.insert(name.to_string(), estimate.max(1));
+        estimate.max(1)
     }
-    flush(&mut word, &mut total);
-    total.max(1)
+
+    fn undefine(&mut self, name: &str) {
+        self.bodies.remove(name);
+        self.sizes.remove(name);
+        self.order.retain(|n| n != name);
+        if self.named.contains(name) {
+            self.stale = true;
+        }
+    }
+
+    /// Before text: recomputes stale estimates; the first macro (by definition) now over
+    /// `limit`, with its size and where it is defined.
+    fn refresh(&mut self, limit: u64) -> Option<(String, Option<At>)> {
+        if !self.stale || self.work > Self::BUDGET {
+            return None;
+        }
+        self.stale = false;
+        let mut sizes: HashMap<String, u64> = HashMap::new();
+        for name in &self.order {
+            self.work += self.visit(name, &mut sizes);
+        }
+        self.sizes = sizes;
+        self.order
+            .iter()
+            .find(|n| self.sizes.get(*n).is_some_and(|s| *s > limit))
+            .map(|n| (n.clone(), self.bodies.get(n).and_then(|b| b.2)))
+    }
+
+    /// The expansion of `root` and of every macro it names, depth first without recursion; a
+    /// macro met inside its own expansion is not expanded again, as the preprocessor does.
+    fn visit(&self, root: &str, sizes: &mut HashMap<String, u64>) -> u64 {
+        let Some((key, body)) = self.bodies.get_key_value(root) else {
+            return 0;
+        };
+        if sizes.contains_key(root) {
+            return 0;
+        }
+        let mut work = 0u64;
+        let mut stack: Vec<(&str, usize, u64)> = vec![(key.as_str(), 0, body.1)];
+        let mut active = std::collections::HashSet::from([key.as_str()]);
+        while let Some(frame) = stack.last_mut() {
+            let (name, next, total) = (frame.0, frame.1, frame.2);
+            let words = self.bodies.get(name).map_or(&[][..], |b| b.0.as_slice());
+            let Some(w) = words.get(next) else {
+                stack.pop();
+                active.remove(name);
+                let size = total.max(1);
+                sizes.insert(name.to_string(), size);
+                if let Some(parent) = stack.last_mut() {
+                    parent.2 = parent.2.saturating_add(size);
+                }
+                continue;
+            };
+            frame.1 += 1;
+            work += 1;
+            if let Some(size) = sizes.get(w) {
+                frame.2 = frame.2.saturating_add(*size);
+            } else if let Some((k, b)) = self.bodies.get_key_value(w)
+                && !active.contains(k.as_str())
+            {
+                active.insert(k.as_str());
+                stack.push((k.as_str(), 0, b.1));
+            } else {
+                frame.2 = frame.2.saturating_add(1);
+            }
+        }
+        work
+    }
 }
 
 fn state(defines: &[String]) -> ProcessorState {

@@ -1,0 +1,277 @@
+//! Confinement: an effect or a scene reads only files inside its root folder tree.
+//!
+//! The root of a file named on the command line is the nearest folder at or above the file's
+//! own folder that holds a [`ROOT_MARKER`] file, or else the file's own folder. A path written in
+//! an input (a stage file, an `#include`, a scene's effect, texture or mesh) is refused when it
+//! is absolute, when its `..` steps leave the root, or when a symlink on the way leads outside
+//! the root. [`Access::Anywhere`] (`--allow-outside`) lifts the rule.
+//!
+//! A refusal is decided before the file is opened, so its error never shows the file's contents.
+
+use std::fmt;
+use std::path::{Component, Path, PathBuf};
+
+/// A file of this name makes its folder the root of every effect and scene below it (the
+/// effect library keeps one, so its scenes in `scenes/` may name `../skybox.ron`).
+pub const ROOT_MARKER: &str = ".effectc-root";
+
+/// Which files an input may read.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum Access {
+    /// Inside the root found from the input's own path (see the module documentation).
+    #[default]
+    Confined,
+    /// Inside this folder tree (a scene's root, handed to the effects it loads).
+    Within(PathBuf),
+    /// Anywhere (`--allow-outside`).
+    Anywhere,
+}
+
+impl Access {
+    /// The folder tree `input` may read from, or `None` for anywhere.
+    pub fn root_for(&self, input: &Path) -> Option<Root> {
+        match self {
+            Access::Confined => Some(Root::for_file(input)),
+            Access::Within(dir) => Some(Root::new(dir)),
+            Access::Anywhere => None,
+        }
+    }
+}
+
+/// Why a path was refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rule {
+    Absolute,
+    ParentEscape,
+    SymlinkEscape,
+}
+
+impl Rule {
+    pub fn describe(self) -> &'static str {
+        match self {
+            Rule::Absolute => "absolute paths are not allowed",
+            Rule::ParentEscape => "its `..` steps leave the root folder",
+            Rule::SymlinkEscape => "a symlink on the way leads outside the root folder",
+        }
+    }
+}
+
+/// A path an input may not read.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Violation {
+    /// The path as written (or, for an include, as resolved).
+    pub path: String,
+    pub rule: Rule,
+    /// The root folder, as the user named it where possible.
+    pub root: PathBuf,
+}
+
+impl fmt::Display for Violation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "`{}` is outside the root folder `{}`: {}",
+            self.path,
+            self.root.display(),
+            self.rule.describe()
+        )
+    }
+}
+
+impl Violation {
+    /// The advice printed under the error.
+    pub fn help() -> String {
+        format!(
+            "an input reads only files below its root: its own folder, or the nearest folder \
+             above it that holds a `{ROOT_MARKER}` file; pass --allow-outside to read it anyway"
+        )
+    }
+}
+
+/// A confinement root: the folder as named and its canonical form.
+#[derive(Clone, Debug)]
+pub struct Root {
+    shown: PathBuf,
+    canonical: PathBuf,
+}
+
+impl Root {
+    pub fn new(dir: &Path) -> Root {
+        let shown = if dir.as_os_str().is_empty() {
+            PathBuf::from(".")
+        } else {
+            dir.to_path_buf()
+        };
+        let canonical = std::fs::canonicalize(&shown).unwrap_or_else(|_| absolute(&shown));
+        Root { shown, canonical }
+    }
+
+    /// The root of a file named on the command line (see the module documentation).
+    pub fn for_file(file: &Path) -> Root {
+        let own = Root::new(file.parent().unwrap_or(Path::new("")));
+        let mut dir = own.canonical.as_path();
+        let mut ups = PathBuf::new();
+        loop {
+            if dir.join(ROOT_MARKER).is_file() {
+                let shown = if ups.as_os_str().is_empty() {
+                    own.shown.clone()
+                } else {
+                    own.shown.join(&ups)
+                };
+                return Root {
+                    shown: lexical(&shown),
+                    canonical: dir.to_path_buf(),
+                };
+            }
+            match dir.parent() {
+                Some(p) => {
+                    dir = p;
+                    ups.push("..");
+                }
+                None => return own,
+            }
+        }
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.shown
+    }
+
+    /// `written`, as found in a file in folder `base`, joined to `base` — or why it may not be
+    /// read. Nothing is opened; only path metadata is looked at.
+    ///
+    /// # Errors
+    /// The path is absolute, leaves the root by `..`, or leads out of it through a symlink.
+    pub fn resolve(&self, base: &Path, written: &str) -> Result<PathBuf, Violation> {
+        let w = Path::new(written);
+        let rooted = w
+            .components()
+            .any(|c| matches!(c, Component::Prefix(_) | Component::RootDir));
+        if rooted || w.is_absolute() {
+            return Err(self.violation(written, Rule::Absolute));
+        }
+        let joined = base.join(w);
+        self.check(&joined, written)?;
+        Ok(joined)
+    }
+
+    /// Checks a path already joined to its base (an `#include` resolved by the preprocessor).
+    ///
+    /// # Errors
+    /// As [`Root::resolve`]; an absolute path outside the root counts as absolute unless it has
+    /// `..` steps.
+    pub fn check(&self, joined: &Path, shown: &str) -> Result<(), Violation> {
+        let lexical_path = lexical(&absolute(joined));
+        // The path by its text: canonical bases (as the preprocessor gives) and bases the user
+        // named (relative, possibly through a symlinked checkout) both count.
+        let inside = lexical_path.starts_with(&self.canonical)
+            || lexical_path.starts_with(lexical(&absolute(&self.shown)));
+        if !inside {
+            let climbs = Path::new(shown)
+                .components()
+                .any(|c| c == Component::ParentDir);
+            let rule = if climbs {
+                Rule::ParentEscape
+            } else {
+                Rule::Absolute
+            };
+            return Err(self.violation(shown, rule));
+        }
+        // The path as the file system resolves it: the deepest part that exists.
+        let mut probe = joined.to_path_buf();
+        loop {
+            if let Ok(real) = std::fs::canonicalize(&probe) {
+                if !real.starts_with(&self.canonical) {
+                    return Err(self.violation(shown, Rule::SymlinkEscape));
+                }
+                return Ok(());
+            }
+            if !probe.pop() || probe.as_os_str().is_empty() {
+                return Ok(());
+            }
+        }
+    }
+
+    fn violation(&self, path: &str, rule: Rule) -> Violation {
+        Violation {
+            path: path.to_string(),
+            rule,
+            root: self.shown.clone(),
+        }
+    }
+}
+
+/// A folder that relative paths are read from, and the root they must stay inside.
+#[derive(Clone, Debug)]
+pub struct Folder {
+    pub dir: PathBuf,
+    /// `None`: anywhere.
+    pub root: Option<Root>,
+}
+
+impl Folder {
+    /// The folder of `file`, confined as `access` says.
+    pub fn of_file(file: &Path, access: &Access) -> Folder {
+        Folder {
+            dir: file.parent().unwrap_or(Path::new("")).to_path_buf(),
+            root: access.root_for(file),
+        }
+    }
+
+    /// `written` joined to the folder, if it may be read.
+    ///
+    /// # Errors
+    /// See [`Root::resolve`].
+    pub fn resolve(&self, written: &str) -> Result<PathBuf, Violation> {
+        match &self.root {
+            Some(root) => root.resolve(&self.dir, written),
+            None => Ok(self.dir.join(written)),
+        }
+    }
+
+    /// What the files this folder reads may reach, for the inputs they load in turn.
+    pub fn access(&self) -> Access {
+        match &self.root {
+            Some(root) => Access::Within(root.shown.clone()),
+            None => Access::Anywhere,
+        }
+    }
+}
+
+fn absolute(p: &Path) -> PathBuf {
+    std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf())
+}
+
+/// `a/./b/../c` → `a/c`, by the text alone.
+fn lexical(p: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in p.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir => match out.components().next_back() {
+                Some(Component::Normal(_)) => {
+                    out.pop();
+                }
+                Some(Component::RootDir | Component::Prefix(_)) => {}
+                _ => out.push(".."),
+            },
+            c => out.push(c),
+        }
+    }
+    if out.as_os_str().is_empty() {
+        out.push(".");
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lexical_normalises() {
+        assert_eq!(lexical(Path::new("a/./b/../c")), PathBuf::from("a/c"));
+        assert_eq!(lexical(Path::new("a/../..")), PathBuf::from(".."));
+        assert_eq!(lexical(Path::new("/a/../../b")), PathBuf::from("/b"));
+    }
+}

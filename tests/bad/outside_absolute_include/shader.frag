@@ -1,0 +1,12 @@
+#version 150
+in vec2 uv;
+#include "/etc/passwd"
+
+uniform sampler2D diffuseMap;
+
+out vec4 fragColor;
+
+void main()
+{
+    fragColor = texture(diffuseMap, uv);
+}
