@@ -201,6 +201,36 @@ impl Root {
     }
 }
 
+/// Reads a whole regular file of at most `limit` bytes. Folders, devices and pipes are refused
+/// before they are opened (reading `/dev/zero` never ends; opening a pipe waits for a writer),
+/// and a file that grows past the limit while it is read is refused too.
+///
+/// # Errors
+/// The file is missing or unreadable, not a regular file, or over `limit` bytes.
+pub fn read_file(path: &Path, limit: u64) -> std::io::Result<Vec<u8>> {
+    use std::io::Read;
+    let meta = std::fs::metadata(path)?;
+    if !meta.is_file() {
+        return Err(std::io::Error::other(
+            "not a regular file (a folder, a device or a pipe)",
+        ));
+    }
+    let too_large = |size: u64| {
+        std::io::Error::other(format!("the file is {size} bytes; the limit is {limit} bytes"))
+    };
+    if meta.len() > limit {
+        return Err(too_large(meta.len()));
+    }
+    let mut bytes = Vec::with_capacity(usize::try_from(meta.len()).unwrap_or(0));
+    std::fs::File::open(path)?
+        .take(limit.saturating_add(1))
+        .read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > limit {
+        return Err(too_large(bytes.len() as u64));
+    }
+    Ok(bytes)
+}
+
 /// A folder that relative paths are read from, and the root they must stay inside.
 #[derive(Clone, Debug)]
 pub struct Folder {

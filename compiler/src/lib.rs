@@ -203,7 +203,7 @@ fn read_text(path: &Path, limit: usize) -> Result<String, Diagnostic> {
             ),
         ));
     }
-    let bytes = std::fs::read(path).map_err(|e| {
+    let bytes = confine::read_file(path, limit as u64).map_err(|e| {
         Diagnostic::error("E0002", format!("cannot read `{}`: {e}", path.display()))
     })?;
     String::from_utf8(bytes)

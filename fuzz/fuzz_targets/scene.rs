@@ -3,7 +3,8 @@
 //! adapter; a fuzzer has to be fast.)
 #![no_main]
 
-use effectc_runtime::scene::{SceneFile, TextureSource};
+use effectc_compiler::confine::{Access, Folder};
+use effectc_runtime::scene::{SceneFile, TextureSource, confine_object};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
@@ -20,7 +21,13 @@ fuzz_target!(|data: &[u8]| {
     }
     let Ok(file) = SceneFile::read(&path) else { return };
     let dir = path.parent().unwrap_or(std::path::Path::new("."));
+    let folder = Folder::of_file(&path, &Access::Confined);
     for o in file.objects.iter().take(8) {
+        // Paths are checked as the loader checks them; an object naming files outside the
+        // scene's folder is not built (the fuzzer must not read the machine's files).
+        if confine_object(&folder, o).is_err() {
+            continue;
+        }
         if let Ok(mut mesh) = o.mesh.build(dir) {
             if mesh.positions.len() > 200_000 {
                 continue;

@@ -5,7 +5,10 @@
 
 use std::path::{Path, PathBuf};
 
-use effectc_compiler::confine::{Access, Folder};
+use effectc_compiler::confine::{Access, Folder, read_file};
+
+/// Largest file a bundle is read from (its RON, a WGSL or SPIR-V file).
+pub const MAX_BUNDLE_FILE_BYTES: u64 = 16 << 20;
 use effectc_compiler::{Bundle, Stage};
 
 use crate::error::{Error, Result};
@@ -94,7 +97,7 @@ impl Effect {
     /// # Errors
     /// As [`Effect::load_bundle`], and a shader file outside the bundle's root folder.
     pub fn load_bundle_with(path: &Path, access: &Access) -> Result<Effect> {
-        let read = |p: &Path| std::fs::read(p).map_err(|e| Error::read(p, e));
+        let read = |p: &Path| read_file(p, MAX_BUNDLE_FILE_BYTES).map_err(|e| Error::read(p, e));
         let text = String::from_utf8_lossy(&read(path)?).into_owned();
         let bundle = Bundle::from_ron(&text).map_err(|e| Error::BundleFormat {
             path: path.to_path_buf(),

@@ -17,6 +17,8 @@ use crate::error::{Error, Result};
 
 /// Largest vertex (and index) count of one mesh.
 pub const MAX_MESH_VERTICES: usize = 1 << 22;
+/// Largest OBJ file, in bytes (read whole before it is parsed).
+pub const MAX_OBJ_BYTES: u64 = 512 << 20;
 
 /// Indexed triangles with optional attributes.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -332,7 +334,8 @@ impl Mesh {
     /// # Errors
     /// The file cannot be read or parsed, or has more than [`MAX_MESH_VERTICES`] vertices.
     pub fn load_obj(path: &Path) -> Result<Mesh> {
-        let bytes = std::fs::read(path).map_err(|e| Error::read(path, e))?;
+        let bytes = effectc_compiler::confine::read_file(path, MAX_OBJ_BYTES)
+            .map_err(|e| Error::read(path, e))?;
         let mut reader = std::io::BufReader::new(bytes.as_slice());
         let options = tobj::LoadOptions {
             single_index: true,

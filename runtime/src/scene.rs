@@ -10,7 +10,7 @@ use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use effectc_compiler::confine::{Access, Folder};
+use effectc_compiler::confine::{Access, Folder, read_file};
 use effectc_compiler::effect::{MagFilter, MinFilter, Value};
 use glam::{EulerRot, Mat4, Quat, Vec3};
 use serde::{Deserialize, Serialize};
@@ -29,6 +29,8 @@ use crate::units::Units;
 
 /// Largest number of objects in one scene.
 pub const MAX_OBJECTS: usize = 4096;
+/// Largest scene file, in bytes.
+pub const MAX_SCENE_BYTES: u64 = 4 << 20;
 
 /// A scene file as written.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
@@ -266,7 +268,7 @@ impl SceneFile {
     /// # Errors
     /// Not readable, or not a scene (with the line and column of the problem).
     pub fn read(path: &Path) -> Result<SceneFile> {
-        let bytes = std::fs::read(path).map_err(|e| Error::read(path, e))?;
+        let bytes = read_file(path, MAX_SCENE_BYTES).map_err(|e| Error::read(path, e))?;
         let text = String::from_utf8(bytes).map_err(|e| Error::SceneFormat {
             path: path.to_path_buf(),
             line: 1,
@@ -545,7 +547,10 @@ fn implied_features(effect: &Path, o: &Object) -> Vec<String> {
     if effect.to_string_lossy().ends_with(".bundle.ron") {
         return Vec::new();
     }
-    let Ok(text) = std::fs::read_to_string(effect) else {
+    let Some(text) = read_file(effect, effectc_compiler::limits::MAX_EFFECT_BYTES as u64)
+        .ok()
+        .and_then(|b| String::from_utf8(b).ok())
+    else {
         return Vec::new();
     };
     let mut sources = effectc_compiler::Sources::new();

@@ -20,6 +20,8 @@ use crate::error::{Error, Result};
 
 /// Largest width or height accepted for a texture or an image file.
 pub const MAX_TEXTURE_SIZE: u32 = 8192;
+/// Largest image file, in bytes (read whole before its header is looked at).
+pub const MAX_IMAGE_FILE_BYTES: u64 = 512 << 20;
 
 /// One mip level of one layer: `width × height` RGBA8 texels, sRGB-encoded.
 #[derive(Clone, Debug, PartialEq)]
@@ -207,9 +209,10 @@ pub fn decode_image(path: &Path) -> Result<Level> {
         path: path.to_path_buf(),
         message,
     };
+    let bytes = effectc_compiler::confine::read_file(path, MAX_IMAGE_FILE_BYTES)
+        .map_err(|e| Error::read(path, e))?;
     let open = || {
-        image::ImageReader::open(path)
-            .map_err(|e| Error::read(path, e))?
+        image::ImageReader::new(std::io::Cursor::new(bytes.as_slice()))
             .with_guessed_format()
             .map_err(|e| Error::read(path, e))
     };

@@ -296,3 +296,23 @@ fn a_bundle_naming_shader_files_outside_is_refused() {
     let access = effectc_compiler::confine::Access::Anywhere;
     effectc_runtime::Effect::load_bundle_with(&bundle, &access).expect("allowed");
 }
+
+#[cfg(unix)]
+#[test]
+fn a_pipe_or_a_device_is_refused_not_waited_on() {
+    // A named pipe in the effect's own folder would block the open until a writer comes;
+    // /dev/zero (allowed outside) never ends. Both are refused as not regular files.
+    let dir = layout("texture.frag");
+    let frag = dir.path().join("lib/texture.frag");
+    let pipe = dir.path().join("lib/pipe.glsl");
+    let made = std::process::Command::new("mkfifo").arg(&pipe).status();
+    assert!(made.is_ok_and(|s| s.success()), "mkfifo");
+    let text = std::fs::read_to_string(&frag).expect("frag");
+    for (include, extra) in [("pipe.glsl", &[][..]), ("/dev/zero", &["--allow-outside"][..])] {
+        let with = text.replacen("\nuniform", &format!("\n#include \"{include}\"\nuniform"), 1);
+        std::fs::write(&frag, with).expect("write");
+        let (code, err) = check(&dir.path().join("lib/fx.ron"), extra);
+        assert_eq!(code, 1, "{include}: {err}");
+        assert!(err.contains("E0002") && err.contains("not a regular file"), "{err}");
+    }
+}

@@ -106,15 +106,7 @@ impl FileSystem for TrackedFs {
     }
 
     fn read(&self, path: &Path) -> Result<Cow<'_, str>, Self::Error> {
-        let meta = std::fs::metadata(path)?;
-        if meta.len() > limits::MAX_SOURCE_BYTES as u64 {
-            return Err(std::io::Error::other(format!(
-                "the file is {} bytes; the limit for shader sources is {} bytes",
-                meta.len(),
-                limits::MAX_SOURCE_BYTES
-            )));
-        }
-        let bytes = std::fs::read(path)?;
+        let bytes = crate::confine::read_file(path, limits::MAX_SOURCE_BYTES as u64)?;
         let text = String::from_utf8(bytes)
             .map_err(|_| std::io::Error::other("the file is not valid UTF-8"))?;
         self.read
