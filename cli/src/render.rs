@@ -43,19 +43,20 @@ pub fn run(args: &RenderArgs, allow_outside: bool, out: &mut dyn Write, err: &mu
     finish(render(args, allow_outside), out, err)
 }
 
-/// Prints the summary (and the warnings, to `err`) or the error; the exit code.
+/// Prints the summary and the objects left out (to `err`), or the error; the exit code: 1 when
+/// anything failed, even if a frame was written without it (so CI notices).
 fn finish(
     result: effectc_runtime::Result<(String, Vec<String>)>,
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> u8 {
     match result {
-        Ok((summary, warnings)) => {
+        Ok((summary, left_out)) => {
             let _ = writeln!(out, "{}", summary.trim_end());
-            for w in warnings {
-                let _ = writeln!(err, "warning: {w}");
+            for w in &left_out {
+                let _ = writeln!(err, "error: {w}");
             }
-            0
+            u8::from(!left_out.is_empty())
         }
         Err(e) => {
             // The message already contains its causes (`object `ball`: effect …`).
@@ -110,7 +111,9 @@ fn render(
         .failed
         .iter()
         .map(|(object, why)| {
-            format!("object `{object}` left out: {why} (with --strict this fails the render)")
+            format!(
+                "object `{object}` left out: {why} (the frame was written without it; with --strict no frame is written)"
+            )
         })
         .collect();
     Ok((

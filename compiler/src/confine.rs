@@ -216,7 +216,9 @@ pub fn read_file(path: &Path, limit: u64) -> std::io::Result<Vec<u8>> {
         ));
     }
     let too_large = |size: u64| {
-        std::io::Error::other(format!("the file is {size} bytes; the limit is {limit} bytes"))
+        std::io::Error::other(format!(
+            "the file is {size} bytes; the limit is {limit} bytes"
+        ))
     };
     if meta.len() > limit {
         return Err(too_large(meta.len()));

@@ -360,6 +360,13 @@ impl Mesh {
         }
         for m in &models {
             let m = &m.mesh;
+            let all = [&m.positions, &m.normals, &m.texcoords];
+            if let Some(bad) = all.iter().flat_map(|v| v.iter()).find(|x| !x.is_finite()) {
+                return Err(Error::Mesh {
+                    mesh: path.display().to_string(),
+                    message: format!("a vertex has the value {bad}; every value must be finite"),
+                });
+            }
             let base = mesh.positions.len() as u32;
             let count = m.positions.len() / 3;
             if mesh.positions.len() + count > MAX_MESH_VERTICES {

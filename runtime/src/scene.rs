@@ -263,6 +263,72 @@ impl Transform {
 }
 
 impl SceneFile {
+    /// Numbers that would make a frame of NaNs or no frame at all: anything not finite, a
+    /// camera looking nowhere or along its up vector, a field of view or depth range that
+    /// cannot be projected.
+    ///
+    /// # Errors
+    /// What is wrong, naming the field.
+    pub fn validate(&self) -> std::result::Result<(), String> {
+        let finite = |what: &str, v: &[f32]| {
+            if v.iter().all(|x| x.is_finite()) {
+                Ok(())
+            } else {
+                Err(format!("{what} must be finite, not {v:?}"))
+            }
+        };
+        let v3 = |v: (f32, f32, f32)| [v.0, v.1, v.2];
+        let c = &self.camera;
+        finite("camera.position", &v3(c.position))?;
+        finite("camera.target", &v3(c.target))?;
+        finite("camera.up", &v3(c.up))?;
+        if let Some(d) = c.direction {
+            finite("camera.direction", &v3(d))?;
+        }
+        finite("camera.fov_y, near, far", &[c.fov_y, c.near, c.far])?;
+        finite(
+            "clear",
+            &[self.clear.0, self.clear.1, self.clear.2, self.clear.3],
+        )?;
+        let d =
+            |v: (f32, f32, f32)| glam::DVec3::new(f64::from(v.0), f64::from(v.1), f64::from(v.2));
+        let dir = c.direction.map_or(d(c.target) - d(c.position), d);
+        if dir.length() == 0.0 {
+            return Err(
+                "the camera looks nowhere: its position is its target (or its direction is zero)"
+                    .into(),
+            );
+        }
+        let up = d(c.up);
+        if up.cross(dir).length() <= 1e-9 * up.length() * dir.length() {
+            return Err("the camera looks along its `up` vector (or `up` is zero): give an `up` across the view".into());
+        }
+        if !(c.fov_y > 0.0 && c.fov_y < 180.0) {
+            return Err(format!(
+                "camera.fov_y is {} degrees; it must be between 0 and 180",
+                c.fov_y
+            ));
+        }
+        if !(c.near > 0.0 && c.far > c.near) {
+            return Err(format!(
+                "camera near {} and far {}: need 0 < near < far",
+                c.near, c.far
+            ));
+        }
+        for (i, l) in self.lights.iter().enumerate() {
+            finite(
+                &format!("lights[{i}]"),
+                &[v3(l.position), v3(l.color)].concat(),
+            )?;
+        }
+        for o in &self.objects {
+            let t = &o.transform;
+            let all = [v3(t.translation), v3(t.rotation), v3(t.scale)].concat();
+            finite(&format!("the transform of object `{}`", o.name), &all)?;
+        }
+        Ok(())
+    }
+
     /// Parses a scene file.
     ///
     /// # Errors
@@ -284,6 +350,11 @@ impl SceneFile {
                 column: e.position.col,
                 message: e.code.to_string(),
             })?;
+        if let Err(message) = scene.validate() {
+            return Err(Error::Invalid {
+                message: format!("scene `{}`: {message}", path.display()),
+            });
+        }
         if scene.objects.len() > MAX_OBJECTS {
             return Err(Error::SceneFormat {
                 path: path.to_path_buf(),

@@ -308,11 +308,21 @@ fn a_pipe_or_a_device_is_refused_not_waited_on() {
     let made = std::process::Command::new("mkfifo").arg(&pipe).status();
     assert!(made.is_ok_and(|s| s.success()), "mkfifo");
     let text = std::fs::read_to_string(&frag).expect("frag");
-    for (include, extra) in [("pipe.glsl", &[][..]), ("/dev/zero", &["--allow-outside"][..])] {
-        let with = text.replacen("\nuniform", &format!("\n#include \"{include}\"\nuniform"), 1);
+    for (include, extra) in [
+        ("pipe.glsl", &[][..]),
+        ("/dev/zero", &["--allow-outside"][..]),
+    ] {
+        let with = text.replacen(
+            "\nuniform",
+            &format!("\n#include \"{include}\"\nuniform"),
+            1,
+        );
         std::fs::write(&frag, with).expect("write");
         let (code, err) = check(&dir.path().join("lib/fx.ron"), extra);
         assert_eq!(code, 1, "{include}: {err}");
-        assert!(err.contains("E0002") && err.contains("not a regular file"), "{err}");
+        assert!(
+            err.contains("E0002") && err.contains("not a regular file"),
+            "{err}"
+        );
     }
 }

@@ -10,6 +10,7 @@ mod cache;
 mod common;
 mod confine;
 mod effects;
+mod hostile;
 mod legalizer;
 mod property;
 mod render;

@@ -542,16 +542,18 @@ fn a_broken_effect_the_scene_does_not_use_does_not_stop_it() {
         err.contains("object `cube`: effect") && err.contains("bump_map.ron` does not compile"),
         "{err}"
     );
-    // Without --strict the object is left out with a warning, and the frame is still written.
+    // Without --strict the object is left out and reported, the frame is still written, and
+    // the exit code still says something failed.
     let (code, _, err) = effectc(&[
         "render",
         &lib.join("scenes/bump_map.ron").to_string_lossy(),
         "-o",
         &png.to_string_lossy(),
     ]);
-    assert_eq!(code, 0, "{err}");
+    assert_eq!(code, 1, "{err}");
+    assert!(png.exists(), "the frame is written");
     assert!(
-        err.contains("warning: object `cube` left out: effect"),
+        err.contains("error: object `cube` left out: effect"),
         "{err}"
     );
 }
@@ -597,9 +599,9 @@ fn a_broken_object_does_not_blank_the_scene() {
         "-o",
         &png.to_string_lossy(),
     ]);
-    assert_eq!(code, 0, "{err}");
+    assert_eq!(code, 1, "{err}");
     assert!(
-        err.contains("warning: object `broken` left out: effect `texture`: unit 0"),
+        err.contains("error: object `broken` left out: effect `texture`: unit 0"),
         "{err}"
     );
     let img = image::open(&png).expect("a frame").to_rgba8();
