@@ -52,13 +52,19 @@ fn manifest_name(source: &Path) -> String {
     )
 }
 
+/// Largest file the cache check reads (a manifest, an input, an output).
+const CACHED_FILE_LIMIT: u64 = 64 << 20;
+
 /// Whether the outputs in `dir` for `source` are up to date: a manifest exists, parses, was
 /// written by this compiler with these options, every input still hashes the same and every
 /// output is present and unmodified. Anything else — a missing, stale or corrupted entry, an
 /// edited output — is `false`, and the effect is compiled again.
 pub fn is_fresh(dir: &Path, source: &Path, options: &Options) -> bool {
     let path = dir.join(CACHE_DIR).join(manifest_name(source));
-    let Ok(text) = std::fs::read_to_string(&path) else {
+    // The manifest and the files it names are read as regular files within a limit: an entry
+    // naming a pipe or a device would otherwise hang the check.
+    let read = |p: &Path| crate::confine::read_file(p, CACHED_FILE_LIMIT);
+    let Some(text) = read(&path).ok().and_then(|b| String::from_utf8(b).ok()) else {
         return false;
     };
     let Ok(m) = ron::from_str::<Manifest>(&text) else {
@@ -69,7 +75,7 @@ pub fn is_fresh(dir: &Path, source: &Path, options: &Options) -> bool {
     {
         return false;
     }
-    let same = |p: &Path, hash: &str| std::fs::read(p).is_ok_and(|b| sha256(&b) == hash);
+    let same = |p: &Path, hash: &str| read(p).is_ok_and(|b| sha256(&b) == hash);
     m.inputs.iter().all(|(p, h)| same(p, h)) && m.outputs.iter().all(|(n, h)| same(&dir.join(n), h))
 }
 

@@ -127,10 +127,9 @@ impl Gpu {
         }));
         let lost = Arc::new(Mutex::new(None));
         let lost_sink = lost.clone();
+        // Destroyed counts too: a device destroyed by its owner is as unusable as a lost one.
         device.set_device_lost_callback(move |reason, message| {
-            if reason != wgpu::DeviceLostReason::Destroyed
-                && let Ok(mut l) = lost_sink.lock()
-            {
+            if let Ok(mut l) = lost_sink.lock() {
                 *l = Some(format!("{reason:?}: {message}"));
             }
         });

@@ -78,6 +78,21 @@ fn an_unchanged_library_is_not_compiled_again() {
         first,
         "rebuilt outputs are the same bytes"
     );
+    // An entry naming a device as an input (reading /dev/zero would never end) is not
+    // trusted either: the device is not read, the entry is stale, the effect is rebuilt.
+    #[cfg(unix)]
+    {
+        let text = std::fs::read_to_string(&entry).expect("entry");
+        let start = text.find("inputs: [\n        (\"").expect("an input") + 20;
+        let end = start + text[start..].find('"').expect("path end");
+        std::fs::write(
+            &entry,
+            format!("{}/dev/zero{}", &text[..start], &text[end..]),
+        )
+        .expect("write");
+        let (_, err) = compile_into(dir.path(), &[]);
+        assert!(err.contains("(11 unchanged"), "{err}");
+    }
     // --force compiles everything.
     let (_, err) = compile_into(dir.path(), &["--force"]);
     assert!(err.contains("12 of 12 compiled\n"), "{err}");

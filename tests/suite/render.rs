@@ -608,3 +608,32 @@ fn a_broken_object_does_not_blank_the_scene() {
     let clear = img.get_pixel(0, 0);
     assert!(img.pixels().any(|p| p != clear), "the good crate is drawn");
 }
+
+#[test]
+fn a_lost_device_is_a_typed_error_not_a_panic() {
+    if gpu().is_none() {
+        return;
+    }
+    // A device of its own, loaded with a scene, then destroyed (the one loss a test can cause):
+    // rendering returns Error::DeviceLost, and loading another scene does too.
+    let own = Gpu::new(Backend::Auto).expect("a second device");
+    let path = at_root().join("effects/scenes/texture.ron");
+    let mut scene =
+        effectc_runtime::Scene::load(&own, &path, &scene::Options::default()).expect("scene");
+    own.device.destroy();
+    let e = scene
+        .render(&own)
+        .err()
+        .expect("rendering on a destroyed device fails");
+    assert!(
+        matches!(e, effectc_runtime::Error::DeviceLost { .. }),
+        "{e}"
+    );
+    let e = effectc_runtime::Scene::load(&own, &path, &scene::Options::default())
+        .err()
+        .expect("loading on a destroyed device fails");
+    assert!(
+        matches!(e, effectc_runtime::Error::DeviceLost { .. }),
+        "{e}"
+    );
+}
