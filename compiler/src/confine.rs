@@ -21,7 +21,7 @@ pub enum Access {
     /// Inside the root found from the input's own path (see the module documentation).
     #[default]
     Confined,
-    /// Inside this folder tree (a scene's root, handed to the effects it loads).
+    /// Inside this folder tree, whatever the input's own root (a caller's project folder).
     Within(PathBuf),
     /// Anywhere (`--allow-outside`).
     Anywhere,
@@ -177,19 +177,24 @@ impl Root {
             };
             return Err(self.violation(shown, rule));
         }
-        // The path as the file system resolves it: the deepest part that exists.
-        let mut probe = joined.to_path_buf();
-        loop {
+        // The path as the file system resolves it: the deepest part inside the root that
+        // exists (where nothing exists, the read fails as not found).
+        // Not the lexical form: the system resolves `link/..` from where the link leads.
+        let mut probe = absolute(joined);
+        while probe.starts_with(&self.canonical)
+            || probe.starts_with(lexical(&absolute(&self.shown)))
+        {
             if let Ok(real) = std::fs::canonicalize(&probe) {
                 if !real.starts_with(&self.canonical) {
                     return Err(self.violation(shown, Rule::SymlinkEscape));
                 }
                 return Ok(());
             }
-            if !probe.pop() || probe.as_os_str().is_empty() {
-                return Ok(());
+            if !probe.pop() {
+                break;
             }
         }
+        Ok(())
     }
 
     fn violation(&self, path: &str, rule: Rule) -> Violation {
@@ -260,14 +265,6 @@ impl Folder {
             None => Ok(self.dir.join(written)),
         }
     }
-
-    /// What the files this folder reads may reach, for the inputs they load in turn.
-    pub fn access(&self) -> Access {
-        match &self.root {
-            Some(root) => Access::Within(root.shown.clone()),
-            None => Access::Anywhere,
-        }
-    }
 }
 
 fn absolute(p: &Path) -> PathBuf {
@@ -299,6 +296,53 @@ fn lexical(p: &Path) -> PathBuf {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn root(dir: &str) -> Root {
+        Root::new(Path::new(dir))
+    }
+
+    #[test]
+    fn each_rule_by_the_path_alone() {
+        // A root that does not exist: only the text of the path decides.
+        let r = root("/nonexistent/lib");
+        let base = Path::new("/nonexistent/lib/sub");
+        assert!(r.resolve(base, "a.glsl").is_ok());
+        assert!(r.resolve(base, "../b/./c.glsl").is_ok());
+        assert!(r.resolve(base, "x/../../a.glsl").is_ok());
+        let rule = |w: &str| r.resolve(base, w).map_err(|v| v.rule).err();
+        assert_eq!(rule("/etc/passwd"), Some(Rule::Absolute));
+        assert_eq!(rule("../../x.glsl"), Some(Rule::ParentEscape));
+        assert_eq!(rule("a/../../../x.glsl"), Some(Rule::ParentEscape));
+        let v = r.resolve(base, "../../x.glsl").err().map(|v| v.to_string());
+        assert_eq!(
+            v.as_deref(),
+            Some(
+                "`../../x.glsl` is outside the root folder `/nonexistent/lib`: its `..` steps leave the root folder"
+            )
+        );
+    }
+
+    #[test]
+    fn access_picks_the_root() {
+        let file = Path::new("/nonexistent/lib/fx.ron");
+        let within = Access::Within(PathBuf::from("/nonexistent"));
+        assert_eq!(
+            within.root_for(file).map(|r| r.path().to_path_buf()),
+            Some(PathBuf::from("/nonexistent"))
+        );
+        assert_eq!(
+            Access::Confined
+                .root_for(file)
+                .map(|r| r.path().to_path_buf()),
+            Some(PathBuf::from("/nonexistent/lib"))
+        );
+        assert!(Access::Anywhere.root_for(file).is_none());
+        let f = Folder::of_file(file, &Access::Anywhere);
+        assert_eq!(
+            f.resolve("/etc/passwd").ok(),
+            Some(PathBuf::from("/etc/passwd"))
+        );
+    }
 
     #[test]
     fn lexical_normalises() {

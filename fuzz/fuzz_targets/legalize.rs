@@ -5,6 +5,7 @@
 use std::collections::BTreeSet;
 use std::path::Path;
 
+use effectc_compiler::confine::Root;
 use effectc_compiler::glsl::{analyze, parse, rewrite};
 use effectc_compiler::{Sources, Stage, plan};
 use libfuzzer_sys::fuzz_target;
@@ -25,7 +26,9 @@ fn legalize(text: &str) {
             dir: Path::new("/nonexistent"),
             name: "fuzz.glsl",
         };
-        let Ok(parsed) = parse::parse(input, &[], &mut sources, None) else { continue };
+        // Includes are confined as in effectc (the fuzzer must not read the machine's files).
+        let root = Root::new(Path::new("/nonexistent"));
+        let Ok(parsed) = parse::parse(input, &[], &mut sources, Some(&root)) else { continue };
         let Ok(info) = analyze::analyze(&parsed, stage) else { continue };
         let mut diags = Vec::new();
         let plan = plan::plan(None, &[&info], &BTreeSet::new(), &mut diags);

@@ -54,11 +54,21 @@ fn a_stage_file_outside_the_effects_folder_is_refused_by_each_rule() {
             "link/key.frag",
             "a symlink on the way leads outside the root folder",
         ),
+        // By its text `inner/..` is `lib` again; the system goes up from where the link leads.
+        #[cfg(unix)]
+        (
+            "inner/../key.frag",
+            "a symlink on the way leads outside the root folder",
+        ),
     ];
     for (written, rule) in cases {
         let dir = layout(written);
         #[cfg(unix)]
-        symlink(&dir.path().join("secret"), &dir.path().join("lib/link"));
+        {
+            symlink(&dir.path().join("secret"), &dir.path().join("lib/link"));
+            std::fs::create_dir_all(dir.path().join("secret/inner")).expect("inner");
+            symlink(&dir.path().join("secret/inner"), &dir.path().join("lib/inner"));
+        }
         let (code, err) = check(&dir.path().join("lib/fx.ron"), &[]);
         assert_eq!(code, 1, "{written}: {err}");
         assert!(err.contains("error[E0030]"), "{written}: {err}");
