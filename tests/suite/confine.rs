@@ -67,7 +67,10 @@ fn a_stage_file_outside_the_effects_folder_is_refused_by_each_rule() {
         {
             symlink(&dir.path().join("secret"), &dir.path().join("lib/link"));
             std::fs::create_dir_all(dir.path().join("secret/inner")).expect("inner");
-            symlink(&dir.path().join("secret/inner"), &dir.path().join("lib/inner"));
+            symlink(
+                &dir.path().join("secret/inner"),
+                &dir.path().join("lib/inner"),
+            );
         }
         let (code, err) = check(&dir.path().join("lib/fx.ron"), &[]);
         assert_eq!(code, 1, "{written}: {err}");
