@@ -623,8 +623,7 @@ fn a_lost_device_is_a_typed_error_not_a_panic() {
     own.device.destroy();
     let e = scene
         .render(&own)
-        .err()
-        .expect("rendering on a destroyed device fails");
+        .expect_err("rendering on a destroyed device fails");
     assert!(
         matches!(e, effectc_runtime::Error::DeviceLost { .. }),
         "{e}"
