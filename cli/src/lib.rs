@@ -170,11 +170,7 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
         color,
         items: Vec::new(),
     };
-    let access = if cli.allow_outside {
-        compiler::confine::Access::Anywhere
-    } else {
-        compiler::confine::Access::Confined
-    };
+    let access = compiler::confine::Access::allowing_outside(cli.allow_outside);
     let code = match cli.command {
         Command::Render(args) => render::run(&args, cli.allow_outside, out, reporter.err),
         Command::Accuracy(args) => {

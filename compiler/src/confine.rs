@@ -28,6 +28,15 @@ pub enum Access {
 }
 
 impl Access {
+    /// [`Access::Anywhere`] with `--allow-outside`, else [`Access::Confined`].
+    pub fn allowing_outside(allow: bool) -> Access {
+        if allow {
+            Access::Anywhere
+        } else {
+            Access::Confined
+        }
+    }
+
     /// The folder tree `input` may read from, or `None` for anywhere.
     pub fn root_for(&self, input: &Path) -> Option<Root> {
         match self {
@@ -88,10 +97,12 @@ impl Violation {
     }
 }
 
-/// A confinement root: the folder as named and its canonical form.
+/// A confinement root: the folder as named, that name made absolute (by its text), and its
+/// canonical form.
 #[derive(Clone, Debug)]
 pub struct Root {
     shown: PathBuf,
+    named: PathBuf,
     canonical: PathBuf,
 }
 
@@ -103,7 +114,15 @@ impl Root {
             dir.to_path_buf()
         };
         let canonical = std::fs::canonicalize(&shown).unwrap_or_else(|_| absolute(&shown));
-        Root { shown, canonical }
+        Root::with(shown, canonical)
+    }
+
+    fn with(shown: PathBuf, canonical: PathBuf) -> Root {
+        Root {
+            named: lexical(&absolute(&shown)),
+            shown,
+            canonical,
+        }
     }
 
     /// The root of a file named on the command line (see the module documentation).
@@ -118,10 +137,7 @@ impl Root {
                 } else {
                     own.shown.join(&ups)
                 };
-                return Root {
-                    shown: lexical(&shown),
-                    canonical: dir.to_path_buf(),
-                };
+                return Root::with(lexical(&shown), dir.to_path_buf());
             }
             match dir.parent() {
                 Some(p) => {
@@ -164,8 +180,7 @@ impl Root {
         let lexical_path = lexical(&absolute(joined));
         // The path by its text: canonical bases (as the preprocessor gives) and bases the user
         // named (relative, possibly through a symlinked checkout) both count.
-        let inside = lexical_path.starts_with(&self.canonical)
-            || lexical_path.starts_with(lexical(&absolute(&self.shown)));
+        let inside = self.contains(&lexical_path);
         if !inside {
             let climbs = Path::new(shown)
                 .components()
@@ -181,9 +196,7 @@ impl Root {
         // exists (where nothing exists, the read fails as not found).
         // Not the lexical form: the system resolves `link/..` from where the link leads.
         let mut probe = absolute(joined);
-        while probe.starts_with(&self.canonical)
-            || probe.starts_with(lexical(&absolute(&self.shown)))
-        {
+        while self.contains(&probe) {
             if let Ok(real) = std::fs::canonicalize(&probe) {
                 if !real.starts_with(&self.canonical) {
                     return Err(self.violation(shown, Rule::SymlinkEscape));
@@ -195,6 +208,11 @@ impl Root {
             }
         }
         Ok(())
+    }
+
+    /// Whether `path` is below the root by its text, in either the canonical or the named form.
+    fn contains(&self, path: &Path) -> bool {
+        path.starts_with(&self.canonical) || path.starts_with(&self.named)
     }
 
     fn violation(&self, path: &str, rule: Rule) -> Violation {

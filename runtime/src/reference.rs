@@ -172,17 +172,11 @@ struct Hit {
 /// An object uses an effect or a mesh the reference does not model, or a texture cannot be
 /// made.
 pub fn render(file: &SceneFile, path: &Path, options: &Options) -> Result<Frame> {
-    let dir = path.parent().unwrap_or(Path::new("."));
-    let access = if options.allow_outside {
-        Access::Anywhere
-    } else {
-        Access::Confined
-    };
+    let access = Access::allowing_outside(options.allow_outside);
     let folder = Folder::of_file(path, &access);
+    let dir = folder.dir.as_path();
     if let Some(s) = &file.skybox {
-        for name in std::iter::once(s.effect.as_str()).chain(s.texture.files()) {
-            folder.resolve(name).map_err(Error::outside)?;
-        }
+        crate::scene::confine_files(&folder, s.files())?;
     }
     for o in &file.objects {
         crate::scene::confine_object(&folder, o).map_err(|e| e.in_object(&o.name))?;

@@ -167,6 +167,29 @@ pub enum TextureSource {
     Procedural(Procedural),
 }
 
+impl Skybox {
+    /// The files it names, as written: its effect and its texture's files.
+    pub fn files(&self) -> Vec<&str> {
+        let mut names = vec![self.effect.as_str()];
+        names.extend(self.texture.files());
+        names
+    }
+}
+
+impl Object {
+    /// The files it names, as written: its effect, its textures' files, its OBJ mesh.
+    pub fn files(&self) -> Vec<&str> {
+        let mut names = vec![self.effect.as_str()];
+        for t in self.textures.values() {
+            names.extend(t.files());
+        }
+        if let MeshSource::Obj(f) = &self.mesh {
+            names.push(f);
+        }
+        names
+    }
+}
+
 impl TextureSource {
     /// The file names it reads, as written.
     pub fn files(&self) -> Vec<&str> {
@@ -350,11 +373,6 @@ impl SceneFile {
                 column: e.position.col,
                 message: e.code.to_string(),
             })?;
-        if let Err(message) = scene.validate() {
-            return Err(Error::Invalid {
-                message: format!("scene `{}`: {message}", path.display()),
-            });
-        }
         if scene.objects.len() > MAX_OBJECTS {
             return Err(Error::SceneFormat {
                 path: path.to_path_buf(),
@@ -364,6 +382,11 @@ impl SceneFile {
                     "{} objects; a scene holds at most {MAX_OBJECTS} (MAX_OBJECTS)",
                     scene.objects.len()
                 ),
+            });
+        }
+        if let Err(message) = scene.validate() {
+            return Err(Error::Invalid {
+                message: format!("scene `{}`: {message}", path.display()),
             });
         }
         Ok(scene)
@@ -396,11 +419,7 @@ pub struct Options {
 impl Options {
     /// What the scene's files may reach.
     pub fn access(&self) -> Access {
-        if self.allow_outside {
-            Access::Anywhere
-        } else {
-            Access::Confined
-        }
+        Access::allowing_outside(self.allow_outside)
     }
 }
 
@@ -410,13 +429,14 @@ impl Options {
 /// # Errors
 /// The first path outside the root, with the rule it breaks.
 pub fn confine_object(folder: &Folder, o: &Object) -> Result<()> {
-    let mut names = vec![o.effect.as_str()];
-    for t in o.textures.values() {
-        names.extend(t.files());
-    }
-    if let MeshSource::Obj(f) = &o.mesh {
-        names.push(f);
-    }
+    confine_files(folder, o.files())
+}
+
+/// Checks paths as written in a scene against its root.
+///
+/// # Errors
+/// The first path outside the root, with the rule it breaks.
+pub fn confine_files<'a>(folder: &Folder, names: impl IntoIterator<Item = &'a str>) -> Result<()> {
     for n in names {
         folder.resolve(n).map_err(Error::outside)?;
     }
@@ -484,7 +504,6 @@ impl Scene {
     /// # Errors
     /// As [`Scene::load`].
     pub fn from_file(gpu: &Gpu, file: SceneFile, path: &Path, options: &Options) -> Result<Scene> {
-        let dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
         let folder = Folder::of_file(path, &options.access());
         let target = Target {
             width: options.width.unwrap_or(file.output.width),
@@ -517,7 +536,6 @@ impl Scene {
         }
         let mut loader = Loader {
             gpu,
-            dir: &dir,
             folder: &folder,
             access: options.access(),
             via: options.via,
@@ -548,7 +566,7 @@ impl Scene {
         report.effects.dedup();
         let mut dirs: Vec<PathBuf> = objects
             .iter()
-            .filter_map(|o| dir.join(&o.effect).parent().map(Path::to_path_buf))
+            .filter_map(|o| folder.dir.join(&o.effect).parent().map(Path::to_path_buf))
             .collect();
         dirs.sort();
         dirs.dedup();
@@ -654,7 +672,7 @@ fn count_effect_files(dir: &Path) -> usize {
 
 struct Loader<'a> {
     gpu: &'a Gpu,
-    dir: &'a Path,
+    /// The scene's folder and root.
     folder: &'a Folder,
     /// What the effects may read.
     access: Access,
@@ -673,7 +691,7 @@ impl Loader<'_> {
     fn object(&mut self, o: &Object) -> Result<Draw> {
         confine_object(self.folder, o)?;
         let mut features = o.features.clone();
-        features.extend(implied_features(&self.dir.join(&o.effect), o));
+        features.extend(implied_features(&self.folder.dir.join(&o.effect), o));
         let pipeline = self.pipeline(&o.effect, &features)?;
         let effect = pipeline.effect.clone();
         let name = effect.name().to_string();
@@ -711,7 +729,7 @@ impl Loader<'_> {
     }
 
     fn pipeline(&mut self, effect: &str, features: &[String]) -> Result<Arc<Pipeline>> {
-        let path = self.dir.join(effect);
+        let path = self.folder.dir.join(effect);
         let mut features = features.to_vec();
         features.sort();
         features.dedup();
@@ -751,7 +769,7 @@ impl Loader<'_> {
         if let Some(t) = self.textures.get(&key) {
             return Ok(t.clone());
         }
-        let texels = source.load(self.dir)?;
+        let texels = source.load(&self.folder.dir)?;
         let texels = if mipmaps {
             texels.with_mipmaps()
         } else {
@@ -778,7 +796,7 @@ impl Loader<'_> {
         if let Some(m) = self.meshes.get(&key) {
             return Ok(m.clone());
         }
-        let mut mesh = o.mesh.build(self.dir)?;
+        let mut mesh = o.mesh.build(&self.folder.dir)?;
         if let Some(g) = o.texgen {
             mesh.generate_texcoords(g, o.seam_fix);
         }

@@ -625,8 +625,17 @@ fn macro_too_large(name: &str, at: Option<(u32, usize, usize)>, grown: bool) -> 
 /// Where an early error is: (glsl-lang file, start, end).
 type At = (u32, usize, usize);
 
-/// A macro body as the estimate sees it: its identifiers, its other tokens, where it is defined.
-type MacroBody = (Vec<String>, u64, Option<At>);
+/// A macro body as the estimate sees it.
+struct MacroBody {
+    /// The identifiers in it, each counted by its own estimate if it is a macro.
+    words: Vec<String>,
+    /// Its other tokens.
+    others: u64,
+    at: Option<At>,
+    /// When it was defined (the count of definitions before it), to report the first macro
+    /// that is too large and to recompute in a fixed order.
+    seq: u64,
+}
 
 /// Estimates of what each macro expands to, so a macro bomb is refused before it is expanded.
 ///
@@ -636,10 +645,9 @@ type MacroBody = (Vec<String>, u64, Option<At>);
 /// them. An estimate only refuses early: the token count (MAX_TOKENS) is the bound.
 #[derive(Default)]
 struct MacroSizes {
-    /// Per macro: the identifiers in its body, its other tokens, and where it is defined.
     bodies: HashMap<String, MacroBody>,
-    /// Definition order, to report the first macro that is too large.
-    order: Vec<String>,
+    /// Definitions seen.
+    defined: u64,
     sizes: HashMap<String, u64>,
     /// Identifiers some body names.
     named: std::collections::HashSet<String>,
@@ -675,9 +683,17 @@ impl MacroSizes {
         let estimate = words.iter().fold(others, |total, w| {
             total.saturating_add(self.sizes.get(w).copied().unwrap_or(1))
         });
-        self.bodies.insert(name.to_string(), (words, others, at));
-        self.order.retain(|n| n != name);
-        self.order.push(name.to_string());
+        let seq = self.defined;
+        self.defined += 1;
+        self.bodies.insert(
+            name.to_string(),
+            MacroBody {
+                words,
+                others,
+                at,
+                seq,
+            },
+        );
         self.sizes.insert(name.to_string(), estimate.max(1));
         estimate.max(1)
     }
@@ -685,7 +701,6 @@ impl MacroSizes {
     fn undefine(&mut self, name: &str) {
         self.bodies.remove(name);
         self.sizes.remove(name);
-        self.order.retain(|n| n != name);
         if self.named.contains(name) {
             self.stale = true;
         }
@@ -698,15 +713,26 @@ impl MacroSizes {
             return None;
         }
         self.stale = false;
-        let mut sizes: HashMap<String, u64> = HashMap::new();
-        for name in &self.order {
-            self.work += self.visit(name, &mut sizes);
-        }
-        self.sizes = sizes;
-        self.order
+        // In definition order: with cycles the estimates depend on the order, and the output
+        // must not depend on a hash map's.
+        let mut order: Vec<(u64, &str)> = self
+            .bodies
             .iter()
-            .find(|n| self.sizes.get(*n).is_some_and(|s| *s > limit))
-            .map(|n| (n.clone(), self.bodies.get(n).and_then(|b| b.2)))
+            .map(|(n, b)| (b.seq, n.as_str()))
+            .collect();
+        order.sort_unstable();
+        let mut sizes: HashMap<String, u64> = HashMap::new();
+        let mut work = 0;
+        for (_, name) in &order {
+            work += self.visit(name, &mut sizes);
+        }
+        let first = order
+            .iter()
+            .find(|(_, n)| sizes.get(*n).is_some_and(|s| *s > limit))
+            .map(|(_, n)| (n.to_string(), self.bodies.get(*n).and_then(|b| b.at)));
+        self.work += work;
+        self.sizes = sizes;
+        first
     }
 
     /// The expansion of `root` and of every macro it names, depth first without recursion; a
@@ -719,11 +745,14 @@ impl MacroSizes {
             return 0;
         }
         let mut work = 0u64;
-        let mut stack: Vec<(&str, usize, u64)> = vec![(key.as_str(), 0, body.1)];
+        let mut stack: Vec<(&str, usize, u64)> = vec![(key.as_str(), 0, body.others)];
         let mut active = std::collections::HashSet::from([key.as_str()]);
         while let Some(frame) = stack.last_mut() {
             let (name, next, total) = (frame.0, frame.1, frame.2);
-            let words = self.bodies.get(name).map_or(&[][..], |b| b.0.as_slice());
+            let words = self
+                .bodies
+                .get(name)
+                .map_or(&[][..], |b| b.words.as_slice());
             let Some(w) = words.get(next) else {
                 stack.pop();
                 active.remove(name);
@@ -742,7 +771,7 @@ impl MacroSizes {
                 && !active.contains(k.as_str())
             {
                 active.insert(k.as_str());
-                stack.push((k.as_str(), 0, b.1));
+                stack.push((k.as_str(), 0, b.others));
             } else {
                 frame.2 = frame.2.saturating_add(1);
             }
