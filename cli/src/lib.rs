@@ -67,6 +67,10 @@ struct CompileArgs {
     /// Treat warnings as errors.
     #[arg(long)]
     deny_warnings: bool,
+    /// Make a derivative operation in non-uniform control flow (W0030) an error, as an effect's
+    /// `uniformity: Strict` does.
+    #[arg(long)]
+    strict_uniformity: bool,
     /// Compile every input even where the output folder's cache says it is unchanged.
     #[arg(long)]
     force: bool,
@@ -256,6 +260,7 @@ fn compile_all(
         features: args.features.clone(),
         deny_warnings: args.deny_warnings,
         access: access.clone(),
+        strict_uniformity: args.strict_uniformity,
     };
     let mut failed = 0;
     let mut unchanged = 0;

@@ -218,8 +218,8 @@ pub fn emit(
         )]
     };
 
-    let wgsl =
-        naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
+    let wgsl = directives(&module)
+        + &naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
             .map_err(|e| internal("WGSL", &e))?;
     // Round trip: the WGSL must itself parse and validate.
     match naga::front::wgsl::parse_str(&wgsl) {
@@ -335,6 +335,36 @@ pub fn emit(
         spirv,
         extra,
     })
+}
+
+/// The module's `diagnostic(…);` directives (naga 30's WGSL writer drops them; its WGSL frontend
+/// reads them into `Module::diagnostic_filters`), outermost first.
+fn directives(module: &Module) -> String {
+    use naga::diagnostic_filter::Severity;
+    let mut chain = Vec::new();
+    let mut node = module.diagnostic_filter_leaf;
+    while let Some(h) = node {
+        let Ok(n) = module.diagnostic_filters.try_get(h) else {
+            break;
+        };
+        chain.push(&n.inner);
+        node = n.parent;
+    }
+    let mut out = String::new();
+    for filter in chain.iter().rev() {
+        let severity = match filter.new_severity {
+            Severity::Off => "off",
+            Severity::Info => "info",
+            Severity::Warning => "warning",
+            Severity::Error => "error",
+        };
+        let rule = filter.triggering_rule.display_wgsl_ident();
+        out.push_str(&format!("diagnostic({severity}, {rule});\n"));
+    }
+    if !out.is_empty() {
+        out.push('\n');
+    }
+    out
 }
 
 /// An error and its sources, as one sentence.

@@ -33,8 +33,12 @@ fn sha256(bytes: &[u8]) -> String {
 
 fn options_key(options: &Options) -> String {
     format!(
-        "{:?} features={:?} deny_warnings={} access={:?}",
-        options.targets, options.features, options.deny_warnings, options.access
+        "{:?} features={:?} deny_warnings={} access={:?} strict_uniformity={}",
+        options.targets,
+        options.features,
+        options.deny_warnings,
+        options.access,
+        options.strict_uniformity
     )
 }
 

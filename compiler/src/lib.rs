@@ -22,6 +22,7 @@ pub mod limits;
 pub mod numeric;
 pub mod plan;
 mod reflect;
+pub mod uniformity;
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -50,6 +51,8 @@ pub struct Options {
     pub deny_warnings: bool,
     /// Which files the effect may read (its root folder tree unless `--allow-outside`).
     pub access: confine::Access,
+    /// A derivative operation in non-uniform control flow is an error, whatever the effect says.
+    pub strict_uniformity: bool,
 }
 
 /// A successful compile: the files to write and what they describe.
@@ -538,6 +541,9 @@ fn compile_stages(
     let mut renames = Vec::new();
     // Per compiled stage: the line map of its legalized text and that text's file id.
     let mut printed_stages = Vec::new();
+    let strict = options.strict_uniformity
+        || effect.is_some_and(|(e, _)| e.uniformity == effect::Uniformity::Strict);
+    let base_level_only = |g: &naga::GlobalVariable| base_level_texture(g, effect, &plan);
     for (stage, input) in stages {
         match input {
             StageInput::Glsl(parsed) => {
@@ -558,7 +564,16 @@ fn compile_stages(
                     format!("{name} ({} stage, legalized)", stage.short()),
                     printed.text.clone(),
                 );
-                let result = backend::parse_glsl(&printed, stage, file).and_then(|m| {
+                let locate = |r: std::ops::Range<usize>| printed.origin(r.start);
+                let result = backend::parse_glsl(&printed, stage, file).and_then(|mut m| {
+                    let policy = uniformity::Policy {
+                        stage,
+                        glsl: true,
+                        strict,
+                        base_level_only: &base_level_only,
+                        locate: &locate,
+                    };
+                    diags.extend(uniformity::apply(&mut m, &policy));
                     backend::compile(m, stage, options.targets, Some(&printed), file)
                 });
                 match result {
@@ -578,8 +593,18 @@ fn compile_stages(
                 if inputs.is_empty() {
                     hash_inputs.push((format!("inline {}", stage.short()), text.clone(), None));
                 }
-                let result = backend::parse_wgsl(&text, file)
-                    .and_then(|m| backend::compile(m, stage, options.targets, None, file));
+                let locate = |r: std::ops::Range<usize>| Some(diag::Span::new(file, r));
+                let result = backend::parse_wgsl(&text, file).and_then(|mut m| {
+                    let policy = uniformity::Policy {
+                        stage,
+                        glsl: false,
+                        strict,
+                        base_level_only: &base_level_only,
+                        locate: &locate,
+                    };
+                    diags.extend(uniformity::apply(&mut m, &policy));
+                    backend::compile(m, stage, options.targets, None, file)
+                });
                 match result {
                     Ok(c) => {
                         compiled.push((stage, c));
@@ -720,6 +745,28 @@ fn compile_stages(
             .filter_map(|(_, text, path)| path.clone().map(|p| (p, text.clone())))
             .collect(),
     })
+}
+
+/// The name of the effect texture bound at `g`, if its sampler reads only the base level (see
+/// [`effect::TextureDecl::reads_base_level_only`]).
+fn base_level_texture(
+    g: &naga::GlobalVariable,
+    effect: Option<(&Effect, &Locator)>,
+    plan: &glsl::rewrite::Plan,
+) -> Option<String> {
+    let (e, _) = effect?;
+    let b = g.binding.as_ref()?;
+    if b.group != glsl::rewrite::TEXTURE_GROUP {
+        return None;
+    }
+    let (name, _) = plan
+        .units
+        .iter()
+        .find(|(_, u)| glsl::rewrite::texture_binding(**u) == b.binding)?;
+    e.textures
+        .get(name)
+        .filter(|t| t.reads_base_level_only())
+        .map(|_| name.clone())
 }
 
 /// A source's name for the content hash: relative to the effect's folder, so the same effect

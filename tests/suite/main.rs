@@ -16,3 +16,4 @@ mod property;
 mod render;
 mod runtime;
 mod stability;
+mod uniformity;

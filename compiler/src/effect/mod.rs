@@ -39,6 +39,20 @@ pub struct Effect {
     /// Optional features: name → description. An enabled feature is `#define NAME 1`.
     #[serde(default)]
     pub features: BTreeMap<String, String>,
+    /// What to do with a derivative operation in non-uniform control flow.
+    #[serde(default)]
+    pub uniformity: Uniformity,
+}
+
+/// What to do with a derivative operation (implicit-level texture sampling, `dFdx`) that may run
+/// in non-uniform control flow, which WebGPU forbids and classic GLSL allows.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+pub enum Uniformity {
+    /// Warn (W0030) and write `diagnostic(off, derivative_uniformity);` into the stage's WGSL.
+    #[default]
+    Relaxed,
+    /// Refuse the effect (W0030 as an error).
+    Strict,
 }
 
 /// Where a stage's source comes from.
@@ -188,6 +202,28 @@ impl MinFilter {
     /// Whether the filter reads mip levels other than the base.
     pub fn uses_mipmaps(self) -> bool {
         !matches!(self, MinFilter::Nearest | MinFilter::Linear)
+    }
+
+    /// The filter within a level.
+    pub fn texel_filter(self) -> MagFilter {
+        match self {
+            MinFilter::Nearest
+            | MinFilter::NearestMipmapNearest
+            | MinFilter::NearestMipmapLinear => MagFilter::Nearest,
+            _ => MagFilter::Linear,
+        }
+    }
+}
+
+impl TextureDecl {
+    /// Whether every lookup reads the base level with one filter, whatever the level of detail:
+    /// then sampling level 0 explicitly gives exactly what an implicit level would.
+    pub fn reads_base_level_only(&self) -> bool {
+        let s = &self.sampler;
+        (!self.mipmaps || !s.min.uses_mipmaps())
+            && s.min.texel_filter() == s.mag
+            && s.anisotropy <= 1
+            && s.lod.min <= 0.0
     }
 }
 

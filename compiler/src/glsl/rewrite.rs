@@ -367,6 +367,7 @@ pub fn rewrite(
     let mut block_emitted = plan.block.is_empty();
     let mut private_inits: Vec<String> = Vec::new(); // run at the start of main
     let mut private_finals: Vec<String> = Vec::new(); // run before main returns
+    let mut global_inits: Vec<ast::Statement> = Vec::new(); // moved initializers, before main
 
     let unit = std::mem::take(&mut parsed.unit.0);
     for decl in unit {
@@ -388,6 +389,13 @@ pub fn rewrite(
                 if is_main {
                     let mut body = Vec::new();
                     body.extend(private_inits.iter().filter_map(|s| parse_statement(s)));
+                    // Rewritten at global scope: main's locals do not exist yet there.
+                    let mut at_global = Rewriter::new(&globals, &user_functions, &parsed);
+                    for mut s in std::mem::take(&mut global_inits) {
+                        at_global.statement(&mut s, None);
+                        body.push(s);
+                    }
+                    errors.append(&mut at_global.errors);
                     body.append(&mut f.statement.statement_list);
                     body.extend(private_finals.iter().filter_map(|s| parse_statement(s)));
                     f.statement.statement_list = body;
@@ -463,6 +471,7 @@ pub fn rewrite(
                             &mut namer,
                             &mut private_inits,
                             &mut private_finals,
+                            &mut global_inits,
                             &parsed,
                         ) {
                             Ok(Some(text)) => items.push(Item::Text(text, span)),
@@ -604,6 +613,64 @@ struct Globals {
 
 /// A `uniform`/`in`/`out` declaration list at global scope; returns its replacement text.
 #[allow(clippy::too_many_arguments)]
+/// Takes the non-constant initializers off a global's declarators and turns each into an
+/// assignment statement (`x = init;`, with the initializer's span) for the start of main.
+fn move_initializers(list: &mut ast::InitDeclaratorList, inits: &mut Vec<ast::Statement>) {
+    let mut take = |name: &ast::Identifier, init: &mut Option<ast::Initializer>| {
+        let Some(i) = init else { return };
+        let ast::InitializerData::Simple(e) = &**i else {
+            return;
+        };
+        if is_literal(e) {
+            return;
+        }
+        let span = e.span;
+        let target = ast::Expr::new(ast::ExprData::Variable(name.clone()), name.span);
+        let assign = ast::Expr::new(
+            ast::ExprData::Assignment(
+                Box::new(target),
+                ast::AssignmentOp::new(ast::AssignmentOpData::Equal, None),
+                e.clone(),
+            ),
+            span,
+        );
+        inits.push(ast::Statement::new(
+            ast::StatementData::Expression(ast::ExprStatement::new(
+                ast::ExprStatementData(Some(assign)),
+                span,
+            )),
+            span,
+        ));
+        *init = None;
+    };
+    let head = &mut list.head;
+    if let Some(name) = head.name.clone() {
+        take(&name, &mut head.initializer);
+    }
+    for t in &mut list.tail {
+        let name = t.ident.ident.clone();
+        take(&name, &mut t.initializer);
+    }
+}
+
+/// An expression of literals and type constructors only (certainly constant).
+fn is_literal(e: &ast::Expr) -> bool {
+    match &**e {
+        ast::ExprData::IntConst(_)
+        | ast::ExprData::UIntConst(_)
+        | ast::ExprData::BoolConst(_)
+        | ast::ExprData::FloatConst(_)
+        | ast::ExprData::DoubleConst(_) => true,
+        ast::ExprData::Unary(_, a) => is_literal(a),
+        ast::ExprData::Binary(_, a, b) => is_literal(a) && is_literal(b),
+        ast::ExprData::FunCall(f, args) => {
+            matches!(**f, ast::FunIdentifierData::TypeSpecifier(_)) && args.iter().all(is_literal)
+        }
+        _ => false,
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
 fn global_list(
     list: ast::InitDeclaratorList,
     stage: Stage,
@@ -611,6 +678,7 @@ fn global_list(
     namer: &mut Namer,
     private_inits: &mut Vec<String>,
     private_finals: &mut Vec<String>,
+    global_inits: &mut Vec<ast::Statement>,
     parsed: &Parsed,
 ) -> Result<Option<String>, Diagnostic> {
     let q = &list.head.ty.qualifier;
@@ -677,7 +745,13 @@ fn global_list(
             Ok(Some(out))
         }
         _ => {
-            // Plain globals and constants stay; the declaration is printed back.
+            // Plain globals and constants stay; the declaration is printed back. naga's GLSL
+            // frontend drops a global's initializer that is not constant (and desktop GLSL allows
+            // them), so those become assignments at the start of main, in declaration order.
+            let mut list = list;
+            if st != Some(SQ::Const) {
+                move_initializers(&mut list, global_inits);
+            }
             let mut text = String::new();
             let decl = ast::Declaration::new(ast::DeclarationData::InitDeclaratorList(list), None);
             let _ = glsl_lang::transpiler::glsl::show_declaration(

@@ -1,0 +1,888 @@
+//! Derivative uniformity: WGSL's uniformity analysis, conservatively, on the naga IR of a stage.
+//!
+//! WGSL lets implicit-derivative operations (`textureSample`, `textureSampleBias`,
+//! `dpdx`/`dpdy`/`fwidth`) run only in uniform control flow. naga 30 does not check this
+//! (`DISABLE_UNIFORMITY_REQ_FOR_FRAGMENT_STAGE` in its analyzer), but Chrome's WGSL compiler
+//! (tint) does, and classic GLSL has no such rule, so ported shaders (parallax loops, early-out
+//! branches, terrain blends) are rejected in the browser although naga accepts them.
+//!
+//! Consumes a [`Module`]; produces one [`Finding`] per derivative operation that may run in
+//! non-uniform control flow, with the condition that makes it so.
+//!
+//! How, following the spec's design (WGSL §"Uniformity analysis"): every value carries a
+//! [`Taint`], the set of things its uniformity depends on — "non-uniform" itself, the control
+//! flow at the function's call site, and each parameter. Functions are analysed once each, callees
+//! first (naga orders them so), into a [`Summary`] that call sites substitute into; so the
+//! analysis visits each statement a bounded number of times (loops: at most [`MAX_LOOP_PASSES`]
+//! passes, then everything they assign is taken as non-uniform).
+//!
+//! It over-approximates: where it cannot tell, a value is non-uniform. Reads of `var<private>`
+//! (where naga's GLSL frontend keeps varyings and non-constant globals) are non-uniform, as they
+//! are to tint; uniform-buffer reads, constants and texture handles are uniform; texture reads
+//! are non-uniform whatever their coordinates. Control flow after a branch re-converges unless
+//! the branch left the construct (`break`, `continue`, `return`) in non-uniform control flow;
+//! `discard` is WGSL's demote-to-helper and does not disturb uniformity.
+
+use naga::{
+    Block, Expression, Function, GlobalVariable, Handle, Module, SampleLevel, Statement, TypeInner,
+};
+
+/// What a value's uniformity depends on: bit 0 non-uniform, bit 1 the call site's control flow,
+/// bit 2 + i the function's parameter i.
+type Taint = u64;
+
+const NON_UNIFORM: Taint = 1;
+const CALLER_FLOW: Taint = 2;
+
+/// Loop bodies are analysed at most this many times; the last pass takes everything as
+/// non-uniform, so the result stays conservative.
+const MAX_LOOP_PASSES: usize = 4;
+
+fn param(i: usize) -> Taint {
+    if i < 62 { 1 << (i + 2) } else { NON_UNIFORM }
+}
+
+/// A function of the module, or an entry point (which naga keeps apart).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum FunctionId {
+    Function(Handle<Function>),
+    EntryPoint(usize),
+}
+
+impl FunctionId {
+    pub fn get(self, module: &Module) -> &Function {
+        match self {
+            FunctionId::Function(h) => &module.functions[h],
+            FunctionId::EntryPoint(i) => &module.entry_points[i].function,
+        }
+    }
+
+    fn get_mut(self, module: &mut Module) -> &mut Function {
+        match self {
+            FunctionId::Function(h) => &mut module.functions[h],
+            FunctionId::EntryPoint(i) => &mut module.entry_points[i].function,
+        }
+    }
+}
+
+/// An expression of a function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Place {
+    pub function: FunctionId,
+    pub expr: Handle<Expression>,
+}
+
+/// The derivative operation found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Operation {
+    /// `textureSample` (implicit level of detail).
+    Sample,
+    /// `textureSampleBias`.
+    SampleBias,
+    /// `dpdx`, `dpdy`, `fwidth` and their coarse and fine forms.
+    Derivative,
+}
+
+impl Operation {
+    /// The operation as the GLSL programmer wrote it.
+    pub fn glsl(self) -> &'static str {
+        match self {
+            Operation::Sample => "texture sampling with an implicit level of detail",
+            Operation::SampleBias => "texture sampling with a bias",
+            Operation::Derivative => "`dFdx`/`dFdy`/`fwidth`",
+        }
+    }
+}
+
+/// A derivative operation that may run in non-uniform control flow.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Finding {
+    pub at: Place,
+    pub op: Operation,
+    /// The texture sampled, where it is a global (not a function parameter).
+    pub image: Option<Handle<GlobalVariable>>,
+    /// The condition that makes the control flow non-uniform, where one is known.
+    pub cause: Option<Place>,
+}
+
+/// Every derivative operation of `module` that may run in non-uniform control flow, in
+/// function order, each once.
+pub fn analyze(module: &Module) -> Vec<Finding> {
+    let mut summaries: Vec<Summary> = Vec::with_capacity(module.functions.len());
+    let mut findings = Vec::new();
+    for (h, f) in module.functions.iter() {
+        let summary = Analysis::run(
+            module,
+            f,
+            FunctionId::Function(h),
+            false,
+            &summaries,
+            &mut findings,
+        );
+        summaries.push(summary);
+    }
+    for (i, ep) in module.entry_points.iter().enumerate() {
+        Analysis::run(
+            module,
+            &ep.function,
+            FunctionId::EntryPoint(i),
+            true,
+            &summaries,
+            &mut findings,
+        );
+    }
+    let mut seen = std::collections::BTreeSet::new();
+    findings.retain(|f: &Finding| seen.insert(f.at));
+    findings
+}
+
+/// Whether the module already switches the derivative-uniformity rule off (a WGSL stage's own
+/// `diagnostic(off, derivative_uniformity);`).
+pub fn relaxed(module: &Module) -> bool {
+    use naga::diagnostic_filter::{FilterableTriggeringRule, StandardFilterableTriggeringRule};
+    // The innermost filter for the rule decides (WGSL: the nearest enclosing one).
+    let mut node = module.diagnostic_filter_leaf;
+    while let Some(h) = node {
+        let Ok(n) = module.diagnostic_filters.try_get(h) else {
+            return false;
+        };
+        if n.inner.triggering_rule
+            == FilterableTriggeringRule::Standard(
+                StandardFilterableTriggeringRule::DerivativeUniformity,
+            )
+        {
+            return n.inner.new_severity == naga::diagnostic_filter::Severity::Off;
+        }
+        node = n.parent;
+    }
+    false
+}
+
+/// Adds the module-level `diagnostic(off, derivative_uniformity);` to the IR (the WGSL writer in
+/// [`crate::backend`] writes module-level filters; naga's own does not).
+pub fn relax(module: &mut Module) {
+    use naga::diagnostic_filter::{
+        DiagnosticFilter, DiagnosticFilterNode, FilterableTriggeringRule, Severity,
+        StandardFilterableTriggeringRule,
+    };
+    if relaxed(module) {
+        return;
+    }
+    let node = DiagnosticFilterNode {
+        inner: DiagnosticFilter {
+            new_severity: Severity::Off,
+            triggering_rule: FilterableTriggeringRule::Standard(
+                StandardFilterableTriggeringRule::DerivativeUniformity,
+            ),
+        },
+        parent: module.diagnostic_filter_leaf,
+    };
+    module.diagnostic_filter_leaf =
+        Some(module.diagnostic_filters.append(node, Default::default()));
+}
+
+/// Makes an implicit-level sample read the base level (`textureSampleLevel(…, 0.0)`); returns
+/// whether it changed anything.
+pub fn sample_base_level(module: &mut Module, at: Place) -> bool {
+    let f = at.function.get_mut(module);
+    match f.expressions.get_mut(at.expr) {
+        Expression::ImageSample { level, .. }
+            if matches!(level, SampleLevel::Auto | SampleLevel::Bias(_)) =>
+        {
+            *level = SampleLevel::Zero;
+            true
+        }
+        _ => false,
+    }
+}
+
+/// Every sample with an implicit level of detail, in every function: what a GLSL vertex stage's
+/// `texture()` reads (its level of detail is 0; WGSL forbids implicit-level sampling there).
+pub fn implicit_samples(module: &Module) -> Vec<Place> {
+    let ids = module
+        .functions
+        .iter()
+        .map(|(h, _)| FunctionId::Function(h))
+        .chain((0..module.entry_points.len()).map(FunctionId::EntryPoint));
+    let mut out = Vec::new();
+    for id in ids {
+        for (h, e) in id.get(module).expressions.iter() {
+            if let Expression::ImageSample {
+                level: SampleLevel::Auto | SampleLevel::Bias(_),
+                ..
+            } = e
+            {
+                out.push(Place {
+                    function: id,
+                    expr: h,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// A function as its call sites see it, in [`Taint`]s over its parameters and call-site flow.
+#[derive(Default)]
+struct Summary {
+    /// The return value.
+    ret: Taint,
+    /// Per parameter: what a pointer parameter's pointee holds when the function returns.
+    stores: Vec<Taint>,
+    /// Derivative operations whose flow depends on the call site or parameters.
+    requires: Vec<Requirement>,
+}
+
+#[derive(Clone)]
+struct Requirement {
+    at: Place,
+    op: Operation,
+    image: Option<Handle<GlobalVariable>>,
+    taint: Taint,
+    cause: Option<Place>,
+}
+
+/// The state at a point of a function: the control flow's taint and each variable's.
+#[derive(Clone)]
+struct Flow {
+    cf: Taint,
+    cause: Option<Place>,
+    /// Local variables, then one slot per pointer parameter (its pointee).
+    vars: Vec<Taint>,
+}
+
+impl Flow {
+    /// The flow inside a branch on a value of taint `t`.
+    fn enter(&self, t: Taint, condition: Place) -> Flow {
+        Flow {
+            cf: self.cf | t,
+            cause: self.cause.or(if t != 0 { Some(condition) } else { None }),
+            vars: self.vars.clone(),
+        }
+    }
+
+    fn same(&self, other: &Flow) -> bool {
+        self.cf == other.cf && self.vars == other.vars
+    }
+}
+
+fn join(a: Option<Flow>, b: Option<Flow>) -> Option<Flow> {
+    match (a, b) {
+        (Some(mut a), Some(b)) => {
+            a.cf |= b.cf;
+            a.cause = a.cause.or(b.cause);
+            for (x, y) in a.vars.iter_mut().zip(&b.vars) {
+                *x |= *y;
+            }
+            Some(a)
+        }
+        (a, b) => a.or(b),
+    }
+}
+
+/// A `loop` or `switch` that `break` (and, for loops, `continue`) can target.
+struct Target {
+    is_loop: bool,
+    breaks: Option<Flow>,
+    continues: Option<Flow>,
+}
+
+/// Where a pointer leads.
+enum Root {
+    /// A local variable or a pointer parameter's pointee: a slot of [`Flow::vars`].
+    Slot(usize),
+    Global(Handle<GlobalVariable>),
+    Unknown,
+}
+
+struct Analysis<'a> {
+    module: &'a Module,
+    f: &'a Function,
+    id: FunctionId,
+    summaries: &'a [Summary],
+    expr: Vec<Taint>,
+    /// Argument index → its slot, for pointer parameters.
+    pointer_slots: Vec<Option<usize>>,
+    targets: Vec<Target>,
+    /// Every jump taken so far: the index of its target, `None` for `return`.
+    jumps: Vec<Option<usize>>,
+    summary: Summary,
+    findings: &'a mut Vec<Finding>,
+}
+
+impl<'a> Analysis<'a> {
+    fn run(
+        module: &'a Module,
+        f: &'a Function,
+        id: FunctionId,
+        entry: bool,
+        summaries: &'a [Summary],
+        findings: &'a mut Vec<Finding>,
+    ) -> Summary {
+        let locals = f.local_variables.len();
+        let mut pointer_slots = Vec::with_capacity(f.arguments.len());
+        let mut vars = vec![0; locals];
+        for (i, arg) in f.arguments.iter().enumerate() {
+            if matches!(module.types[arg.ty].inner, TypeInner::Pointer { .. }) {
+                pointer_slots.push(Some(vars.len()));
+                vars.push(param(i));
+            } else {
+                pointer_slots.push(None);
+            }
+        }
+        // Expressions that are never emitted get their taint here; everything else is
+        // non-uniform until an `Emit` or a `Call` says otherwise.
+        let expr = f
+            .expressions
+            .iter()
+            .map(|(_, e)| match *e {
+                Expression::Literal(_)
+                | Expression::Constant(_)
+                | Expression::Override(_)
+                | Expression::ZeroValue(_)
+                | Expression::GlobalVariable(_)
+                | Expression::LocalVariable(_) => 0,
+                Expression::FunctionArgument(i) if !entry => {
+                    let i = i as usize;
+                    if pointer_slots.get(i).copied().flatten().is_some() {
+                        0
+                    } else {
+                        param(i)
+                    }
+                }
+                _ => NON_UNIFORM,
+            })
+            .collect();
+        let params = f.arguments.len();
+        let mut a = Analysis {
+            module,
+            f,
+            id,
+            summaries,
+            expr,
+            pointer_slots,
+            targets: Vec::new(),
+            jumps: Vec::new(),
+            summary: Summary {
+                ret: 0,
+                stores: vec![0; params],
+                requires: Vec::new(),
+            },
+            findings,
+        };
+        let start = Flow {
+            cf: if entry { 0 } else { CALLER_FLOW },
+            cause: None,
+            vars,
+        };
+        if let Some(end) = a.block(&f.body, start) {
+            a.returned(&end, 0);
+        }
+        a.summary
+    }
+
+    fn place(&self, expr: Handle<Expression>) -> Place {
+        Place {
+            function: self.id,
+            expr,
+        }
+    }
+
+    fn t(&self, h: Handle<Expression>) -> Taint {
+        self.expr.get(h.index()).copied().unwrap_or(NON_UNIFORM)
+    }
+
+    fn returned(&mut self, flow: &Flow, value: Taint) {
+        self.summary.ret |= value | flow.cf;
+        for (i, slot) in self.pointer_slots.iter().enumerate() {
+            if let Some(s) = slot {
+                self.summary.stores[i] |= flow.vars[*s] | flow.cf;
+            }
+        }
+    }
+
+    /// Follows a pointer to what it points into; also returns the taint of the indices on the way.
+    fn root(&self, mut p: Handle<Expression>) -> (Root, Taint) {
+        let mut indices = 0;
+        loop {
+            match self.f.expressions[p] {
+                Expression::Access { base, index } => {
+                    indices |= self.t(index);
+                    p = base;
+                }
+                Expression::AccessIndex { base, .. } => p = base,
+                Expression::LocalVariable(l) => return (Root::Slot(l.index()), indices),
+                Expression::FunctionArgument(i) => {
+                    return match self.pointer_slots.get(i as usize).copied().flatten() {
+                        Some(s) => (Root::Slot(s), indices),
+                        None => (Root::Unknown, indices),
+                    };
+                }
+                Expression::GlobalVariable(g) => return (Root::Global(g), indices),
+                _ => return (Root::Unknown, indices),
+            }
+        }
+    }
+
+    fn load(&self, pointer: Handle<Expression>, flow: &Flow) -> Taint {
+        use naga::AddressSpace as As;
+        let (root, indices) = self.root(pointer);
+        indices
+            | match root {
+                Root::Slot(s) => flow.vars.get(s).copied().unwrap_or(NON_UNIFORM),
+                Root::Global(g) => match self.module.global_variables[g].space {
+                    As::Uniform | As::Handle | As::Immediate => 0,
+                    As::Storage { access } if !access.contains(naga::StorageAccess::STORE) => 0,
+                    _ => NON_UNIFORM,
+                },
+                Root::Unknown => NON_UNIFORM,
+            }
+    }
+
+    fn eval(&self, h: Handle<Expression>, flow: &Flow) -> Taint {
+        use Expression as E;
+        let t = |x: Handle<Expression>| self.t(x);
+        let opt = |x: Option<Handle<Expression>>| x.map_or(0, t);
+        let value = match self.f.expressions[h] {
+            E::Literal(_) | E::Constant(_) | E::Override(_) | E::ZeroValue(_) => 0,
+            E::GlobalVariable(_) | E::LocalVariable(_) | E::FunctionArgument(_) => t(h),
+            E::Compose { ref components, .. } => components.iter().fold(0, |a, &c| a | t(c)),
+            E::Access { base, index } => t(base) | t(index),
+            E::AccessIndex { base, .. } => t(base),
+            E::Splat { value, .. } => t(value),
+            E::Swizzle { vector, .. } => t(vector),
+            E::Load { pointer } => self.load(pointer, flow),
+            E::ImageQuery { image, query } => {
+                t(image)
+                    | match query {
+                        naga::ImageQuery::Size { level } => opt(level),
+                        _ => 0,
+                    }
+            }
+            E::Unary { expr, .. } | E::As { expr, .. } | E::Derivative { expr, .. } => t(expr),
+            E::Relational { argument, .. } => t(argument),
+            E::Binary { left, right, .. } => t(left) | t(right),
+            E::Select {
+                condition,
+                accept,
+                reject,
+            } => t(condition) | t(accept) | t(reject),
+            E::Math {
+                arg,
+                arg1,
+                arg2,
+                arg3,
+                ..
+            } => t(arg) | opt(arg1) | opt(arg2) | opt(arg3),
+            E::CallResult(_) => t(h),
+            // Texture reads, atomics, subgroup and ray-query results: per invocation.
+            _ => NON_UNIFORM,
+        };
+        value | flow.cf
+    }
+
+    /// Records a derivative operation at `h` in `flow`.
+    fn check(&mut self, h: Handle<Expression>, flow: &Flow) {
+        let (op, image) = match self.f.expressions[h] {
+            Expression::ImageSample { level, image, .. } => {
+                let op = match level {
+                    SampleLevel::Auto => Operation::Sample,
+                    SampleLevel::Bias(_) => Operation::SampleBias,
+                    _ => return,
+                };
+                let image = match self.f.expressions[image] {
+                    Expression::GlobalVariable(g) => Some(g),
+                    _ => None,
+                };
+                (op, image)
+            }
+            Expression::Derivative { .. } => (Operation::Derivative, None),
+            _ => return,
+        };
+        self.require(Requirement {
+            at: self.place(h),
+            op,
+            image,
+            taint: flow.cf,
+            cause: flow.cause,
+        });
+    }
+
+    fn require(&mut self, r: Requirement) {
+        if r.taint & NON_UNIFORM != 0 {
+            self.findings.push(Finding {
+                at: r.at,
+                op: r.op,
+                image: r.image,
+                cause: r.cause,
+            });
+        } else if r.taint != 0 {
+            self.summary.requires.push(r);
+        }
+    }
+
+    /// Whether a jump recorded since `mark` leaves the construct being analysed (whose
+    /// enclosing targets are `self.targets`).
+    fn escaped_since(&self, mark: usize) -> bool {
+        self.jumps[mark..]
+            .iter()
+            .any(|j| j.is_none_or(|t| t < self.targets.len()))
+    }
+
+    /// The flow after a construct: re-converged unless a jump left it.
+    fn after(&self, before: &Flow, merged: Flow, mark: usize) -> Flow {
+        if self.escaped_since(mark) {
+            merged
+        } else {
+            Flow {
+                cf: before.cf,
+                cause: before.cause,
+                vars: merged.vars,
+            }
+        }
+    }
+
+    /// Analyses a block; `None` when control never falls out of its end.
+    fn block(&mut self, block: &Block, mut flow: Flow) -> Option<Flow> {
+        for s in block.iter() {
+            match *s {
+                Statement::Emit(ref range) => {
+                    for h in range.clone() {
+                        let t = self.eval(h, &flow);
+                        if let Some(slot) = self.expr.get_mut(h.index()) {
+                            *slot = t;
+                        }
+                        self.check(h, &flow);
+                    }
+                }
+                Statement::Block(ref inner) => flow = self.block(inner, flow)?,
+                Statement::If {
+                    condition,
+                    ref accept,
+                    ref reject,
+                } => {
+                    let inner = flow.enter(self.t(condition), self.place(condition));
+                    let mark = self.jumps.len();
+                    let a = self.block(accept, inner.clone());
+                    let r = self.block(reject, inner);
+                    let merged = join(a, r)?;
+                    flow = self.after(&flow, merged, mark);
+                }
+                Statement::Switch {
+                    selector,
+                    ref cases,
+                } => {
+                    let inner = flow.enter(self.t(selector), self.place(selector));
+                    let mark = self.jumps.len();
+                    self.targets.push(Target {
+                        is_loop: false,
+                        breaks: None,
+                        continues: None,
+                    });
+                    let mut out = None;
+                    let mut carried = None;
+                    for case in cases {
+                        let start = join(Some(inner.clone()), carried.take());
+                        let end = start.and_then(|s| self.block(&case.body, s));
+                        if case.fall_through {
+                            carried = end;
+                        } else {
+                            out = join(out, end);
+                        }
+                    }
+                    out = join(out, carried);
+                    let target = self.targets.pop();
+                    out = join(out, target.and_then(|t| t.breaks));
+                    flow = self.after(&flow, out?, mark);
+                }
+                Statement::Loop {
+                    ref body,
+                    ref continuing,
+                    break_if,
+                } => flow = self.loop_statement(body, continuing, break_if, flow)?,
+                Statement::Break => {
+                    let top = self.targets.len().checked_sub(1)?;
+                    let t = &mut self.targets[top];
+                    t.breaks = join(t.breaks.take(), Some(flow));
+                    self.jumps.push(Some(top));
+                    return None;
+                }
+                Statement::Continue => {
+                    let target = self.targets.iter().rposition(|t| t.is_loop)?;
+                    let t = &mut self.targets[target];
+                    t.continues = join(t.continues.take(), Some(flow));
+                    self.jumps.push(Some(target));
+                    return None;
+                }
+                Statement::Return { value } => {
+                    let v = value.map_or(0, |v| self.t(v));
+                    self.returned(&flow, v);
+                    self.jumps.push(None);
+                    return None;
+                }
+                Statement::Store { pointer, value } => {
+                    let (root, indices) = self.root(pointer);
+                    if let Root::Slot(s) = root {
+                        let whole = matches!(
+                            self.f.expressions[pointer],
+                            Expression::LocalVariable(_) | Expression::FunctionArgument(_)
+                        );
+                        let v = self.t(value) | indices | flow.cf;
+                        if let Some(var) = flow.vars.get_mut(s) {
+                            *var = if whole { v } else { *var | v };
+                        }
+                    }
+                }
+                Statement::Call {
+                    function,
+                    ref arguments,
+                    result,
+                } => self.call(function, arguments, result, &mut flow),
+                _ => {}
+            }
+        }
+        Some(flow)
+    }
+
+    fn loop_statement(
+        &mut self,
+        body: &Block,
+        continuing: &Block,
+        break_if: Option<Handle<Expression>>,
+        flow: Flow,
+    ) -> Option<Flow> {
+        self.targets.push(Target {
+            is_loop: true,
+            breaks: None,
+            continues: None,
+        });
+        let top = self.targets.len() - 1;
+        let mut head = flow;
+        let mut exit = None;
+        for pass in 0..MAX_LOOP_PASSES {
+            if pass + 1 == MAX_LOOP_PASSES {
+                head.cf |= NON_UNIFORM;
+                for v in &mut head.vars {
+                    *v |= NON_UNIFORM;
+                }
+            }
+            let end = self.block(body, head.clone());
+            let continued = join(end, self.targets[top].continues.take());
+            let back = match continued.and_then(|c| self.block(continuing, c)) {
+                Some(end) => match break_if {
+                    Some(b) => {
+                        let e = end.enter(self.t(b), self.place(b));
+                        exit = join(exit, Some(e.clone()));
+                        Some(e)
+                    }
+                    None => Some(end),
+                },
+                None => None,
+            };
+            let Some(next) = join(Some(head.clone()), back) else {
+                break;
+            };
+            if next.same(&head) {
+                break;
+            }
+            head = next;
+        }
+        let target = self.targets.pop();
+        join(exit, target.and_then(|t| t.breaks))
+    }
+
+    fn call(
+        &mut self,
+        function: Handle<Function>,
+        arguments: &[Handle<Expression>],
+        result: Option<Handle<Expression>>,
+        flow: &mut Flow,
+    ) {
+        let Some(summary) = self.summaries.get(function.index()) else {
+            // Not analysed (a call to a later function, which naga forbids): assume the worst.
+            if let Some(r) = result {
+                self.expr[r.index()] = NON_UNIFORM;
+            }
+            return;
+        };
+        let callee = &self.module.functions[function];
+        let arg_taints: Vec<Taint> = arguments
+            .iter()
+            .enumerate()
+            .map(|(i, &a)| {
+                let pointer = callee.arguments.get(i).is_some_and(|p| {
+                    matches!(self.module.types[p.ty].inner, TypeInner::Pointer { .. })
+                });
+                if pointer {
+                    self.load(a, flow)
+                } else {
+                    self.t(a)
+                }
+            })
+            .collect();
+        let subst = |t: Taint| -> Taint {
+            let mut out = t & NON_UNIFORM;
+            if t & CALLER_FLOW != 0 {
+                out |= flow.cf;
+            }
+            for (i, a) in arg_taints.iter().enumerate() {
+                let bit = param(i);
+                if bit != NON_UNIFORM && t & bit != 0 {
+                    out |= a;
+                }
+            }
+            out
+        };
+        let requires: Vec<Requirement> = summary
+            .requires
+            .iter()
+            .map(|r| Requirement {
+                taint: subst(r.taint),
+                cause: r.cause.or(flow.cause),
+                ..r.clone()
+            })
+            .collect();
+        let ret = subst(summary.ret) | flow.cf;
+        let stores: Vec<(usize, Taint)> = summary
+            .stores
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| {
+                callee.arguments.get(*i).is_some_and(|p| {
+                    matches!(self.module.types[p.ty].inner, TypeInner::Pointer { .. })
+                })
+            })
+            .map(|(i, &s)| (i, subst(s) | flow.cf))
+            .collect();
+        for r in requires {
+            self.require(r);
+        }
+        for (i, t) in stores {
+            if let Some(&a) = arguments.get(i)
+                && let (Root::Slot(s), indices) = self.root(a)
+                && let Some(v) = flow.vars.get_mut(s)
+            {
+                *v |= t | indices;
+            }
+        }
+        if let Some(r) = result
+            && let Some(slot) = self.expr.get_mut(r.index())
+        {
+            *slot = ret;
+        }
+    }
+}
+
+/// What to do with a stage's findings.
+pub struct Policy<'a> {
+    pub stage: crate::Stage,
+    /// The stage was written in GLSL (whose vertex-stage `texture()` reads level 0).
+    pub glsl: bool,
+    /// `uniformity: Strict` or `--strict-uniformity`: a finding is an error.
+    pub strict: bool,
+    /// For a texture global: its name, when its sampler state reads only the base level with the
+    /// same filter for minification and magnification, so that level 0 is exactly what an
+    /// implicit level of detail would read.
+    pub base_level_only: &'a dyn Fn(&GlobalVariable) -> Option<String>,
+    /// A span of the stage's naga source → the place in the user's file.
+    pub locate: &'a dyn Fn(std::ops::Range<usize>) -> Option<crate::diag::Span>,
+}
+
+/// Makes a stage's derivative operations valid WGSL for every implementation:
+///
+/// - a GLSL vertex stage's implicit-level samples read level 0, as GLSL defines them there;
+/// - in a fragment stage, a sample in non-uniform control flow of a texture whose sampler reads
+///   only its base level is rewritten to read level 0 (exact: the result is the same);
+/// - any other derivative operation in non-uniform control flow gets a W0030 warning (an error
+///   when strict) and the module `diagnostic(off, derivative_uniformity);`.
+///
+/// Returns the diagnostics.
+pub fn apply(module: &mut Module, policy: &Policy) -> Vec<crate::Diagnostic> {
+    use crate::Stage;
+    if policy.stage == Stage::Vertex && policy.glsl {
+        for at in implicit_samples(module) {
+            sample_base_level(module, at);
+        }
+        return Vec::new();
+    }
+    if policy.stage != Stage::Fragment || relaxed(module) {
+        return Vec::new();
+    }
+    let mut diags = Vec::new();
+    for finding in analyze(module) {
+        let exact = match (finding.op, finding.image) {
+            (Operation::Sample | Operation::SampleBias, Some(g)) => {
+                (policy.base_level_only)(&module.global_variables[g])
+            }
+            _ => None,
+        };
+        if exact.is_some() && sample_base_level(module, finding.at) {
+            continue;
+        }
+        diags.push(warning(module, &finding, policy));
+    }
+    if !diags.is_empty() && !policy.strict {
+        relax(module);
+    }
+    diags
+}
+
+fn warning(module: &Module, finding: &Finding, policy: &Policy) -> crate::Diagnostic {
+    let mut d = crate::Diagnostic::warning(
+        "W0030",
+        format!("{} in non-uniform control flow", finding.op.glsl()),
+    )
+    .with_primary(
+        span_of(module, finding.at).and_then(|r| (policy.locate)(r)),
+        "this needs screen-space derivatives, but neighbouring pixels may not all run it",
+    );
+    if let Some(cause) = finding.cause {
+        let label = "this condition can differ between neighbouring pixels";
+        if let Some(s) = span_of(module, cause).and_then(|r| (policy.locate)(r)) {
+            if d.labels.first().is_some_and(|l| l.span == s) {
+                d = d.with_note(format!("on this line, {label}"));
+            } else {
+                d = d.with_secondary(Some(s), label);
+            }
+        }
+    }
+    d = d.with_note(
+        "WebGPU requires uniform control flow here and Chrome rejects the shader; classic GLSL leaves the derivatives undefined inside the branch",
+    );
+    if policy.strict {
+        d.severity = crate::Severity::Error;
+        d.with_note("an error because the effect sets `uniformity: Strict` (or --strict-uniformity is given)")
+    } else {
+        d.with_note("effectc wrote `diagnostic(off, derivative_uniformity);` into the stage's WGSL so that browsers accept it; to be free of it, sample before the branch, use textureLod/textureGrad, or declare the texture `mipmaps: false` with a base-level filter")
+    }
+}
+
+/// The expression's span; naga's GLSL frontend gives built-in calls none, so for a sample the
+/// coordinate's (on the same line), for a derivative its argument's.
+fn span_of(module: &Module, at: Place) -> Option<std::ops::Range<usize>> {
+    let f = at.function.get(module);
+    let mut h = at.expr;
+    for _ in 0..8 {
+        if let Some(r) = f
+            .expressions
+            .get_span(h)
+            .to_range()
+            .filter(|r| !r.is_empty())
+        {
+            return Some(r);
+        }
+        h = match f.expressions[h] {
+            Expression::ImageSample { coordinate, .. } => coordinate,
+            Expression::Derivative { expr, .. } => expr,
+            Expression::Binary { left, .. } => left,
+            Expression::Unary { expr, .. } | Expression::As { expr, .. } => expr,
+            Expression::Relational { argument, .. } => argument,
+            Expression::Math { arg, .. } => arg,
+            Expression::Load { pointer } => pointer,
+            Expression::Swizzle { vector, .. } => vector,
+            Expression::AccessIndex { base, .. } | Expression::Access { base, .. } => base,
+            _ => return None,
+        };
+    }
+    None
+}
