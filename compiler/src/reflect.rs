@@ -231,6 +231,10 @@ fn uniform_layout(
     let mut out = Vec::new();
     for m in members {
         let Some(glsl_name) = &m.name else { continue };
+        // std140 padding the legalizer added before a struct member is no uniform of the user's.
+        if decl_is_padding(glsl_name, plan) {
+            continue;
+        }
         let name = original
             .get(glsl_name)
             .cloned()
@@ -374,4 +378,11 @@ fn type_name(t: &TypeInner) -> String {
         }
         _ => "struct".into(),
     }
+}
+
+/// A block member that is only the legalizer's std140 padding (`effectc_padN`).
+fn decl_is_padding(name: &str, plan: &Plan) -> bool {
+    name.strip_prefix("effectc_pad")
+        .is_some_and(|n| n.trim_end_matches('_').parse::<u32>().is_ok())
+        && !plan.block.iter().any(|u| u.name == name)
 }

@@ -247,15 +247,17 @@ pub fn array_len(
     let Some(spec) = spec else { return Ok(None) };
     match spec.dimensions.as_slice() {
         [dim] => match &**dim {
-            ast::ArraySpecifierDimensionData::ExplicitlySized(e) => match &***e {
-                ast::ExprData::IntConst(n) if *n > 0 => Ok(Some(*n as u32)),
-                ast::ExprData::UIntConst(n) if *n > 0 => Ok(Some(*n)),
-                _ => Err(Diagnostic::error(
-                    "E0203",
-                    "array sizes of uniforms and varyings must be integer literals (or macros)",
-                )
-                .with_primary(parsed.span(spec.span), "this size")),
-            },
+            ast::ArraySpecifierDimensionData::ExplicitlySized(e) => {
+                match super::parse::const_int(e, &parsed.int_constants, 0) {
+                    Some(n) if n > 0 && n <= i64::from(i32::MAX) => Ok(Some(n as u32)),
+                    _ => Err(Diagnostic::error(
+                        "E0203",
+                        "array sizes of uniforms and varyings must be positive integer constant expressions",
+                    )
+                    .with_primary(parsed.span(spec.span), "this size")
+                    .with_note("literals, macros and `const int` globals declared before, with + - * / % << >>, are constant here")),
+                }
+            }
             ast::ArraySpecifierDimensionData::Unsized => Err(Diagnostic::error(
                 "E0203",
                 "an unsized array cannot be a uniform or varying",
@@ -538,7 +540,19 @@ fn analyze_block(
         }
         // `uniform Matrices { mat4 projection; mat4 view; };` (LearnOpenGL): without an instance
         // name its members are globals, so they join the shared block like loose uniforms.
-        SQ::Uniform if block.identifier.is_none() => {
+        // With an instance name (`uniform Material { … } material;`), each member joins it as
+        // `Material.member`, GL's name for it, so the stages match by block name as GL does.
+        SQ::Uniform
+            if block
+                .identifier
+                .as_ref()
+                .is_none_or(|i| i.array_spec.is_none()) =>
+        {
+            let prefix = block
+                .identifier
+                .as_ref()
+                .map(|_| format!("{}.", block.name.0))
+                .unwrap_or_default();
             for field in &block.fields {
                 let ty = show::type_non_array(&field.ty.ty);
                 let struct_name = match &*field.ty.ty {
@@ -548,7 +562,7 @@ fn analyze_block(
                 for id in &field.identifiers {
                     let spec = id.array_spec.clone().or(field.ty.array_specifier.clone());
                     info.uniforms.push(UniformDecl {
-                        name: id.ident.0.to_string(),
+                        name: format!("{prefix}{}", id.ident.0),
                         ty: ty.clone(),
                         array: array_len(&spec, parsed)?,
                         struct_name: struct_name.clone(),

@@ -51,6 +51,8 @@ pub struct Parsed {
     pub files: HashMap<u32, (FileId, usize)>,
     /// Every file read, in order, for the content hash.
     pub inputs: Vec<(PathBuf, String)>,
+    /// Global `const int`/`const uint` values, for array sizes (`uniform Light lights[N];`).
+    pub int_constants: HashMap<String, i64>,
 }
 
 impl Parsed {
@@ -144,6 +146,7 @@ pub fn parse(
     // refused with an error instead of running away. glsl-lang caches what it read, so the real
     // parse below costs no second read.
     let mut pass1_error: Option<Early> = None;
+    let keywords: Vec<&'static str>;
     {
         let file = match &input {
             Input::File(p) => processor.parse(p).map_err(|e| read_error(&display, &e))?,
@@ -167,13 +170,14 @@ pub fn parse(
             Input::Inline { text, .. } => Some(text.to_string()),
             Input::File(_) => fs.read.borrow().last().map(|(_, t)| t.clone()),
         };
+        keywords = main_text.as_deref().map(later_keywords).unwrap_or_default();
         let simple = main_text
             .as_deref()
             .is_some_and(|t| !has_directive(t, &["define", "include", "if", "ifdef", "ifndef"]))
             && defines.is_empty();
         let found = match (&main_text, simple) {
             (Some(text), true) => nesting_in_text(text),
-            _ => prepass(file.process(state(defines))),
+            _ => prepass(file.process(state(defines, &keywords))),
         };
         if let Some(mut e) = found {
             if let Some(v) = fs.refused.borrow().as_ref() {
@@ -198,7 +202,7 @@ pub fn parse(
         None
     } else {
         Some(
-            file.with_state(state(defines))
+            file.with_state(state(defines, &keywords))
                 .builder::<ast::TranslationUnit>()
                 .opts(&opts)
                 .parse(),
@@ -285,6 +289,7 @@ pub fn parse(
 
     match outcome {
         Ok((unit, version)) => Ok(Parsed {
+            int_constants: int_constants(&unit),
             unit,
             version,
             files,
@@ -780,7 +785,95 @@ impl MacroSizes {
     }
 }
 
-fn state(defines: &[String]) -> ProcessorState {
+/// The global integer constants, each evaluated with the ones declared before it.
+fn int_constants(unit: &ast::TranslationUnit) -> HashMap<String, i64> {
+    let mut out = HashMap::new();
+    for decl in &unit.0 {
+        let ast::ExternalDeclarationData::Declaration(d) = &**decl else {
+            continue;
+        };
+        let ast::DeclarationData::InitDeclaratorList(list) = &**d else {
+            continue;
+        };
+        let head = &list.head;
+        let is_const = head
+            .ty
+            .qualifier
+            .as_ref()
+            .is_some_and(|q| {
+                q.qualifiers.iter().any(|q| {
+                    matches!(&**q, ast::TypeQualifierSpecData::Storage(s) if matches!(**s, ast::StorageQualifierData::Const))
+                })
+            });
+        let is_int = matches!(
+            *head.ty.ty.ty,
+            ast::TypeSpecifierNonArrayData::Int | ast::TypeSpecifierNonArrayData::UInt
+        );
+        if !is_const || !is_int || head.array_specifier.is_some() {
+            continue;
+        }
+        let declarators = head
+            .name
+            .iter()
+            .map(|n| (n, &head.initializer))
+            .chain(list.tail.iter().map(|t| (&t.ident.ident, &t.initializer)));
+        for (name, init) in declarators {
+            if let Some(init) = init
+                && let ast::InitializerData::Simple(e) = &**init
+                && let Some(v) = const_int(e, &out, 0)
+            {
+                out.insert(name.0.to_string(), v);
+            }
+        }
+    }
+    out
+}
+
+/// An integer constant expression's value: literals, earlier constants, arithmetic.
+pub fn const_int(e: &ast::Expr, constants: &HashMap<String, i64>, depth: usize) -> Option<i64> {
+    use ast::BinaryOpData as B;
+    if depth > 64 {
+        return None;
+    }
+    let sub = |e: &ast::Expr| const_int(e, constants, depth + 1);
+    match &**e {
+        ast::ExprData::IntConst(n) => Some(i64::from(*n)),
+        ast::ExprData::UIntConst(n) => Some(i64::from(*n)),
+        ast::ExprData::Variable(v) => constants.get(v.0.as_str()).copied(),
+        ast::ExprData::Unary(op, a) => match **op {
+            ast::UnaryOpData::Minus => sub(a)?.checked_neg(),
+            ast::UnaryOpData::Add => sub(a),
+            _ => None,
+        },
+        ast::ExprData::Binary(op, a, b) => {
+            let (a, b) = (sub(a)?, sub(b)?);
+            match **op {
+                B::Add => a.checked_add(b),
+                B::Sub => a.checked_sub(b),
+                B::Mult => a.checked_mul(b),
+                B::Div => a.checked_div(b),
+                B::Mod => a.checked_rem(b),
+                B::LShift => u32::try_from(b).ok().and_then(|b| a.checked_shl(b)),
+                B::RShift => u32::try_from(b).ok().and_then(|b| a.checked_shr(b)),
+                _ => None,
+            }
+        }
+        ast::ExprData::FunCall(f, args) if args.len() == 1 => match &**f {
+            ast::FunIdentifierData::TypeSpecifier(t)
+                if matches!(
+                    *t.ty,
+                    ast::TypeSpecifierNonArrayData::Int | ast::TypeSpecifierNonArrayData::UInt
+                ) =>
+            {
+                sub(&args[0])
+            }
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+fn state(defines: &[String], keywords: &[&str]) -> ProcessorState {
     let mut builder = ProcessorState::builder().extension(
         ExtensionName::new("GL_GOOGLE_include_directive".into()),
         ExtensionBehavior::Enable,
@@ -792,7 +885,51 @@ fn state(defines: &[String]) -> ProcessorState {
             false,
         ));
     }
+    for k in keywords {
+        if let Ok(body) = format!("{k}_").parse::<DefineObject>() {
+            builder = builder.definition(Define::object((*k).into(), body, false));
+        }
+    }
     builder.finish()
+}
+
+/// Words glsl-lang 0.8 always reads as keywords that earlier GLSL versions leave to the user
+/// (`vec4 sample(vec2 uv)` in a 1.50 shader): the first desktop and ES version that reserves
+/// each (`u32::MAX`: none does).
+const LATER_KEYWORDS: &[(&str, u32, u32)] = &[
+    ("sample", 400, 320),
+    ("patch", 400, 320),
+    ("subroutine", 400, u32::MAX),
+    ("precise", 400, 320),
+    ("coherent", 420, 310),
+    ("restrict", 420, 310),
+    ("readonly", 420, 310),
+    ("writeonly", 420, 310),
+    ("buffer", 430, 310),
+    ("shared", 430, 310),
+    ("resource", u32::MAX, u32::MAX),
+];
+
+/// The later keywords that the shader's `#version` leaves as identifiers; each is read as
+/// `NAME_` (a macro given to the preprocessor, so spans stay on the user's text).
+fn later_keywords(text: &str) -> Vec<&'static str> {
+    let version = text.lines().find_map(|l| {
+        let l = l
+            .trim_start()
+            .strip_prefix('#')?
+            .trim_start()
+            .strip_prefix("version")?;
+        let mut words = l.split_whitespace();
+        let number: u32 = words.next()?.parse().ok()?;
+        let es = number == 100 || words.next() == Some("es");
+        Some((number, es))
+    });
+    let (number, es) = version.unwrap_or((110, false));
+    LATER_KEYWORDS
+        .iter()
+        .filter(|(_, desktop, embedded)| number < if es { *embedded } else { *desktop })
+        .map(|(word, _, _)| *word)
+        .collect()
 }
 
 fn same_file(a: &Path, b: &Path) -> bool {

@@ -34,6 +34,12 @@ pub const TEXTURE_GROUP: u32 = 1;
 /// Name of the shared uniform block.
 pub const BLOCK_NAME: &str = "EffectUniforms";
 
+/// The shared block's member for a uniform: `Material.diffuse` (a member of an instance-named
+/// block) becomes `Material_diffuse`.
+pub fn block_member(name: &str) -> String {
+    name.replace('.', "_")
+}
+
 /// Binding of unit `u`'s texture; its sampler is the next binding.
 pub fn texture_binding(unit: u32) -> u32 {
     2 * unit
@@ -68,6 +74,8 @@ pub enum Packing {
     Bool(u32),
     /// Scalar or vec2 array elements padded to 16 bytes: stored type and swizzle.
     Padded(&'static str, &'static str),
+    /// An array of `bool`/`bvecN`: `uvec4` (or `uvec3`) elements, read as `bool`s of that width.
+    BoolArray(u32),
 }
 
 pub fn packing(u: &UniformDecl) -> Option<Packing> {
@@ -79,7 +87,11 @@ pub fn packing(u: &UniformDecl) -> Option<Packing> {
         _ => None,
     };
     if let Some(n) = bool_width {
-        return Some(Packing::Bool(n));
+        return Some(if u.array.is_some() {
+            Packing::BoolArray(n)
+        } else {
+            Packing::Bool(n)
+        });
     }
     u.array?;
     match u.ty.as_str() {
@@ -99,6 +111,8 @@ pub fn stored_type(u: &UniformDecl) -> String {
         Some(Packing::Bool(1)) => "uint".into(),
         Some(Packing::Bool(n)) => format!("uvec{n}"),
         Some(Packing::Padded(t, _)) => t.into(),
+        Some(Packing::BoolArray(3)) => "uvec3".into(),
+        Some(Packing::BoolArray(_)) => "uvec4".into(),
         None => u.ty.clone(),
     }
 }
@@ -293,7 +307,12 @@ pub fn rewrite(
     let mut errors: Vec<Diagnostic> = Vec::new();
 
     // Textures and samplers, at their units' bindings.
-    let mut globals = Globals::default();
+    let mut globals = Globals {
+        isnan: namer.fresh("effectc_isnan"),
+        isinf: namer.fresh("effectc_isinf"),
+        ..Globals::default()
+    };
+    let mut polyfills_used = false;
     for s in &info.samplers {
         let Some(unit) = plan.units.get(&s.name) else {
             continue;
@@ -348,13 +367,16 @@ pub fn rewrite(
 
     // The shared uniform block: every stage declares all members so the layouts agree.
     for u in &plan.block {
-        let member = glsl_name(&u.name);
+        let member = block_member(&glsl_name(&u.name));
         match packing(u) {
             Some(Packing::Bool(n)) => {
                 globals.bools.insert(member.clone(), n);
             }
             Some(Packing::Padded(_, swizzle)) => {
                 globals.padded.insert(member.clone(), swizzle);
+            }
+            Some(Packing::BoolArray(n)) => {
+                globals.bool_arrays.insert(member.clone(), n);
             }
             None => {}
         }
@@ -386,6 +408,7 @@ pub fn rewrite(
                     rw.statement(s, is_main.then_some(&private_finals));
                 }
                 errors.append(&mut rw.errors);
+                polyfills_used |= rw.polyfills_used;
                 if is_main {
                     let mut body = Vec::new();
                     body.extend(private_inits.iter().filter_map(|s| parse_statement(s)));
@@ -396,6 +419,7 @@ pub fn rewrite(
                         body.push(s);
                     }
                     errors.append(&mut at_global.errors);
+                    polyfills_used |= at_global.polyfills_used;
                     body.append(&mut f.statement.statement_list);
                     body.extend(private_finals.iter().filter_map(|s| parse_statement(s)));
                     f.statement.statement_list = body;
@@ -413,6 +437,7 @@ pub fn rewrite(
                         let mut rw = Rewriter::new(&globals, &user_functions, &parsed);
                         rw.function(&mut proto);
                         errors.append(&mut rw.errors);
+                        polyfills_used |= rw.polyfills_used;
                         items.push(Item::Decl(Box::new(decl_node(
                             ast::DeclarationData::FunctionPrototype(proto),
                             d_span,
@@ -491,6 +516,12 @@ pub fn rewrite(
     if !errors.is_empty() {
         return Err(errors);
     }
+    if polyfills_used {
+        items.insert(
+            0,
+            Item::Text(nan_inf_polyfills(&globals.isnan, &globals.isinf), None),
+        );
+    }
     // Rewriting may have declared sampler functions after their first call site; that was
     // recorded in `globals` before any function body was rewritten (see `global_*`).
     let header = "#version 450 core\n// Legalized by effectc for naga; not meant to be edited.";
@@ -550,7 +581,10 @@ fn emit_block(
         }
         offset = aligned + size;
         let array = u.array.map(|n| format!("[{n}]")).unwrap_or_default();
-        text.push_str(&format!("    {stored} {}{array};\n", glsl_name(&u.name)));
+        text.push_str(&format!(
+            "    {stored} {}{array};\n",
+            block_member(&glsl_name(&u.name))
+        ));
     }
     text.push_str("};");
     items.push(Item::Text(text, span));
@@ -603,6 +637,11 @@ struct Globals {
     bools: HashMap<String, u32>,
     /// Padded array uniforms: name → swizzle.
     padded: HashMap<String, &'static str>,
+    /// Block members that are `bool` arrays: their width.
+    bool_arrays: HashMap<String, u32>,
+    /// Names of the `isnan`/`isinf` polyfills (naga cannot write either to WGSL).
+    isnan: String,
+    isinf: String,
     /// Named interface block instance → (member → flattened varying).
     blocks: HashMap<String, HashMap<String, String>>,
     frag_color: Option<String>,
@@ -915,14 +954,30 @@ fn global_block(
         }
         // Its members are in the shared block (see `analyze`).
         Some(SQ::Uniform) if block.identifier.is_none() => Ok(None),
-        Some(SQ::Uniform) => Err(Diagnostic::error(
-            "E0210",
-            "uniform blocks with an instance name are not supported yet: drop the instance name",
-        )
-        .with_primary(parsed.span(block.span), "this block")
-        .with_note(
-            "the members of a block without an instance name join the effect's uniform block",
-        )),
+        Some(SQ::Uniform) => match &block.identifier {
+            Some(instance) if instance.array_spec.is_none() => {
+                // `material.diffuse` reads the shared block's `Material_diffuse`.
+                let members = block
+                    .fields
+                    .iter()
+                    .flat_map(|f| &f.identifiers)
+                    .map(|id| {
+                        let flat = block_member(&format!("{}.{}", block.name.0, id.ident.0));
+                        (id.ident.0.to_string(), flat)
+                    })
+                    .collect();
+                globals.blocks.insert(glsl_name(&instance.ident.0), members);
+                Ok(None)
+            }
+            _ => Err(Diagnostic::error(
+                "E0210",
+                "arrays of uniform blocks are not supported",
+            )
+            .with_primary(parsed.span(block.span), "this block")
+            .with_note(
+                "WebGPU binds one uniform buffer per binding; declare one block, or an array inside it",
+            )),
+        },
         _ => Ok(None),
     }
 }
@@ -937,6 +992,8 @@ struct Rewriter<'a> {
     user_functions: &'a BTreeSet<String>,
     errors: Vec<Diagnostic>,
     parsed: &'a Parsed,
+    /// A call to `isnan`/`isinf` was rewritten to the polyfill.
+    polyfills_used: bool,
 }
 
 impl<'a> Rewriter<'a> {
@@ -949,6 +1006,7 @@ impl<'a> Rewriter<'a> {
             user_functions,
             errors: Vec::new(),
             parsed,
+            polyfills_used: false,
         }
     }
 
@@ -1200,7 +1258,9 @@ impl<'a> Rewriter<'a> {
                     ))
                 } else if let Some(width) = self.globals.bools.get(&n) {
                     Some(bool_of_uint(&n, *width, span))
-                } else if self.globals.padded.contains_key(&n) {
+                } else if self.globals.padded.contains_key(&n)
+                    || self.globals.bool_arrays.contains_key(&n)
+                {
                     self.errors.push(
                         Diagnostic::error(
                             "E0211",
@@ -1241,6 +1301,17 @@ impl<'a> Rewriter<'a> {
                         {
                             out = Some(var(name, span));
                         }
+                    } else if let Some(width) = self.globals.bool_arrays.get(v.0.as_str()) {
+                        let element = ast::Expr::new(
+                            ast::ExprData::Bracket(base.clone(), index.clone()),
+                            span,
+                        );
+                        let swizzle = ["x", "xy", "xyz", "xyzw"][(*width as usize).clamp(1, 4) - 1];
+                        let lanes = ast::Expr::new(
+                            ast::ExprData::Dot(Box::new(element), ident(swizzle, span)),
+                            span,
+                        );
+                        out = Some(bool_of_uint_expr(lanes, *width, span));
                     } else if let Some(swizzle) = self.globals.padded.get(v.0.as_str()) {
                         let element = ast::Expr::new(
                             ast::ExprData::Bracket(base.clone(), index.clone()),
@@ -1265,6 +1336,18 @@ impl<'a> Rewriter<'a> {
                         && let Some(id) = fid.as_ident_mut()
                     {
                         id.0 = modern.into();
+                    }
+                    if !self.user_functions.contains(name)
+                        && (name == "isnan" || name == "isinf")
+                        && let Some(id) = fid.as_ident_mut()
+                    {
+                        let polyfill = if name == "isnan" {
+                            &self.globals.isnan
+                        } else {
+                            &self.globals.isinf
+                        };
+                        id.0 = polyfill.as_str().into();
+                        self.polyfills_used = true;
                     }
                     if let Some(positions) = self.sampler_functions.get(name) {
                         let mut new_args = Vec::new();
@@ -1347,12 +1430,21 @@ fn call(
 }
 
 fn bool_of_uint(name: &str, width: u32, span: Option<lang_util::position::NodeSpan>) -> ast::Expr {
+    bool_of_uint_expr(var(name, span), width, span)
+}
+
+/// `e != 0u` (or `notEqual(e, uvecN(0u))`): a stored `uint` read as the `bool` it holds.
+fn bool_of_uint_expr(
+    e: ast::Expr,
+    width: u32,
+    span: Option<lang_util::position::NodeSpan>,
+) -> ast::Expr {
     let zero = ast::Expr::new(ast::ExprData::UIntConst(0), span);
     if width == 1 {
         let cmp = ast::Expr::new(
             ast::ExprData::Binary(
                 ast::BinaryOp::new(ast::BinaryOpData::NonEqual, span),
-                Box::new(var(name, span)),
+                Box::new(e),
                 Box::new(zero),
             ),
             span,
@@ -1360,7 +1452,24 @@ fn bool_of_uint(name: &str, width: u32, span: Option<lang_util::position::NodeSp
         return cmp;
     }
     let zeros = call(&format!("uvec{width}"), vec![zero], span, false);
-    call("notEqual", vec![var(name, span), zeros], span, false)
+    call("notEqual", vec![e, zeros], span, false)
+}
+
+/// GLSL for exact `isnan`/`isinf` on the bits (NaN: exponent all ones and a non-zero mantissa;
+/// infinity: exponent all ones, mantissa zero), for float and each vector width.
+fn nan_inf_polyfills(isnan: &str, isinf: &str) -> String {
+    let mut out = String::from("// isnan/isinf on the bits (naga cannot write them to WGSL).\n");
+    for (name, scalar_op, vector_op) in [(isnan, ">", "greaterThan"), (isinf, "==", "equal")] {
+        out.push_str(&format!(
+            "bool {name}(float x) {{ return (floatBitsToUint(x) & 0x7fffffffu) {scalar_op} 0x7f800000u; }}\n"
+        ));
+        for n in 2..=4 {
+            out.push_str(&format!(
+                "bvec{n} {name}(vec{n} x) {{ return {vector_op}(floatBitsToUint(x) & uvec{n}(0x7fffffffu), uvec{n}(0x7f800000u)); }}\n"
+            ));
+        }
+    }
+    out
 }
 
 /// Records which parameters of each user function are combined samplers, so call sites can be
