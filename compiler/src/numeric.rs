@@ -30,7 +30,7 @@ pub fn lint(stages: &[(Stage, &Module, Option<&Printed>, usize)], diags: &mut Ve
     }
     for (stage, module, printed, file) in stages {
         for (_, f) in module.functions.iter() {
-            let cx = Cx { module, f };
+            let cx = Cx::new(module, f);
             for (h, e) in f.expressions.iter() {
                 let Expression::Math { fun, arg, arg1, .. } = *e else {
                     continue;
@@ -155,7 +155,7 @@ fn varyings_normalized(module: &Module) -> Vec<String> {
         let mut stores = 0;
         let mut all_normalized = true;
         for (_, f) in module.functions.iter() {
-            let cx = Cx { module, f };
+            let cx = Cx::new(module, f);
             for_each_store(&f.body, &mut |pointer, value| {
                 if matches!(f.expressions[pointer], Expression::GlobalVariable(h) if h == g) {
                     stores += 1;
@@ -168,6 +168,31 @@ fn varyings_normalized(module: &Module) -> Vec<String> {
         }
     }
     out
+}
+
+fn for_each_return(block: &naga::Block, f: &mut dyn FnMut(Handle<Expression>)) {
+    for s in block.iter() {
+        match s {
+            Statement::Return { value: Some(v) } => f(*v),
+            Statement::Block(b) => for_each_return(b, f),
+            Statement::If { accept, reject, .. } => {
+                for_each_return(accept, f);
+                for_each_return(reject, f);
+            }
+            Statement::Loop {
+                body, continuing, ..
+            } => {
+                for_each_return(body, f);
+                for_each_return(continuing, f);
+            }
+            Statement::Switch { cases, .. } => {
+                for c in cases {
+                    for_each_return(&c.body, f);
+                }
+            }
+            _ => {}
+        }
+    }
 }
 
 fn for_each_store(block: &naga::Block, f: &mut dyn FnMut(Handle<Expression>, Handle<Expression>)) {
@@ -198,6 +223,19 @@ fn for_each_store(block: &naga::Block, f: &mut dyn FnMut(Handle<Expression>, Han
 struct Cx<'a> {
     module: &'a Module,
     f: &'a Function,
+    /// Locals being followed: a value stored back into its own variable (`n = -n;`) keeps the
+    /// property if the other values have it.
+    visiting: std::cell::RefCell<Vec<Handle<naga::LocalVariable>>>,
+}
+
+impl<'a> Cx<'a> {
+    fn new(module: &'a Module, f: &'a Function) -> Self {
+        Cx {
+            module,
+            f,
+            visiting: Default::default(),
+        }
+    }
 }
 
 /// How far a value is followed through local variables (GLSL's `vec3 N = normalize(n);`).
@@ -230,8 +268,14 @@ impl Cx<'_> {
         if let Expression::Load { pointer } = self.f.expressions[e]
             && let Expression::LocalVariable(lv) = self.f.expressions[pointer]
         {
+            if self.visiting.borrow().contains(&lv) {
+                return Some(true);
+            }
+            self.visiting.borrow_mut().push(lv);
             let values = self.local_values(lv);
-            return Some(!values.is_empty() && values.iter().all(|v| p(self, *v, depth + 1)));
+            let all = !values.is_empty() && values.iter().all(|v| p(self, *v, depth + 1));
+            self.visiting.borrow_mut().retain(|v| *v != lv);
+            return Some(all);
         }
         None
     }
@@ -256,6 +300,17 @@ impl Cx<'_> {
                 op: naga::UnaryOperator::Negate,
                 expr,
             } => self.normalized(expr, depth + 1),
+            Expression::Select { accept, reject, .. } => {
+                self.normalized(accept, depth + 1) && self.normalized(reject, depth + 1)
+            }
+            // A helper that returns `normalize(...)` on every path.
+            Expression::CallResult(callee) => {
+                let f = &self.module.functions[callee];
+                let cx = Cx::new(self.module, f);
+                let mut values = Vec::new();
+                for_each_return(&f.body, &mut |v| values.push(v));
+                !values.is_empty() && values.iter().all(|v| cx.normalized(*v, depth + 1))
+            }
             // A parameter is whatever the callers pass: not known here, so not flagged.
             Expression::FunctionArgument(_) => true,
             _ => false,

@@ -567,10 +567,22 @@ impl Scene {
         let mut dirs: Vec<PathBuf> = objects
             .iter()
             .filter_map(|o| folder.dir.join(&o.effect).parent().map(Path::to_path_buf))
+            .map(|d| {
+                if d.as_os_str().is_empty() {
+                    PathBuf::from(".")
+                } else {
+                    d
+                }
+            })
             .collect();
         dirs.sort();
         dirs.dedup();
-        report.library = dirs.iter().map(|d| count_effect_files(d)).sum();
+        // At least what was loaded, whatever the folders hold (a bundle, say).
+        report.library = dirs
+            .iter()
+            .map(|d| count_effect_files(d))
+            .sum::<usize>()
+            .max(report.effects.len());
         Ok(Scene {
             file,
             path: path.to_path_buf(),
@@ -656,6 +668,8 @@ fn implied_features(effect: &Path, o: &Object) -> Vec<String> {
         .collect()
 }
 
+/// The effect files in a folder: `.ron` files (not bundles) whose first item is `Effect(`, so a
+/// scene beside its effects is not counted.
 fn count_effect_files(dir: &Path) -> usize {
     std::fs::read_dir(dir)
         .map(|entries| {
@@ -663,11 +677,32 @@ fn count_effect_files(dir: &Path) -> usize {
                 .filter_map(|e| e.ok())
                 .filter(|e| {
                     let n = e.file_name().to_string_lossy().into_owned();
-                    n.ends_with(".ron") && !n.ends_with(".bundle.ron")
+                    n.ends_with(".ron") && !n.ends_with(".bundle.ron") && is_effect_file(&e.path())
                 })
                 .count()
         })
         .unwrap_or(0)
+}
+
+fn is_effect_file(path: &Path) -> bool {
+    let Ok(bytes) = effectc_compiler::confine::read_file(path, 256 * 1024) else {
+        return false;
+    };
+    let text = String::from_utf8_lossy(&bytes);
+    let mut rest = text.as_ref();
+    loop {
+        rest = rest.trim_start();
+        if let Some(r) = rest.strip_prefix("//") {
+            rest = r.split_once('\n').map_or("", |(_, after)| after);
+        } else if let Some(r) = rest.strip_prefix("/*") {
+            rest = r.split_once("*/").map_or("", |(_, after)| after);
+        } else if let Some(r) = rest.strip_prefix("#![") {
+            rest = r.split_once(']').map_or("", |(_, after)| after);
+        } else {
+            break;
+        }
+    }
+    rest.starts_with("Effect")
 }
 
 struct Loader<'a> {

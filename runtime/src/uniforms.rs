@@ -129,6 +129,7 @@ impl Uniforms {
                 UniformSemantic::ModelToClip => {
                     mat4(f.view_to_clip * f.world_to_view * f.model_to_world)
                 }
+                UniformSemantic::WorldToClip => mat4(f.view_to_clip * f.world_to_view),
                 UniformSemantic::NormalMatrix if m.ty == "mat4" => mat4(Mat4::from_mat3(normal)),
                 UniformSemantic::NormalMatrix => Value::Mat3(normal.to_cols_array()),
                 UniformSemantic::CameraPosition => Value::Vec3(f.camera_position.into()),

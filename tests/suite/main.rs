@@ -12,6 +12,7 @@ mod confine;
 mod effects;
 mod hostile;
 mod legalizer;
+mod ports;
 mod property;
 mod render;
 mod runtime;

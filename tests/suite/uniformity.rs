@@ -226,7 +226,8 @@ fn vertex_stage_texture_reads_take_the_base_level() {
 }
 
 /// The acceptance corpus and the library: W0030 fires on exactly the shaders whose control flow
-/// diverges before a derivative (each checked by hand, and by Chrome in `browser.rs`).
+/// diverges before a derivative (each checked by hand, and by Chrome in `browser.rs`), and no
+/// other warning fires at all.
 #[test]
 fn w0030_fires_exactly_on_the_divergent_shaders() {
     at_root();
@@ -251,6 +252,14 @@ fn w0030_fires_exactly_on_the_divergent_shaders() {
     for path in &files {
         let out = compile_shader(path, None, &Options::default())
             .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
+        // The numeric and domain lints have no false positive on the corpus either.
+        let others: Vec<&str> = out
+            .warnings
+            .iter()
+            .filter(|d| d.code != "W0030")
+            .map(|d| d.code)
+            .collect();
+        assert!(others.is_empty(), "{}: {others:?}", path.display());
         if !w0030(&out).is_empty() {
             fired.push(
                 path.file_name()

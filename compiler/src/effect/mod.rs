@@ -266,6 +266,8 @@ pub enum UniformSemantic {
     ViewToClip,
     ModelToView,
     ModelToClip,
+    /// View-projection (`viewProjection`, `worldToProj` in ported code).
+    WorldToClip,
     /// mat3: inverse transpose of the model-to-world rotation part.
     NormalMatrix,
     CameraPosition,
@@ -280,7 +282,9 @@ impl UniformSemantic {
     pub fn glsl_type(self) -> &'static str {
         use UniformSemantic::*;
         match self {
-            ModelToWorld | WorldToView | ViewToClip | ModelToView | ModelToClip => "mat4",
+            ModelToWorld | WorldToView | ViewToClip | ModelToView | ModelToClip | WorldToClip => {
+                "mat4"
+            }
             NormalMatrix => "mat3",
             CameraPosition | LightPosition(_) | LightColor(_) => "vec3",
             Time => "float",
@@ -306,8 +310,38 @@ pub enum Value {
     Vec2((f32, f32)),
     Vec3((f32, f32, f32)),
     Vec4((f32, f32, f32, f32)),
-    Mat3([f32; 9]),
-    Mat4([f32; 16]),
+    /// Column-major; written `Mat3((…))` or `Mat3([…])`.
+    Mat3(#[serde(deserialize_with = "floats")] [f32; 9]),
+    /// Column-major; written `Mat4((…))` or `Mat4([…])`.
+    Mat4(#[serde(deserialize_with = "floats")] [f32; 16]),
+}
+
+/// N floats from a RON tuple `(…)` (what serde makes of an array) or a list `[…]` (what people
+/// write for a matrix).
+fn floats<'de, D, const N: usize>(d: D) -> Result<[f32; N], D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    struct Floats<const N: usize>;
+    impl<'de, const N: usize> serde::de::Visitor<'de> for Floats<N> {
+        type Value = [f32; N];
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            write!(f, "{N} numbers, as (…) or […]")
+        }
+        fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<[f32; N], A::Error> {
+            let mut out = [0.0; N];
+            for (i, slot) in out.iter_mut().enumerate() {
+                *slot = seq
+                    .next_element()?
+                    .ok_or_else(|| serde::de::Error::invalid_length(i, &self))?;
+            }
+            if seq.next_element::<f32>()?.is_some() {
+                return Err(serde::de::Error::invalid_length(N + 1, &self));
+            }
+            Ok(out)
+        }
+    }
+    d.deserialize_any(Floats::<N>)
 }
 
 impl Value {

@@ -1,0 +1,205 @@
+//! Classic shaders keep OpenGL's meaning when they are rendered: each test writes an effect the
+//! way a ported program would, renders it on the runtime (lavapipe in CI) to an RGBA32F frame and
+//! checks the numbers that show the intended result.
+
+use std::path::Path;
+
+use effectc_runtime::{ColorFormat, Frame, Scene, scene};
+
+use crate::common::{at_root, effectc};
+use crate::render::gpu;
+
+const VERTEX: &str = "#version 150
+in vec3 position;
+in vec2 texcoord;
+uniform mat4 viewProjection;
+uniform mat4 model;
+out vec2 uv;
+void main() {
+    uv = texcoord;
+    gl_Position = viewProjection * model * vec4(position, 1.0);
+}
+";
+
+fn write(dir: &Path, files: &[(&str, &str)]) {
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).expect("write");
+    }
+}
+
+/// A unit plane facing a camera 3 units away (fov 60°), on a black background.
+fn plane_scene(textures: &str, segments: u32) -> String {
+    format!(
+        r#"Scene(
+    output: (width: 64, height: 64),
+    camera: (position: (0.0, 0.0, 3.0), target: (0.0, 0.0, 0.0), fov_y: 60.0),
+    objects: [(
+        name: "plane",
+        mesh: Plane(size: 1.0, repeat: 1.0, segments: {segments}),
+        effect: "effect.ron",
+        textures: {{ {textures} }},
+    )],
+)"#
+    )
+}
+
+fn render(dir: &Path) -> Frame {
+    let gpu = gpu().expect("checked by the caller");
+    let options = scene::Options {
+        format: ColorFormat::Float32,
+        ..Default::default()
+    };
+    let mut s = Scene::load(gpu, &dir.join("scene.ron"), &options)
+        .unwrap_or_else(|e| panic!("the scene loads: {e}"));
+    s.render(gpu).expect("renders")
+}
+
+fn pixel(frame: &Frame, x: u32, y: u32) -> [f32; 4] {
+    frame.linear(x, y).expect("inside the frame")
+}
+
+#[test]
+fn global_initializers_reach_the_frame() {
+    // `vec3 halfTint = tint * 0.5;` and `vec2 h = uv;` at global scope: desktop GLSL runs them
+    // before main; naga's frontend alone would drop them and read zeros.
+    let Some(_) = gpu() else { return };
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(
+        dir.path(),
+        &[
+            ("effect.vert", VERTEX),
+            (
+                "effect.frag",
+                "#version 150
+in vec2 uv;
+out vec4 color;
+uniform vec3 tint;
+vec3 halfTint = tint * 0.5;
+vec2 h = uv;
+void main() {
+    color = vec4(halfTint.r, h, 1.0);
+}
+",
+            ),
+            (
+                "effect.ron",
+                r#"Effect(
+    name: "globals",
+    vertex: File("effect.vert"),
+    fragment: File("effect.frag"),
+    uniforms: {
+        "viewProjection": (semantic: WorldToClip),
+        "model": (semantic: ModelToWorld),
+        "tint": (default: Vec3((0.8, 0.2, 0.2))),
+    },
+    attributes: { "position": Position, "texcoord": TexCoord },
+)"#,
+            ),
+            ("scene.ron", &plane_scene("", 1)),
+        ],
+    );
+    let frame = render(dir.path());
+    let [r, g, b, _] = pixel(&frame, 32, 32);
+    assert!((r - 0.4).abs() < 1e-3, "tint * 0.5 arrives: r = {r}");
+    // The plane's centre has texture coordinates (0.5, 0.5), give or take half a pixel.
+    assert!(
+        (g - 0.5).abs() < 0.03 && (b - 0.5).abs() < 0.03,
+        "uv arrives: ({g}, {b})"
+    );
+    let [r, _, _, _] = pixel(&frame, 2, 2);
+    assert_eq!(r, 0.0, "the background stays clear");
+
+    // The scene sits beside its effect: the CLI counts that one effect, not the scene.
+    let png = dir.path().join("frame.png");
+    let scene = dir.path().join("scene.ron");
+    let (code, out, err) = effectc(&[
+        "render",
+        &scene.to_string_lossy(),
+        "-o",
+        &png.to_string_lossy(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("1 of 1 effects loaded: globals"), "{out}");
+}
+
+#[test]
+fn a_height_map_read_in_the_vertex_stage_displaces_the_plane() {
+    // Terrain displacement: the vertex stage samples a 2×2 checker (0 and 1) and lifts each
+    // vertex by half its height. The plane's top-left square (v > 0.5, u < 0.5) is white, so
+    // the top edge rises by 0.5 on the left only.
+    let Some(_) = gpu() else { return };
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(
+        dir.path(),
+        &[
+            (
+                "effect.vert",
+                "#version 150
+in vec3 position;
+in vec2 texcoord;
+uniform sampler2D heightMap;
+uniform mat4 modelToClip;
+out float height;
+void main() {
+    height = texture(heightMap, texcoord).r;
+    gl_Position = modelToClip * vec4(position + vec3(0.0, 0.5 * height, 0.0), 1.0);
+}
+",
+            ),
+            (
+                "effect.frag",
+                "#version 150
+in float height;
+out vec4 color;
+void main() {
+    color = vec4(1.0, height, 0.0, 1.0);
+}
+",
+            ),
+            (
+                "effect.ron",
+                r#"Effect(
+    name: "terrain",
+    vertex: File("effect.vert"),
+    fragment: File("effect.frag"),
+    textures: { "heightMap": (unit: 0, mipmaps: false, sampler: (min: Nearest, mag: Nearest)) },
+    uniforms: { "modelToClip": (semantic: ModelToClip) },
+    attributes: { "position": Position, "texcoord": TexCoord },
+    render: (cull: None),
+)"#,
+            ),
+            (
+                "scene.ron",
+                &plane_scene(
+                    "0: Procedural(Checker(size: 8, squares: 2, a: (0.0, 0.0, 0.0), b: (1.0, 1.0, 1.0)))",
+                    32,
+                ),
+            ),
+        ],
+    );
+    let frame = render(dir.path());
+    // Heights by square: (u < ½, v < ½) 0, (u < ½, v > ½) 1, (u > ½, v < ½) 1, (u > ½, v > ½) 0.
+    // The left column's upper square rises to y ∈ [0.5, 1.0]; the right column's lower square
+    // rises over its upper one, leaving nothing below y = 0 on the right. With the camera 3
+    // units away and a 60° field of view, row r of 64 is at y = (1 − (2r + 1)/64) · 1.732, and
+    // columns 24 and 40 are at x = −0.41 and 0.46.
+    let top_left = pixel(&frame, 24, 18); // y = 0.73
+    let above = pixel(&frame, 24, 10); // y = 1.16
+    let low_left = pixel(&frame, 24, 38); // y = −0.35
+    let low_right = pixel(&frame, 40, 38);
+    assert!(
+        top_left[0] > 0.99 && top_left[1] > 0.99,
+        "the raised square covers y = 0.73 on the left, with height 1: {top_left:?}"
+    );
+    assert_eq!(above[0], 0.0, "nothing rises above y = 1: {above:?}");
+    assert!(
+        low_left[0] > 0.99 && low_left[1] < 0.01,
+        "the flat square stays at y = −0.35 on the left, with height 0: {low_left:?}"
+    );
+    assert_eq!(
+        low_right[0], 0.0,
+        "the lifted square left y = −0.35 on the right: {low_right:?}"
+    );
+}
