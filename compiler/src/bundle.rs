@@ -12,7 +12,8 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::effect::{
-    AttributeSemantic, RenderState, SamplerState, TextureKind, UniformSemantic, Value, ViewMode,
+    AttributeSemantic, ClipDepth, RenderState, SamplerState, TextureKind, UniformSemantic, Value,
+    ViewMode,
 };
 use crate::glsl::analyze::Stage;
 
@@ -35,6 +36,9 @@ pub struct Bundle {
     pub varyings: Vec<Varying>,
     pub render: RenderState,
     pub view: ViewMode,
+    /// The clip-space depth range of the vertex stage (and of the projection semantics).
+    #[serde(default)]
+    pub clip_depth: ClipDepth,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]

@@ -527,7 +527,18 @@ fn compile_stages(
         });
     }
     let info_refs: Vec<&StageInfo> = infos.iter().collect();
-    let plan = plan::plan(effect, &info_refs, features, &mut diags);
+    let mut plan = plan::plan(effect, &info_refs, features, &mut diags);
+    let glsl_vertex = stages
+        .iter()
+        .any(|(s, i)| *s == Stage::Vertex && matches!(i, StageInput::Glsl(_)));
+    let clip_depth = effect
+        .and_then(|(e, _)| e.clip_depth)
+        .unwrap_or(if glsl_vertex {
+            effect::ClipDepth::Gl
+        } else {
+            effect::ClipDepth::WebGpu
+        });
+    plan.gl_clip_depth = clip_depth == effect::ClipDepth::Gl;
     if diags.iter().any(Diagnostic::is_error) {
         return Err(Failure {
             diagnostics: diags,
@@ -729,6 +740,7 @@ fn compile_stages(
         varyings: reflected.varyings,
         render,
         view,
+        clip_depth,
     };
     if !single {
         files.push((format!("{name}.bundle.ron"), bundle.to_ron().into_bytes()));

@@ -722,6 +722,14 @@ impl Attachments {
 /// reads the frame back.
 ///
 /// # Errors
+/// WebGPU's clip depth (0 ≤ z ≤ w) to GL's (−w ≤ z ≤ w): z ↦ 2z − w.
+pub const GL_FROM_WEBGPU_DEPTH: glam::Mat4 = glam::Mat4::from_cols(
+    glam::Vec4::X,
+    glam::Vec4::Y,
+    glam::Vec4::new(0.0, 0.0, 2.0, 0.0),
+    glam::Vec4::new(0.0, 0.0, -1.0, 1.0),
+);
+
 /// A draw's pipeline was built for another target, wgpu reported an error, the device was
 /// lost, or the readback timed out.
 pub fn render(
@@ -737,6 +745,11 @@ pub fn render(
         state.model_to_world = d.model_to_world;
         if d.pipeline.effect.bundle.view == effectc_compiler::effect::ViewMode::RotationOnly {
             state.world_to_view.w_axis = glam::Vec4::W;
+        }
+        if d.pipeline.effect.bundle.clip_depth == effectc_compiler::effect::ClipDepth::Gl {
+            // z_gl = 2 z − w: the GL-style projection a ported program would build; the vertex
+            // stage maps it back to WebGPU's range.
+            state.view_to_clip = GL_FROM_WEBGPU_DEPTH * state.view_to_clip;
         }
         d.uniforms.fill_semantics(&state);
         if let Some(buf) = &d.uniform_buffer {

@@ -203,3 +203,104 @@ void main() {
         "the lifted square left y = −0.35 on the right: {low_right:?}"
     );
 }
+
+/// An effect whose vertex stage writes clip space itself, with no matrix: GL's clip space keeps
+/// −w ≤ z ≤ w, so half of what such a program draws has z < 0, which WebGPU would clip away.
+fn clip_space_effect(dir: &Path, position: &str, color: &str, mesh: &str) {
+    write(
+        dir,
+        &[
+            (
+                "effect.vert",
+                &format!(
+                    "#version 120
+attribute vec3 position;
+attribute vec3 normal;
+varying vec3 n;
+void main() {{
+    n = normal;
+    gl_Position = {position};
+}}
+"
+                ),
+            ),
+            (
+                "effect.frag",
+                &format!(
+                    "#version 120
+varying vec3 n;
+void main() {{
+    gl_FragColor = {color};
+}}
+"
+                ),
+            ),
+            (
+                "effect.ron",
+                r#"Effect(
+    name: "clip",
+    vertex: File("effect.vert"),
+    fragment: File("effect.frag"),
+    attributes: { "position": Position, "normal": Normal },
+    render: (cull: None),
+)"#,
+            ),
+            (
+                "scene.ron",
+                &format!(
+                    r#"Scene(
+    output: (width: 64, height: 64),
+    camera: (position: (0.0, 0.0, 3.0), target: (0.0, 0.0, 0.0)),
+    objects: [(name: "shape", mesh: {mesh}, effect: "effect.ron")],
+)"#
+                ),
+            ),
+        ],
+    );
+}
+
+#[test]
+fn depth_written_in_gl_clip_space_lands_where_gl_puts_it() {
+    // A plane whose clip-space z runs from −1 (left) to +1 (right): GL's window depth is
+    // (z + 1) / 2, so each pixel's gl_FragCoord.z is its column's (c + ½) / 64.
+    let Some(_) = gpu() else { return };
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    clip_space_effect(
+        dir.path(),
+        "vec4(position.xy, position.x, 1.0)",
+        "vec4(gl_FragCoord.z, 0.0, 0.0, 1.0)",
+        "Plane(size: 2.0, repeat: 1.0)",
+    );
+    let frame = render(dir.path());
+    for column in [0, 5, 16, 31, 32, 48, 63] {
+        let depth = pixel(&frame, column, 32)[0];
+        let expected = (column as f32 + 0.5) / 64.0;
+        assert!(
+            (depth - expected).abs() < 1e-4,
+            "column {column}: depth {depth}, GL puts it at {expected}"
+        );
+    }
+}
+
+#[test]
+fn a_cube_written_straight_to_clip_space_keeps_its_near_half() {
+    // A unit cube with no projection: its near face (z = −0.5, normal −z) is in GL's clip
+    // volume and in front of the far face (z = +0.5). Coloured by normal, the centre shows the
+    // near face: blue 0, not the far face's blue 1.
+    let Some(_) = gpu() else { return };
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    clip_space_effect(
+        dir.path(),
+        "vec4(position, 1.0)",
+        "vec4(n * 0.5 + 0.5, 1.0)",
+        "Cube(size: 1.0)",
+    );
+    let frame = render(dir.path());
+    let centre = pixel(&frame, 32, 32);
+    assert!(
+        (centre[0] - 0.5).abs() < 1e-3 && (centre[1] - 0.5).abs() < 1e-3 && centre[2] < 1e-3,
+        "the near face is drawn in front: {centre:?}"
+    );
+}

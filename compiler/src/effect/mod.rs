@@ -42,6 +42,22 @@ pub struct Effect {
     /// What to do with a derivative operation in non-uniform control flow.
     #[serde(default)]
     pub uniformity: Uniformity,
+    /// The clip-space depth range the vertex stage writes; by default GL's for a GLSL vertex
+    /// stage, WebGPU's for a WGSL one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clip_depth: Option<ClipDepth>,
+}
+
+/// The depth range of clip space that a vertex stage writes and its projection uniforms hold.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+pub enum ClipDepth {
+    /// OpenGL's: −w ≤ z ≤ w. The GLSL vertex stage ends with `z = (z + w) / 2` (as ANGLE does),
+    /// and the runtime's `ViewToClip`, `ModelToClip` and `WorldToClip` hold GL-style matrices, so
+    /// a ported program's own projection matrices work unchanged.
+    Gl,
+    /// WebGPU's: 0 ≤ z ≤ w. Written as is.
+    #[default]
+    WebGpu,
 }
 
 /// What to do with a derivative operation (implicit-level texture sampling, `dFdx`) that may run

@@ -65,6 +65,8 @@ pub struct Plan {
     pub attributes: BTreeMap<String, u32>,
     /// Fragment output name → location.
     pub frag_outputs: BTreeMap<String, u32>,
+    /// The vertex stage maps GL's clip depth to WebGPU's before main returns.
+    pub gl_clip_depth: bool,
 }
 
 /// How a uniform is stored in the block when its GLSL type cannot be stored as is.
@@ -390,6 +392,11 @@ pub fn rewrite(
     let mut private_inits: Vec<String> = Vec::new(); // run at the start of main
     let mut private_finals: Vec<String> = Vec::new(); // run before main returns
     let mut global_inits: Vec<ast::Statement> = Vec::new(); // moved initializers, before main
+    if stage == Stage::Vertex && plan.gl_clip_depth {
+        // GL's clip space keeps −w ≤ z ≤ w, WebGPU's 0 ≤ z ≤ w: remap at every return of main,
+        // as ANGLE does on D3D and Vulkan.
+        private_finals.push("gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;".into());
+    }
 
     let unit = std::mem::take(&mut parsed.unit.0);
     for decl in unit {
