@@ -7,7 +7,8 @@ use effectc_compiler::{Options, compile_shader};
 
 use crate::common::{at_root, validate_outputs};
 
-fn corpus() -> Vec<PathBuf> {
+/// The corpus's shader files (`.vert`, `.frag`, `.vs`, `.fs`), sorted.
+pub fn corpus() -> Vec<PathBuf> {
     at_root();
     let mut files: Vec<PathBuf> = std::fs::read_dir("tests/acceptance")
         .expect("tests/acceptance exists")

@@ -19,6 +19,12 @@ pub fn at_root() -> PathBuf {
     root
 }
 
+/// Whether a test that finds no adapter (or no browser) fails instead of skipping: when `CI` or
+/// `EFFECTC_REQUIRE_ADAPTER` is set, as in `.ci/run`.
+pub fn adapter_required() -> bool {
+    std::env::var_os("CI").is_some() || std::env::var_os("EFFECTC_REQUIRE_ADAPTER").is_some()
+}
+
 /// Runs `effectc ARGS...` in-process: (exit code, stdout, stderr).
 pub fn effectc(args: &[&str]) -> (u8, String, String) {
     at_root();

@@ -7,7 +7,8 @@ use effectc_compiler::{Options, compile_effect};
 
 use crate::common::{at_root, disassemble, effectc, validate_outputs};
 
-fn library() -> Vec<PathBuf> {
+/// The library's effect files (`effects/*.ron`), sorted.
+pub fn library() -> Vec<PathBuf> {
     at_root();
     let mut effects: Vec<PathBuf> = std::fs::read_dir("effects")
         .expect("effects/ exists")

@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 
 use effectc_runtime::{Backend, ColorFormat, Frame, Gpu, Scene, Via, scene};
 
-use crate::common::{at_root, effectc};
+use crate::common::{adapter_required, at_root, effectc};
 
 /// The shared device, or `None` (after saying why) where there is none and none is required.
 fn gpu_for(backend: Backend) -> Option<&'static Gpu> {
@@ -34,9 +34,10 @@ fn gpu_for(backend: Backend) -> Option<&'static Gpu> {
     match cell.get_or_init(|| Gpu::new(backend).map_err(|e| e.to_string())) {
         Ok(g) => Some(g),
         Err(e) => {
-            let required = std::env::var_os("CI").is_some()
-                || std::env::var_os("EFFECTC_REQUIRE_ADAPTER").is_some();
-            assert!(!required, "render tests need an adapter in CI: {e}");
+            assert!(
+                !adapter_required(),
+                "render tests need an adapter in CI: {e}"
+            );
             eprintln!("skipping a render test: {e}");
             None
         }
