@@ -6,6 +6,7 @@
 mod acceptance;
 mod accuracy;
 mod bad;
+mod browser;
 mod cache;
 mod common;
 mod confine;
