@@ -22,6 +22,7 @@ use serde_json::{Value, json};
 use crate::common::{adapter_required, at_root};
 
 const SCRIPT: &str = "tests/browser/validate.mjs";
+const RELAXED: &str = "diagnostic(off, derivative_uniformity);";
 const INSTALL: &str = "    apt-get install -y chromium\n    npm ci --prefix tests/browser";
 /// The script's exit status when Chromium starts and WebGPU gives it no adapter.
 const NO_ADAPTER: i32 = 3;
@@ -89,13 +90,32 @@ fn chromium_webgpu_accepts_every_module_and_pipeline() {
     );
 
     let mut failures = manifest.failures;
+    let has_errors = |c: &Value| c["errors"].as_array().is_some_and(|e| !e.is_empty());
     let rejected = |checked: &[Value], what: &str| -> Vec<String> {
         checked
             .iter()
-            .filter(|c| c["errors"].as_array().is_some_and(|e| !e.is_empty()))
+            .filter(|c| has_errors(c) && !manifest.must_fail.contains(&text(&c["name"])))
             .map(|c| format!("{what} {}:\n{}", text(&c["name"]), messages(c)))
             .collect()
     };
+    // Each W0030 is real: without the directive, tint refuses the module for uniformity.
+    let mut relaxed = 0;
+    for c in modules
+        .iter()
+        .filter(|c| manifest.must_fail.contains(&text(&c["name"])))
+    {
+        relaxed += 1;
+        if !has_errors(c) || !messages(c).contains("uniform control flow") {
+            failures.push(format!(
+                "module {} is accepted without the directive: W0030 was a false positive\n{}",
+                text(&c["name"]),
+                messages(c)
+            ));
+        }
+    }
+    eprintln!(
+        "browser: {relaxed} relaxed modules are rejected without their directive, as they must be"
+    );
     let bad_modules = rejected(&modules, "module");
     let bad_pipelines = rejected(&pipelines, "pipeline");
     let summary = format!(
@@ -150,6 +170,8 @@ fn missing_tool() -> Option<String> {
 #[derive(Default)]
 struct Manifest {
     modules: Vec<Value>,
+    /// Modules that must be rejected: a module effectc relaxed, with its directive taken out.
+    must_fail: std::collections::BTreeSet<String>,
     pipelines: Vec<Value>,
     /// Inputs that did not compile or describe no pipeline.
     failures: Vec<String>,
@@ -166,10 +188,17 @@ impl Manifest {
         self.modules.push(json!({ "name": name, "code": code }));
     }
 
-    /// Every WGSL file of a compile, named `SOURCE: FILE`.
+    /// Every WGSL file of a compile, named `SOURCE: FILE`. Where effectc wrote
+    /// `diagnostic(off, derivative_uniformity);` (W0030), the module without it is checked too,
+    /// and must be rejected: a warning Chrome would not need is a false positive.
     fn add_files(&mut self, source: &str, files: &[(String, Vec<u8>)]) {
         for (file, bytes) in files.iter().filter(|(f, _)| f.ends_with(".wgsl")) {
             let code = String::from_utf8_lossy(bytes).into_owned();
+            if let Some(strict) = code.strip_prefix(RELAXED) {
+                let name = format!("{source}: {file} without `{RELAXED}`");
+                self.must_fail.insert(name.clone());
+                self.add_module(name, strict.to_string());
+            }
             self.add_module(format!("{source}: {file}"), code);
         }
     }
