@@ -18,6 +18,7 @@ pub mod confine;
 pub mod diag;
 pub mod effect;
 pub mod glsl;
+mod ir;
 pub mod limits;
 pub mod numeric;
 pub mod plan;

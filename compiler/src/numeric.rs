@@ -115,31 +115,12 @@ fn located(
     printed: Option<&Printed>,
     file: usize,
 ) -> Diagnostic {
-    let Some(range) = span_of(f, h, 0) else {
+    let Some(range) = crate::ir::expression_span(f, h) else {
         return d;
     };
     match printed.and_then(|p| p.origin(range.start)) {
         Some(origin) => d.with_primary(Some(origin), "here"),
         None => d.with_primary(Some(Span::new(file, range)), "here"),
-    }
-}
-
-/// The expression's span; naga's GLSL frontend gives built-in calls none, so for those the
-/// first argument's (which is on the same line).
-fn span_of(f: &Function, h: Handle<Expression>, depth: usize) -> Option<std::ops::Range<usize>> {
-    if let Some(r) = f
-        .expressions
-        .get_span(h)
-        .to_range()
-        .filter(|r| !r.is_empty())
-    {
-        return Some(r);
-    }
-    match f.expressions[h] {
-        Expression::Math { arg, arg1, .. } if depth < DEPTH => {
-            span_of(f, arg, depth + 1).or_else(|| arg1.and_then(|a| span_of(f, a, depth + 1)))
-        }
-        _ => None,
     }
 }
 
@@ -171,53 +152,19 @@ fn varyings_normalized(module: &Module) -> Vec<String> {
 }
 
 fn for_each_return(block: &naga::Block, f: &mut dyn FnMut(Handle<Expression>)) {
-    for s in block.iter() {
-        match s {
-            Statement::Return { value: Some(v) } => f(*v),
-            Statement::Block(b) => for_each_return(b, f),
-            Statement::If { accept, reject, .. } => {
-                for_each_return(accept, f);
-                for_each_return(reject, f);
-            }
-            Statement::Loop {
-                body, continuing, ..
-            } => {
-                for_each_return(body, f);
-                for_each_return(continuing, f);
-            }
-            Statement::Switch { cases, .. } => {
-                for c in cases {
-                    for_each_return(&c.body, f);
-                }
-            }
-            _ => {}
+    crate::ir::for_each_statement(block, &mut |s| {
+        if let Statement::Return { value: Some(v) } = s {
+            f(*v);
         }
-    }
+    });
 }
 
 fn for_each_store(block: &naga::Block, f: &mut dyn FnMut(Handle<Expression>, Handle<Expression>)) {
-    for s in block.iter() {
-        match s {
-            Statement::Store { pointer, value } => f(*pointer, *value),
-            Statement::Block(b) => for_each_store(b, f),
-            Statement::If { accept, reject, .. } => {
-                for_each_store(accept, f);
-                for_each_store(reject, f);
-            }
-            Statement::Loop {
-                body, continuing, ..
-            } => {
-                for_each_store(body, f);
-                for_each_store(continuing, f);
-            }
-            Statement::Switch { cases, .. } => {
-                for c in cases {
-                    for_each_store(&c.body, f);
-                }
-            }
-            _ => {}
+    crate::ir::for_each_statement(block, &mut |s| {
+        if let Statement::Store { pointer, value } = s {
+            f(*pointer, *value);
         }
-    }
+    });
 }
 
 struct Cx<'a> {

@@ -857,32 +857,6 @@ fn warning(module: &Module, finding: &Finding, policy: &Policy) -> crate::Diagno
     }
 }
 
-/// The expression's span; naga's GLSL frontend gives built-in calls none, so for a sample the
-/// coordinate's (on the same line), for a derivative its argument's.
 fn span_of(module: &Module, at: Place) -> Option<std::ops::Range<usize>> {
-    let f = at.function.get(module);
-    let mut h = at.expr;
-    for _ in 0..8 {
-        if let Some(r) = f
-            .expressions
-            .get_span(h)
-            .to_range()
-            .filter(|r| !r.is_empty())
-        {
-            return Some(r);
-        }
-        h = match f.expressions[h] {
-            Expression::ImageSample { coordinate, .. } => coordinate,
-            Expression::Derivative { expr, .. } => expr,
-            Expression::Binary { left, .. } => left,
-            Expression::Unary { expr, .. } | Expression::As { expr, .. } => expr,
-            Expression::Relational { argument, .. } => argument,
-            Expression::Math { arg, .. } => arg,
-            Expression::Load { pointer } => pointer,
-            Expression::Swizzle { vector, .. } => vector,
-            Expression::AccessIndex { base, .. } | Expression::Access { base, .. } => base,
-            _ => return None,
-        };
-    }
-    None
+    crate::ir::expression_span(at.function.get(module), at.expr)
 }

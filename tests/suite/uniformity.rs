@@ -239,16 +239,7 @@ fn w0030_fires_exactly_on_the_divergent_shaders() {
         "gl420_parallax.frag",
     ];
     let mut fired = Vec::new();
-    let mut files: Vec<PathBuf> = std::fs::read_dir("tests/acceptance")
-        .expect("corpus")
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| {
-            p.extension().is_some_and(|x| {
-                ["vert", "frag", "vs", "fs"].contains(&x.to_string_lossy().as_ref())
-            })
-        })
-        .collect();
-    files.sort();
+    let files = crate::acceptance::corpus();
     for path in &files {
         let out = compile_shader(path, None, &Options::default())
             .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
