@@ -167,7 +167,50 @@ pub fn compile(
     file: usize,
 ) -> Result<Compiled, Vec<Diagnostic>> {
     let info = validate(&module, printed, file)?;
-    emit(module, info, stage, targets)
+    if !(targets.glsl || targets.msl || targets.hlsl) {
+        return emit(module, info, stage, targets);
+    }
+    // Kept to place an error of an extra target's writer (only when one is asked for).
+    let copy = module.clone();
+    emit(module, info, stage, targets).map_err(|diags| {
+        diags
+            .into_iter()
+            .map(|d| {
+                let range = quoted(&d.message).and_then(|w| first_math_call(&copy, &w));
+                match (d.code, range, printed) {
+                    ("E0304", Some(r), Some(p)) => located(d, Some(r), p, file),
+                    ("E0304", Some(r), None) => d.with_primary(Some(Span::new(file, r)), "here"),
+                    _ => d,
+                }
+            })
+            .collect()
+    })
+}
+
+/// The first word in single quotes (`'Inverse'`) of a message.
+fn quoted(message: &str) -> Option<String> {
+    let (_, rest) = message.split_once('\'')?;
+    let (word, _) = rest.split_once('\'')?;
+    Some(word.to_string())
+}
+
+/// The span of the first call of the standard function naga's writers call `name`.
+fn first_math_call(module: &Module, name: &str) -> Option<std::ops::Range<usize>> {
+    let functions = module
+        .functions
+        .iter()
+        .map(|(_, f)| f)
+        .chain(module.entry_points.iter().map(|e| &e.function));
+    for f in functions {
+        for (h, e) in f.expressions.iter() {
+            if let naga::Expression::Math { fun, .. } = e
+                && format!("{fun:?}") == name
+            {
+                return crate::ir::expression_span(f, h);
+            }
+        }
+    }
+    None
 }
 
 /// naga's validator with every check, as WebGPU's capabilities allow.
@@ -216,6 +259,23 @@ pub fn emit(
             "E0900",
             format!("internal error: naga could not write {what}: {e}"),
         )]
+    };
+    // An extra target naga's writer cannot express (MSL has no `inverse` in naga 30) is the
+    // user's choice of target, not a compiler bug.
+    let unsupported = |what: &str, e: &dyn std::fmt::Display| {
+        vec![
+            Diagnostic::error(
+                "E0304",
+                format!(
+                    "naga cannot write the {} stage as {what}: {e}",
+                    stage.short()
+                ),
+            )
+            .with_note(format!(
+                "WGSL and SPIR-V can be written; leave {} out of --target",
+                what.to_lowercase()
+            )),
+        ]
     };
 
     let wgsl = directives(&module)
@@ -297,8 +357,8 @@ pub fn emit(
                 &pipeline,
                 naga::proc::BoundsCheckPolicies::default(),
             )
-            .map_err(|e| internal("GLSL", &e))?;
-            w.write().map_err(|e| internal("GLSL", &e))?;
+            .map_err(|e| unsupported("GLSL", &e))?;
+            w.write().map_err(|e| unsupported("GLSL", &e))?;
             extra.push((ext, out));
         }
     }
@@ -313,7 +373,7 @@ pub fn emit(
             &naga::back::msl::Options::default(),
             &pipeline,
         )
-        .map_err(|e| internal("MSL", &e))?;
+        .map_err(|e| unsupported("MSL", &e))?;
         extra.push(("metal", text));
     }
     if targets.hlsl {
@@ -324,7 +384,7 @@ pub fn emit(
         };
         let mut w = naga::back::hlsl::Writer::new(&mut out, &options, &pipeline);
         w.write(&module, &info, None)
-            .map_err(|e| internal("HLSL", &e))?;
+            .map_err(|e| unsupported("HLSL", &e))?;
         extra.push(("hlsl", out));
     }
 
