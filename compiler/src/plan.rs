@@ -291,6 +291,10 @@ fn units_from_effect(
             .flat_map(|s| s.samplers.iter())
             .filter(|s| &s.name == name)
             .collect();
+        if separate_on_unit(name, t, stages, plan, diags) {
+            plan.units.insert(name.clone(), t.unit);
+            continue;
+        }
         if declared.is_empty() {
             diags.push(
                 Diagnostic::error(
@@ -351,6 +355,76 @@ fn units_from_effect(
             );
         }
     }
+}
+
+/// A Vulkan-GLSL texture the effect puts on a unit: it moves to the unit's texture binding and
+/// the sampler it is sampled with to the unit's sampler binding. Returns whether `name` is such
+/// a texture.
+fn separate_on_unit(
+    name: &str,
+    t: &crate::effect::TextureDecl,
+    stages: &[&StageInfo],
+    plan: &mut Plan,
+    diags: &mut Vec<Diagnostic>,
+) -> bool {
+    use crate::glsl::rewrite::{TEXTURE_GROUP, sampler_binding, texture_binding};
+    let Some(decl) = stages
+        .iter()
+        .flat_map(|s| &s.separate)
+        .find(|d| d.name == name && d.texture.is_some())
+    else {
+        return false;
+    };
+    let want = match t.kind {
+        TextureKind::Tex2D => SamplerType::Sampler2D,
+        TextureKind::Cube => SamplerType::SamplerCube,
+    };
+    if decl.texture != Some(want) {
+        diags.push(
+            Diagnostic::error(
+                "E0103",
+                format!(
+                    "texture `{name}` is declared {:?} but the shader declares another kind",
+                    t.kind
+                ),
+            )
+            .with_primary(decl.span.clone(), "declared here"),
+        );
+    }
+    plan.separate
+        .insert(name.to_string(), (TEXTURE_GROUP, texture_binding(t.unit)));
+    let samplers: BTreeSet<&String> = stages
+        .iter()
+        .flat_map(|s| &s.pairs)
+        .filter(|(tex, _)| tex == name)
+        .map(|(_, smp)| smp)
+        .collect();
+    for smp in samplers {
+        let slot = (TEXTURE_GROUP, sampler_binding(t.unit));
+        match plan.separate.get(smp.as_str()) {
+            Some(other) if *other != slot => {
+                let span = stages
+                    .iter()
+                    .flat_map(|s| &s.separate)
+                    .find(|d| &d.name == smp)
+                    .and_then(|d| d.span.clone());
+                diags.push(
+                    Diagnostic::error(
+                        "E0216",
+                        format!("the sampler `{smp}` samples textures on two units"),
+                    )
+                    .with_primary(span, "this sampler")
+                    .with_note(
+                        "each texture unit has its own sampler state: declare one sampler per unit",
+                    ),
+                );
+            }
+            _ => {
+                plan.separate.insert(smp.clone(), slot);
+            }
+        }
+    }
+    true
 }
 
 fn interface(v: &StageInfo, f: &StageInfo, diags: &mut Vec<Diagnostic>) {

@@ -3,7 +3,8 @@
 # in plain validation mode. Stage comes from the extension; .vs/.fs are not
 # known to glslang, so they get an explicit -S. Files without a #version line
 # are validated twice: as glslang's default (ES 1.00) and with -d (desktop 1.10),
-# because classic desktop drivers read them as GLSL 1.10.
+# because classic desktop drivers read them as GLSL 1.10. Vulkan GLSL files (vk*) are
+# validated with -V (Vulkan semantics), since plain validation refuses descriptor sets.
 GLSLANG=${GLSLANG:-glslangValidator}
 dir=$(cd "$(dirname "$0")" && pwd)
 pass=0
@@ -27,7 +28,10 @@ for f in "$dir"/*.vert "$dir"/*.frag "$dir"/*.vs "$dir"/*.fs; do
         *.fs) stage="-S frag" ;;
         *)    stage="" ;;
     esac
-    if grep -q '^[[:space:]]*#[[:space:]]*version' "$f"; then
+    if [ "${f##*/vk}" != "$f" ]; then
+        # Vulkan GLSL (vk450_*, vk460_*): validated with Vulkan's rules, SPIR-V discarded.
+        check "$f" $stage -V -o /dev/null
+    elif grep -q '^[[:space:]]*#[[:space:]]*version' "$f"; then
         check "$f" $stage
     else
         check "$f" $stage

@@ -262,3 +262,50 @@ fn geometry_shaders_are_refused_clearly() {
             .contains("not supported by WebGPU")
     );
 }
+
+#[test]
+fn vulkan_glsl_keeps_its_bindings_or_takes_the_effects_units() {
+    // Vulkan GLSL 4.50, which naga reads as is: separate texture2D and sampler, and a uniform
+    // block with its own binding. Compiled alone it keeps what it was written with.
+    let frag = "#version 450\nlayout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 color;\nlayout(set = 1, binding = 0) uniform texture2D tex;\nlayout(set = 1, binding = 1) uniform sampler samp;\nlayout(set = 0, binding = 0) uniform UBO { vec4 tint; } ubo;\nvoid main() { color = texture(sampler2D(tex, samp), uv) * ubo.tint; }\n";
+    let f = legalize("a.frag", frag, &[]);
+    has(
+        &f,
+        &[
+            "layout(set = 1, binding = 0) uniform texture2D tex;",
+            "layout(set = 1, binding = 1) uniform sampler samp;",
+            "uniform UBO",
+        ],
+    );
+
+    // In an effect that puts `tex` on unit 3, the texture and the sampler it is sampled with
+    // move to that unit's bindings, and the bundle describes them like any unit.
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let vert = "#version 450\nlayout(location = 0) in vec3 position;\nlayout(location = 1) in vec2 texcoord;\nlayout(location = 0) out vec2 uv;\nvoid main() { uv = texcoord; gl_Position = vec4(position, 1.0); }\n";
+    for (n, t) in [
+        ("a.vert", vert),
+        ("a.frag", frag),
+        (
+            "e.ron",
+            "Effect(name: \"vk\", vertex: File(\"a.vert\"), fragment: File(\"a.frag\"), textures: { \"tex\": (unit: 3) }, attributes: { \"position\": Position, \"texcoord\": TexCoord })",
+        ),
+    ] {
+        std::fs::write(dir.path().join(n), t).expect("write");
+    }
+    let out = effectc_compiler::compile_effect(&dir.path().join("e.ron"), &Options::default())
+        .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
+    validate_outputs(&out.files, "vk effect");
+    let legalized: String = out.legalized.iter().map(|(_, t)| t.as_str()).collect();
+    has(
+        &legalized,
+        &[
+            "layout(set = 1, binding = 6) uniform texture2D tex;",
+            "layout(set = 1, binding = 7) uniform sampler samp;",
+        ],
+    );
+    let t = &out.bundle.textures;
+    assert_eq!(t.len(), 1);
+    assert_eq!((t[0].uniform.as_str(), t[0].unit), ("tex", 3));
+    assert_eq!((t[0].texture.binding, t[0].sampler.binding), (6, 7));
+}

@@ -118,6 +118,23 @@ pub struct StageInfo {
     pub functions: BTreeSet<String>,
     /// Struct name → its non-sampler fields (type, array length), for std140 layout.
     pub struct_fields: BTreeMap<String, Vec<(String, Option<u32>)>>,
+    /// Vulkan-GLSL textures and samplers declared apart (`uniform texture2D t;`).
+    pub separate: Vec<SeparateDecl>,
+    /// (texture, sampler) pairs that `sampler2D(t, s)`-style constructors join, in order.
+    pub pairs: Vec<(String, String)>,
+}
+
+/// A Vulkan-GLSL texture or sampler declared on its own:
+/// `layout(set = 1, binding = 0) uniform texture2D t;`, `… uniform sampler s;`.
+#[derive(Clone, Debug)]
+pub struct SeparateDecl {
+    pub name: String,
+    /// The texture's kind as a combined sampler type; `None` for a sampler.
+    pub texture: Option<SamplerType>,
+    /// `layout(set, binding)` as written.
+    pub set: Option<u32>,
+    pub binding: Option<u32>,
+    pub span: Option<Span>,
 }
 
 /// A struct type's fields, split into samplers and the rest.
@@ -162,6 +179,61 @@ pub fn struct_of_decl(decl: &ast::ExternalDeclaration) -> Option<&ast::StructSpe
         TS::Struct(s) => Some(s),
         _ => None,
     }
+}
+
+/// A Vulkan-GLSL separate texture (`Some(kind)`) or sampler (`None`) type.
+pub fn separate_type(ty: &ast::TypeSpecifierNonArray) -> Option<Option<SamplerType>> {
+    match **ty {
+        TS::Texture2D => Some(Some(SamplerType::Sampler2D)),
+        TS::TextureCube => Some(Some(SamplerType::SamplerCube)),
+        TS::Sampler => Some(None),
+        _ => None,
+    }
+}
+
+/// Every `sampler2D(t, s)` / `samplerCube(t, s)` of the unit: (texture, sampler) names, each
+/// pair once, in order.
+fn sampler_pairs(unit: &ast::TranslationUnit) -> Vec<(String, String)> {
+    struct Pairs(Vec<(String, String)>);
+    impl Visitor for Pairs {
+        fn visit_expr(&mut self, e: &ast::Expr) -> Visit {
+            if let ast::ExprData::FunCall(f, args) = &**e
+                && let ast::FunIdentifierData::TypeSpecifier(t) = &**f
+                && sampler_type(&t.ty).is_some()
+                && let [a, b] = args.as_slice()
+                && let (ast::ExprData::Variable(tex), ast::ExprData::Variable(smp)) = (&**a, &**b)
+            {
+                let pair = (tex.0.to_string(), smp.0.to_string());
+                if !self.0.contains(&pair) {
+                    self.0.push(pair);
+                }
+            }
+            Visit::Children
+        }
+    }
+    let mut p = Pairs(Vec::new());
+    unit.visit(&mut p);
+    p.0
+}
+
+/// An integer `layout(NAME = N)` of a qualifier.
+pub fn layout_int(q: &Option<ast::TypeQualifier>, name: &str) -> Option<u32> {
+    q.as_ref()?
+        .qualifiers
+        .iter()
+        .find_map(|spec| match &**spec {
+            ast::TypeQualifierSpecData::Layout(l) => l.ids.iter().find_map(|id| match &**id {
+                ast::LayoutQualifierSpecData::Identifier(n, Some(value)) if n.0 == name => {
+                    match &***value {
+                        ast::ExprData::IntConst(n) => u32::try_from(*n).ok(),
+                        ast::ExprData::UIntConst(n) => Some(*n),
+                        _ => None,
+                    }
+                }
+                _ => None,
+            }),
+            _ => None,
+        })
 }
 
 pub fn sampler_type(ty: &ast::TypeSpecifierNonArray) -> Option<SamplerType> {
@@ -289,6 +361,8 @@ pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnosti
         frag_data: BTreeSet::new(),
         functions: BTreeSet::new(),
         struct_fields: BTreeMap::new(),
+        separate: Vec::new(),
+        pairs: sampler_pairs(&parsed.unit),
     };
     let mut errors = Vec::new();
     let shapes = struct_shapes(&parsed.unit);
@@ -406,6 +480,25 @@ fn analyze_list(
         )
         .with_primary(parsed.span(head.span), "declared here")),
         SQ::Uniform => {
+            if let Some(texture) = separate_type(ty) {
+                for (name, array, span, _) in names {
+                    if array.is_some() {
+                        return Err(Diagnostic::error(
+                            "E0207",
+                            "arrays of textures or samplers are not supported: declare one per texture unit",
+                        )
+                        .with_primary(span, "an array"));
+                    }
+                    info.separate.push(SeparateDecl {
+                        name,
+                        texture,
+                        set: layout_int(&head.ty.qualifier, "set"),
+                        binding: layout_int(&head.ty.qualifier, "binding"),
+                        span,
+                    });
+                }
+                return Ok(());
+            }
             if let Some(other) = unsupported_opaque(ty) {
                 return Err(Diagnostic::error(
                     "E0206",
@@ -540,6 +633,8 @@ fn analyze_block(
         }
         // `uniform Matrices { mat4 projection; mat4 view; };` (LearnOpenGL): without an instance
         // name its members are globals, so they join the shared block like loose uniforms.
+        // A block with its own `layout(binding = N)` (Vulkan GLSL) keeps it, as written.
+        SQ::Uniform if layout_int(&q, "binding").is_some() => Ok(()),
         // With an instance name (`uniform Material { … } material;`), each member joins it as
         // `Material.member`, GL's name for it, so the stages match by block name as GL does.
         SQ::Uniform

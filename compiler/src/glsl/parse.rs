@@ -111,10 +111,9 @@ impl FileSystem for TrackedFs {
         let bytes = crate::confine::read_file(path, limits::MAX_SOURCE_BYTES as u64)?;
         let text = String::from_utf8(bytes)
             .map_err(|_| std::io::Error::other("the file is not valid UTF-8"))?;
-        self.read
-            .borrow_mut()
-            .push((path.to_path_buf(), text.clone()));
-        Ok(Cow::Owned(text))
+        let lexed = vulkan_lexing(&text).into_owned();
+        self.read.borrow_mut().push((path.to_path_buf(), text));
+        Ok(Cow::Owned(lexed))
     }
 }
 
@@ -147,6 +146,7 @@ pub fn parse(
     // parse below costs no second read.
     let mut pass1_error: Option<Early> = None;
     let keywords: Vec<&'static str>;
+    let vulkan: bool;
     {
         let file = match &input {
             Input::File(p) => processor.parse(p).map_err(|e| read_error(&display, &e))?,
@@ -161,7 +161,7 @@ pub fn parse(
                         ),
                     ));
                 }
-                processor.parse_source(text, dir)
+                processor.parse_source(&vulkan_lexing(text), dir)
             }
         };
         // Without `#define`, `#include` or conditionals nothing can expand, so a bracket count on
@@ -171,6 +171,12 @@ pub fn parse(
             Input::File(_) => fs.read.borrow().last().map(|(_, t)| t.clone()),
         };
         keywords = main_text.as_deref().map(later_keywords).unwrap_or_default();
+        // GLSL 4.40+ is what Vulkan GLSL is written in (and all naga reads): its separate
+        // `texture2D`/`sampler` types are types there, not the 1.x function names.
+        vulkan = main_text
+            .as_deref()
+            .map(declared_version)
+            .is_some_and(|(n, es)| !es && n >= 440);
         let simple = main_text
             .as_deref()
             .is_some_and(|t| !has_directive(t, &["define", "include", "if", "ifdef", "ifndef"]))
@@ -192,10 +198,11 @@ pub fn parse(
     // Pass 2: the real parse (skipped when pass 1 refused the input).
     let file = match &input {
         Input::File(p) => processor.open(p).map_err(|e| read_error(&display, &e))?,
-        Input::Inline { text, .. } => processor.open_source(text, dir),
+        Input::Inline { text, .. } => processor.open_source(&vulkan_lexing(text), dir),
     };
     let opts = ParseOptions {
         default_version: 110,
+        target_vulkan: vulkan,
         ..ParseOptions::default()
     };
     let result = if pass1_error.is_some() {
@@ -893,6 +900,44 @@ fn state(defines: &[String], keywords: &[&str]) -> ProcessorState {
     builder.finish()
 }
 
+/// The text glsl-lang lexes: `#version 440`/`450` read as `460`, the first version whose
+/// Vulkan types (`texture2D`, `sampler`) glsl-lang-pp 0.8 recognises, which Vulkan GLSL
+/// tutorials write in 4.50. Same length, so every position stays where the user wrote it.
+fn vulkan_lexing(text: &str) -> Cow<'_, str> {
+    let (number, es) = declared_version(text);
+    if es || !(440..460).contains(&number) {
+        return Cow::Borrowed(text);
+    }
+    let digits = number.to_string();
+    let Some(directive) = text.find("version") else {
+        return Cow::Borrowed(text);
+    };
+    match text[directive..].find(&digits) {
+        Some(at) => {
+            let at = directive + at;
+            Cow::Owned(format!("{}460{}", &text[..at], &text[at + digits.len()..]))
+        }
+        None => Cow::Borrowed(text),
+    }
+}
+
+/// The `#version` a source declares (number, ES), before it is preprocessed; 1.10 without one.
+fn declared_version(text: &str) -> (u32, bool) {
+    text.lines()
+        .find_map(|l| {
+            let l = l
+                .trim_start()
+                .strip_prefix('#')?
+                .trim_start()
+                .strip_prefix("version")?;
+            let mut words = l.split_whitespace();
+            let number: u32 = words.next()?.parse().ok()?;
+            let es = number == 100 || words.next() == Some("es");
+            Some((number, es))
+        })
+        .unwrap_or((110, false))
+}
+
 /// Words glsl-lang 0.8 always reads as keywords that earlier GLSL versions leave to the user
 /// (`vec4 sample(vec2 uv)` in a 1.50 shader): the first desktop and ES version that reserves
 /// each (`u32::MAX`: none does).
@@ -913,18 +958,7 @@ const LATER_KEYWORDS: &[(&str, u32, u32)] = &[
 /// The later keywords that the shader's `#version` leaves as identifiers; each is read as
 /// `NAME_` (a macro given to the preprocessor, so spans stay on the user's text).
 fn later_keywords(text: &str) -> Vec<&'static str> {
-    let version = text.lines().find_map(|l| {
-        let l = l
-            .trim_start()
-            .strip_prefix('#')?
-            .trim_start()
-            .strip_prefix("version")?;
-        let mut words = l.split_whitespace();
-        let number: u32 = words.next()?.parse().ok()?;
-        let es = number == 100 || words.next() == Some("es");
-        Some((number, es))
-    });
-    let (number, es) = version.unwrap_or((110, false));
+    let (number, es) = declared_version(text);
     LATER_KEYWORDS
         .iter()
         .filter(|(_, desktop, embedded)| number < if es { *embedded } else { *desktop })

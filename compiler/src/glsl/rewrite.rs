@@ -67,6 +67,9 @@ pub struct Plan {
     pub frag_outputs: BTreeMap<String, u32>,
     /// The vertex stage maps GL's clip depth to WebGPU's before main returns.
     pub gl_clip_depth: bool,
+    /// Vulkan-GLSL textures and samplers moved onto an effect unit: name → (set, binding).
+    /// The others keep the bindings they were written with.
+    pub separate: BTreeMap<String, (u32, u32)>,
 }
 
 /// How a uniform is stored in the block when its GLSL type cannot be stored as is.
@@ -345,6 +348,17 @@ pub fn rewrite(
             }
         }
         renames.samplers.insert(s.name.clone(), (tex, smp));
+    }
+
+    // Vulkan-GLSL textures an effect unit took: reflected like combined samplers.
+    for d in info.separate.iter().filter(|d| d.texture.is_some()) {
+        if plan.separate.contains_key(&d.name)
+            && let Some((_, smp)) = info.pairs.iter().find(|(t, _)| *t == d.name)
+        {
+            renames
+                .samplers
+                .insert(d.name.clone(), (glsl_name(&d.name), glsl_name(smp)));
+        }
     }
 
     // Fragment outputs that replace gl_FragColor / gl_FragData.
@@ -659,6 +673,30 @@ struct Globals {
 
 /// A `uniform`/`in`/`out` declaration list at global scope; returns its replacement text.
 #[allow(clippy::too_many_arguments)]
+/// A Vulkan-GLSL texture or sampler declaration: at its effect unit's binding where the plan
+/// moved it, else as written.
+fn separate_declaration(list: &ast::InitDeclaratorList, plan: &Plan) -> String {
+    let ty = show::type_non_array(&list.head.ty.ty.ty);
+    let names = list
+        .head
+        .name
+        .iter()
+        .map(|n| n.0.to_string())
+        .chain(list.tail.iter().map(|t| t.ident.ident.0.to_string()));
+    let (set, binding) = (
+        analyze::layout_int(&list.head.ty.qualifier, "set").unwrap_or(0),
+        analyze::layout_int(&list.head.ty.qualifier, "binding").unwrap_or(0),
+    );
+    let mut out = String::new();
+    for name in names {
+        let (set, binding) = plan.separate.get(&name).copied().unwrap_or((set, binding));
+        out.push_str(&format!(
+            "layout(set = {set}, binding = {binding}) uniform {ty} {name};\n"
+        ));
+    }
+    out.trim_end().to_string()
+}
+
 /// Takes the non-constant initializers off a global's declarators and turns each into an
 /// assignment statement (`x = init;`, with the initializer's span) for the start of main.
 fn move_initializers(list: &mut ast::InitDeclaratorList, inits: &mut Vec<ast::Statement>) {
@@ -740,6 +778,9 @@ fn global_list(
                 .map(|t| (t.ident.ident.0.to_string(), t.ident.array_spec.clone())),
         )
         .collect();
+    if st == Some(SQ::Uniform) && analyze::separate_type(&list.head.ty.ty.ty).is_some() {
+        return Ok(Some(separate_declaration(&list, plan)));
+    }
     match st {
         Some(SQ::Uniform) => Ok(None), // samplers and block members are emitted from the plan
         Some(SQ::In | SQ::Out | SQ::Attribute | SQ::Varying) => {
@@ -960,6 +1001,17 @@ fn global_block(
             Ok(Some(out))
         }
         // Its members are in the shared block (see `analyze`).
+        // A block with its own binding (Vulkan GLSL) stays as written.
+        Some(SQ::Uniform) if analyze::layout_int(&q, "binding").is_some() => {
+            let mut text = String::new();
+            let decl = ast::Declaration::new(ast::DeclarationData::Block(block.clone()), None);
+            let _ = glsl_lang::transpiler::glsl::show_declaration(
+                &mut text,
+                &decl,
+                &mut glsl_lang::transpiler::glsl::FormattingState::default(),
+            );
+            Ok(Some(text.trim().to_string()))
+        }
         Some(SQ::Uniform) if block.identifier.is_none() => Ok(None),
         Some(SQ::Uniform) => match &block.identifier {
             Some(instance) if instance.array_spec.is_none() => {
