@@ -510,14 +510,27 @@ fn compile_stages(
 ) -> Result<Output, Failure> {
     let mut diags = Vec::new();
 
-    // Analyze GLSL stages.
+    // Analyze GLSL stages, their compatibility-profile built-ins made ordinary declarations.
+    let mut stages = stages;
     let mut infos: Vec<StageInfo> = Vec::new();
-    for (stage, input) in &stages {
+    for (stage, input) in &mut stages {
         match input {
-            StageInput::Glsl(parsed) => match glsl::analyze::analyze(parsed, *stage) {
-                Ok(info) => infos.push(info),
-                Err(mut e) => diags.append(&mut e),
-            },
+            StageInput::Glsl(parsed) => {
+                let implicit = match glsl::compat::lower(parsed, *stage) {
+                    Ok(i) => i,
+                    Err(mut e) => {
+                        diags.append(&mut e);
+                        continue;
+                    }
+                };
+                match glsl::analyze::analyze(parsed, *stage) {
+                    Ok(mut info) => {
+                        info.implicit = implicit;
+                        infos.push(info);
+                    }
+                    Err(mut e) => diags.append(&mut e),
+                }
+            }
             StageInput::Wgsl { .. } => {}
         }
     }

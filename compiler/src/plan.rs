@@ -481,7 +481,7 @@ fn interface(v: &StageInfo, f: &StageInfo, diags: &mut Vec<Diagnostic>) {
 fn attributes(e: &Effect, loc: &Locator, vertex: Option<&StageInfo>, diags: &mut Vec<Diagnostic>) {
     let Some(v) = vertex else { return };
     for input in &v.inputs {
-        if !e.attributes.contains_key(&input.name) {
+        if !e.attributes.contains_key(&input.name) && !v.implicit.contains_key(&input.name) {
             diags.push(
                 Diagnostic::error(
                     "E0130",

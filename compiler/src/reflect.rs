@@ -14,6 +14,7 @@ use crate::bundle::{self, ArrayLayout, Slot, TextureBinding, UniformBlock, Unifo
 use crate::diag::Diagnostic;
 use crate::effect::{Effect, TextureKind};
 use crate::glsl::analyze::{SamplerType, Stage, StageInfo};
+use crate::glsl::compat::Implicit;
 use crate::glsl::rewrite::{self, Plan, Renames};
 
 pub struct Reflected {
@@ -109,7 +110,7 @@ pub fn reflect(
     // The uniform block, as naga laid it out.
     let mut uniform_block = None;
     for (_, c) in compiled {
-        if let Some(b) = uniform_layout(&c.module, effect, plan, renames) {
+        if let Some(b) = uniform_layout(&c.module, effect, plan, infos, renames) {
             uniform_block = Some(b);
             break;
         }
@@ -140,7 +141,12 @@ pub fn reflect(
             let Some(location) = plan.attributes.get(&input.name) else {
                 continue;
             };
-            let semantic = effect.and_then(|e| e.attributes.get(&input.name).copied());
+            let semantic = effect
+                .and_then(|e| e.attributes.get(&input.name).copied())
+                .or_else(|| match v.implicit.get(&input.name) {
+                    Some(Implicit::Attribute(s)) => Some(*s),
+                    _ => None,
+                });
             match bundle::vertex_format(&input.ty) {
                 Some(f) => vertex_inputs.push(bundle::VertexInput {
                     name: input.name.clone(),
@@ -208,6 +214,7 @@ fn uniform_layout(
     module: &Module,
     effect: Option<&Effect>,
     plan: &Plan,
+    infos: &[StageInfo],
     renames: &[(Stage, Renames)],
 ) -> Option<UniformBlock> {
     let (_, global) = module.global_variables.iter().find(|(_, g)| {
@@ -241,7 +248,12 @@ fn uniform_layout(
             .unwrap_or_else(|| glsl_name.clone());
         let decl = plan.block.iter().find(|u| u.name == name);
         let e_decl = effect.and_then(|e| e.uniforms.get(&name));
-        let semantic = e_decl.and_then(|u| u.semantic);
+        let semantic = e_decl.and_then(|u| u.semantic).or_else(|| {
+            infos.iter().find_map(|i| match i.implicit.get(&name) {
+                Some(Implicit::Uniform(s)) => Some(*s),
+                _ => None,
+            })
+        });
         let default = e_decl
             .and_then(|u| u.default.clone())
             .or_else(|| decl.and_then(|d| d.default.clone()));

@@ -73,6 +73,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             (Vec3::ZERO, Vec3::ZERO),
         ],
         time: 0.0,
+        material: Default::default(),
         viewport: (256.0, 256.0),
     };
     let attachments = Attachments::new(&gpu, target)?;

@@ -477,8 +477,13 @@ impl GpuMesh {
             }
             if let Some(t) = &mesh.texcoords {
                 let uv: Vec<Vec4> = t.iter().map(|v| Vec4::new(v.x, v.y, 0.0, 1.0)).collect();
-                streams.insert(AttributeSemantic::TexCoord, make(uv.clone()));
-                streams.insert(AttributeSemantic::TexCoord1, make(uv));
+                // GL's gl_MultiTexCoord1–7 read the mesh's one set too.
+                for set in 1..8 {
+                    if let Some(s) = AttributeSemantic::tex_coord(set) {
+                        streams.insert(s, make(uv.clone()));
+                    }
+                }
+                streams.insert(AttributeSemantic::TexCoord, make(uv));
             }
             if let Some(t) = &mesh.tangents {
                 streams.insert(AttributeSemantic::Tangent, make(t.clone()));
@@ -486,6 +491,15 @@ impl GpuMesh {
             streams.insert(
                 AttributeSemantic::Color,
                 make(vec![Vec4::ONE; mesh.positions.len()]),
+            );
+            // GL's initial current secondary colour and fog coordinate.
+            streams.insert(
+                AttributeSemantic::SecondaryColor,
+                make(vec![Vec4::W; mesh.positions.len()]),
+            );
+            streams.insert(
+                AttributeSemantic::FogCoord,
+                make(vec![Vec4::ZERO; mesh.positions.len()]),
             );
             let index = gpu
                 .device
@@ -513,6 +527,8 @@ pub struct Draw {
     texture_group: wgpu::BindGroup,
     pub uniforms: Uniforms,
     pub model_to_world: glam::Mat4,
+    /// The object's material (GL's `gl_FrontMaterial`).
+    pub material: crate::uniforms::Material,
 }
 
 impl Draw {
@@ -597,6 +613,7 @@ impl Draw {
                 texture_group,
                 uniforms,
                 model_to_world: glam::Mat4::IDENTITY,
+                material: Default::default(),
             }
         })
     }
@@ -743,6 +760,7 @@ pub fn render(
     for d in draws.iter_mut() {
         let mut state = *frame_state;
         state.model_to_world = d.model_to_world;
+        state.material = d.material;
         if d.pipeline.effect.bundle.view == effectc_compiler::effect::ViewMode::RotationOnly {
             state.world_to_view.w_axis = glam::Vec4::W;
         }

@@ -246,6 +246,9 @@ pub struct Object {
     /// (precision at many repeats; see `Mesh::reduce_texcoords`).
     #[serde(default)]
     pub reduce_texcoords: bool,
+    /// GL's fixed-function material, read by `gl_FrontMaterial` and the light products.
+    #[serde(default)]
+    pub material: crate::uniforms::Material,
 }
 
 fn yes() -> bool {
@@ -525,6 +528,7 @@ impl Scene {
                 texgen: None,
                 seam_fix: true,
                 reduce_texcoords: false,
+                material: Default::default(),
             });
         }
         objects.extend(file.objects.iter().cloned());
@@ -612,6 +616,7 @@ impl Scene {
             lights,
             time: 0.0,
             viewport: (t.width as f32, t.height as f32),
+            material: Default::default(),
         }
     }
 
@@ -760,6 +765,7 @@ impl Loader<'_> {
             uniforms,
         )?;
         draw.model_to_world = model;
+        draw.material = o.material;
         Ok(draw)
     }
 

@@ -4,8 +4,10 @@
 //! Consumes the bundle's [`UniformBlock`] and values; produces the bytes of the uniform buffer.
 
 use effectc_compiler::bundle::{UniformBlock, UniformMember};
-use effectc_compiler::effect::{UniformSemantic, Value};
-use glam::{Mat3, Mat4, Vec3};
+use effectc_compiler::effect::{
+    LightField, LightProductField, MaterialField, UniformSemantic, Value,
+};
+use glam::{Mat3, Mat4, Vec3, Vec4};
 
 use crate::error::{Error, Result};
 
@@ -20,6 +22,90 @@ pub struct Frame {
     pub lights: [(Vec3, Vec3); 2],
     pub time: f32,
     pub viewport: (f32, f32),
+    /// The drawn object's material, for GL's `gl_FrontMaterial`.
+    pub material: Material,
+}
+
+/// An object's material as GL's fixed function kept it (`glMaterial`): RGBA colours and the
+/// specular exponent. The default is GL's initial material.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Deserialize, serde::Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Material {
+    pub ambient: (f32, f32, f32, f32),
+    pub diffuse: (f32, f32, f32, f32),
+    pub specular: (f32, f32, f32, f32),
+    pub emission: (f32, f32, f32, f32),
+    pub shininess: f32,
+}
+
+impl Default for Material {
+    fn default() -> Self {
+        Material {
+            ambient: (0.2, 0.2, 0.2, 1.0),
+            diffuse: (0.8, 0.8, 0.8, 1.0),
+            specular: (0.0, 0.0, 0.0, 1.0),
+            emission: (0.0, 0.0, 0.0, 1.0),
+            shininess: 0.0,
+        }
+    }
+}
+
+/// GL's `gl_LightModel.ambient` default.
+const LIGHT_MODEL_AMBIENT: Vec4 = Vec4::new(0.2, 0.2, 0.2, 1.0);
+
+impl Frame {
+    /// Light `i` as GL's `gl_LightSource[i]` holds it: a scene light is a point light of its
+    /// colour (diffuse and specular), at its position in eye space; a light the scene lacks has
+    /// GL's defaults for lights 1–7 (black, directional along +z).
+    fn gl_light(&self, i: usize, field: LightField) -> Value {
+        let scene = self.lights.get(i).filter(|l| l.1 != Vec3::ZERO);
+        let (position, color) = match scene {
+            Some((p, c)) => (self.world_to_view * p.extend(1.0), c.extend(1.0)),
+            None => (Vec4::new(0.0, 0.0, 1.0, 0.0), Vec4::new(0.0, 0.0, 0.0, 1.0)),
+        };
+        let v4 = |v: Vec4| Value::Vec4(v.into());
+        match field {
+            LightField::Ambient => v4(Vec4::new(0.0, 0.0, 0.0, 1.0)),
+            LightField::Diffuse | LightField::Specular => v4(color),
+            LightField::Position => v4(position),
+            // GL's half vector for an infinite viewer: the light direction plus +z, normalised.
+            LightField::HalfVector => {
+                let to_light = position.truncate().normalize_or_zero();
+                v4((to_light + Vec3::Z).normalize_or_zero().extend(1.0))
+            }
+            LightField::SpotDirection => Value::Vec3((0.0, 0.0, -1.0)),
+            LightField::SpotExponent => Value::Float(0.0),
+            LightField::SpotCutoff => Value::Float(180.0),
+            LightField::SpotCosCutoff => Value::Float(-1.0),
+            LightField::ConstantAttenuation => Value::Float(1.0),
+            LightField::LinearAttenuation | LightField::QuadraticAttenuation => Value::Float(0.0),
+        }
+    }
+
+    fn gl_material(&self, field: MaterialField) -> Value {
+        let m = &self.material;
+        match field {
+            MaterialField::Emission => Value::Vec4(m.emission),
+            MaterialField::Ambient => Value::Vec4(m.ambient),
+            MaterialField::Diffuse => Value::Vec4(m.diffuse),
+            MaterialField::Specular => Value::Vec4(m.specular),
+            MaterialField::Shininess => Value::Float(m.shininess),
+        }
+    }
+
+    fn gl_light_product(&self, i: usize, field: LightProductField) -> Value {
+        let vec = |v: Value| match v {
+            Value::Vec4(t) => Vec4::from(t),
+            _ => Vec4::ZERO,
+        };
+        let (material, light) = match field {
+            LightProductField::Ambient => (MaterialField::Ambient, LightField::Ambient),
+            LightProductField::Diffuse => (MaterialField::Diffuse, LightField::Diffuse),
+            LightProductField::Specular => (MaterialField::Specular, LightField::Specular),
+        };
+        let product = vec(self.gl_material(material)) * vec(self.gl_light(i, light));
+        Value::Vec4(product.into())
+    }
 }
 
 /// The uniform block of one draw: bytes laid out as the bundle says.
@@ -118,10 +204,42 @@ impl Uniforms {
     /// Fills every member that has a semantic from the frame's state.
     pub fn fill_semantics(&mut self, f: &Frame) {
         let normal = Mat3::from_mat4(f.model_to_world).inverse().transpose();
+        let model_to_view = f.world_to_view * f.model_to_world;
+        let view_normal = Mat3::from_mat4(model_to_view).inverse().transpose();
         for m in &self.members {
             let Some(s) = m.semantic else { continue };
             let mat4 = |x: Mat4| Value::Mat4(x.to_cols_array());
+            // Semantics over GL's arrays fill every element.
+            let per_element: Option<Box<dyn Fn(usize) -> Value>> = match s {
+                UniformSemantic::TextureMatrix => Some(Box::new(|_| mat4(Mat4::IDENTITY))),
+                UniformSemantic::GlLight(field) => Some(Box::new(move |i| f.gl_light(i, field))),
+                UniformSemantic::GlLightProduct(field) => {
+                    Some(Box::new(move |i| f.gl_light_product(i, field)))
+                }
+                _ => None,
+            };
+            if let Some(element) = per_element {
+                let (count, stride) = m.array.map_or((1, 0), |a| (a.count, a.stride));
+                for i in 0..count {
+                    let mut at = m.clone();
+                    at.offset = m.offset + i * stride;
+                    let _ = write(&mut self.bytes, &self.effect, &at, &element(i as usize));
+                }
+                continue;
+            }
             let v = match s {
+                UniformSemantic::ViewNormalMatrix => Value::Mat3(view_normal.to_cols_array()),
+                UniformSemantic::GlLightModelAmbient => Value::Vec4(LIGHT_MODEL_AMBIENT.into()),
+                UniformSemantic::GlMaterial(field) => f.gl_material(field),
+                UniformSemantic::GlLightModelProduct => {
+                    let m = &f.material;
+                    let scene =
+                        Vec4::from(m.emission) + Vec4::from(m.ambient) * LIGHT_MODEL_AMBIENT;
+                    Value::Vec4((scene.x, scene.y, scene.z, m.diffuse.3))
+                }
+                UniformSemantic::TextureMatrix
+                | UniformSemantic::GlLight(_)
+                | UniformSemantic::GlLightProduct(_) => continue,
                 UniformSemantic::ModelToWorld => mat4(f.model_to_world),
                 UniformSemantic::WorldToView => mat4(f.world_to_view),
                 UniformSemantic::ViewToClip => mat4(f.view_to_clip),

@@ -304,3 +304,169 @@ fn a_cube_written_straight_to_clip_space_keeps_its_near_half() {
         "the near face is drawn in front: {centre:?}"
     );
 }
+
+/// Renders the scene in `dir` to RGBA32F, 48 × 48.
+fn render_small(dir: &Path, scene: &str) -> Frame {
+    let gpu = gpu().expect("checked by the caller");
+    let options = scene::Options {
+        format: ColorFormat::Float32,
+        ..Default::default()
+    };
+    let mut s = Scene::load(gpu, &dir.join(scene), &options)
+        .unwrap_or_else(|e| panic!("{scene} loads: {e}"));
+    s.render(gpu).expect("renders")
+}
+
+#[test]
+fn fixed_function_built_ins_render_like_loose_uniforms() {
+    // The same per-pixel Phong model twice: once in GLSL 1.20 with the compatibility profile's
+    // gl_Vertex, gl_Normal, gl_NormalMatrix, ftransform(), gl_LightSource[0] and the light and
+    // material products, with no entry in the effect file; once with loose uniforms the effect
+    // file gives semantics and the scene gives the material. The frames must agree.
+    let Some(_) = gpu() else { return };
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let material = "(ambient: (0.3, 0.1, 0.1, 1.0), diffuse: (0.8, 0.4, 0.2, 1.0), specular: (0.6, 0.6, 0.6, 1.0), emission: (0.05, 0.0, 0.0, 1.0), shininess: 24.0)";
+    let loose_material = r#""materialAmbient": Vec4((0.3, 0.1, 0.1, 1.0)), "materialDiffuse": Vec4((0.8, 0.4, 0.2, 1.0)), "materialSpecular": Vec4((0.6, 0.6, 0.6, 1.0)), "materialEmission": Vec4((0.05, 0.0, 0.0, 1.0)), "shininess": Float(24.0)"#;
+    let scene = |effect: &str, extra: &str| {
+        format!(
+            r#"Scene(
+    output: (width: 48, height: 48),
+    camera: (position: (0.0, 0.5, 3.0), target: (0.0, 0.0, 0.0), fov_y: 45.0),
+    lights: [(position: (2.0, 3.0, 2.5), color: (1.0, 0.95, 0.9))],
+    objects: [(name: "ball", mesh: Sphere(radius: 1.0, segments: 48, rings: 24), effect: "{effect}", {extra})],
+)"#
+        )
+    };
+    let shade = "    vec3 n = normalize(normal);
+    vec3 v = normalize(-eyePos);
+    vec3 r = reflect(-l, n);
+    float d = max(dot(n, l), 0.0);
+    float s = d > 0.0 ? pow(max(dot(r, v), 0.0), SHININESS) : 0.0;";
+    write(
+        dir.path(),
+        &[
+            (
+                "compat.vert",
+                "#version 120
+varying vec3 normal;
+varying vec3 eyePos;
+void main()
+{
+    normal = gl_NormalMatrix * gl_Normal;
+    eyePos = vec3(gl_ModelViewMatrix * gl_Vertex);
+    gl_Position = ftransform();
+}
+",
+            ),
+            (
+                "compat.frag",
+                &format!(
+                    "#version 120
+varying vec3 normal;
+varying vec3 eyePos;
+void main()
+{{
+    vec3 l = normalize(gl_LightSource[0].position.xyz - eyePos);
+{}
+    vec4 c = gl_FrontLightModelProduct.sceneColor + gl_FrontLightProduct[0].ambient
+        + gl_FrontLightProduct[0].diffuse * d + gl_FrontLightProduct[0].specular * s;
+    gl_FragColor = vec4(c.rgb, 1.0);
+}}
+",
+                    shade.replace("SHININESS", "gl_FrontMaterial.shininess")
+                ),
+            ),
+            (
+                "compat.ron",
+                r#"Effect(name: "compat", vertex: File("compat.vert"), fragment: File("compat.frag"))"#,
+            ),
+            (
+                "loose.vert",
+                "#version 120
+attribute vec3 position;
+attribute vec3 normalIn;
+uniform mat4 modelView;
+uniform mat4 modelViewProjection;
+uniform mat3 normalMatrix;
+varying vec3 normal;
+varying vec3 eyePos;
+void main()
+{
+    normal = normalMatrix * normalIn;
+    eyePos = vec3(modelView * vec4(position, 1.0));
+    gl_Position = modelViewProjection * vec4(position, 1.0);
+}
+",
+            ),
+            (
+                "loose.frag",
+                &format!(
+                    "#version 120
+uniform mat4 worldToView;
+uniform vec3 lightPosition;
+uniform vec3 lightColor;
+uniform vec4 materialAmbient;
+uniform vec4 materialDiffuse;
+uniform vec4 materialSpecular;
+uniform vec4 materialEmission;
+uniform float shininess;
+varying vec3 normal;
+varying vec3 eyePos;
+void main()
+{{
+    vec3 l = normalize(vec3(worldToView * vec4(lightPosition, 1.0)) - eyePos);
+{}
+    vec4 light = vec4(lightColor, 1.0);
+    vec4 c = materialEmission + materialAmbient * vec4(0.2, 0.2, 0.2, 1.0)
+        + materialAmbient * vec4(0.0, 0.0, 0.0, 1.0)
+        + materialDiffuse * light * d + materialSpecular * light * s;
+    gl_FragColor = vec4(c.rgb, 1.0);
+}}
+",
+                    shade.replace("SHININESS", "shininess")
+                ),
+            ),
+            (
+                "loose.ron",
+                r#"Effect(
+    name: "loose",
+    vertex: File("loose.vert"),
+    fragment: File("loose.frag"),
+    uniforms: {
+        "modelView": (semantic: ModelToView),
+        "modelViewProjection": (semantic: ModelToClip),
+        "normalMatrix": (semantic: ViewNormalMatrix),
+        "worldToView": (semantic: WorldToView),
+        "lightPosition": (semantic: LightPosition(0)),
+        "lightColor": (semantic: LightColor(0)),
+    },
+    attributes: { "position": Position, "normalIn": Normal },
+)"#,
+            ),
+            (
+                "compat_scene.ron",
+                &scene("compat.ron", &format!("material: {material}")),
+            ),
+            (
+                "loose_scene.ron",
+                &scene("loose.ron", &format!("uniforms: {{ {loose_material} }}")),
+            ),
+        ],
+    );
+    let compat = render_small(dir.path(), "compat_scene.ron");
+    let loose = render_small(dir.path(), "loose_scene.ron");
+    let mut lit = 0;
+    let mut worst = 0f32;
+    for y in 0..48 {
+        for x in 0..48 {
+            let (a, b) = (pixel(&compat, x, y), pixel(&loose, x, y));
+            worst = (0..3).map(|i| (a[i] - b[i]).abs()).fold(worst, f32::max);
+            if a[0] > 0.1 {
+                lit += 1;
+            }
+        }
+    }
+    assert!(lit > 400, "the ball is drawn and lit ({lit} pixels)");
+    assert!(worst < 1e-3, "the frames differ by up to {worst}");
+}

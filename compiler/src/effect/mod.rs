@@ -284,6 +284,21 @@ pub enum UniformSemantic {
     ModelToClip,
     /// View-projection (`viewProjection`, `worldToProj` in ported code).
     WorldToClip,
+    /// mat3: GL's `gl_NormalMatrix`, the inverse transpose of model-to-view's upper 3 × 3.
+    ViewNormalMatrix,
+    /// mat4 array: GL's `gl_TextureMatrix[n]`, identity (scenes set no texture matrix).
+    TextureMatrix,
+    /// Array over GL's 8 lights: a field of `gl_LightSource[n]`, from the scene's lights (eye
+    /// space, as GL keeps them) and GL's defaults for the rest.
+    GlLight(LightField),
+    /// vec4: `gl_LightModel.ambient`, GL's default (0.2, 0.2, 0.2, 1).
+    GlLightModelAmbient,
+    /// A field of `gl_FrontMaterial` / `gl_BackMaterial`, from the object's material.
+    GlMaterial(MaterialField),
+    /// Array over GL's 8 lights: `gl_FrontLightProduct[n].field` (material × light).
+    GlLightProduct(LightProductField),
+    /// vec4: `gl_FrontLightModelProduct.sceneColor` (emission + ambient × model ambient).
+    GlLightModelProduct,
     /// mat3: inverse transpose of the model-to-world rotation part.
     NormalMatrix,
     CameraPosition,
@@ -293,11 +308,59 @@ pub enum UniformSemantic {
     Viewport,
 }
 
+/// A field of GL's `gl_LightSourceParameters`.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, PartialOrd, Ord)]
+pub enum LightField {
+    Ambient,
+    Diffuse,
+    Specular,
+    Position,
+    HalfVector,
+    SpotDirection,
+    SpotExponent,
+    SpotCutoff,
+    SpotCosCutoff,
+    ConstantAttenuation,
+    LinearAttenuation,
+    QuadraticAttenuation,
+}
+
+/// A field of GL's `gl_MaterialParameters`.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, PartialOrd, Ord)]
+pub enum MaterialField {
+    Emission,
+    Ambient,
+    Diffuse,
+    Specular,
+    Shininess,
+}
+
+/// A field of GL's `gl_LightProducts`.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, PartialOrd, Ord)]
+pub enum LightProductField {
+    Ambient,
+    Diffuse,
+    Specular,
+}
+
 impl UniformSemantic {
     /// The GLSL type the semantic fills.
     pub fn glsl_type(self) -> &'static str {
         use UniformSemantic::*;
         match self {
+            ViewNormalMatrix => "mat3",
+            TextureMatrix => "mat4",
+            GlLight(LightField::SpotDirection) => "vec3",
+            GlLight(
+                LightField::Ambient
+                | LightField::Diffuse
+                | LightField::Specular
+                | LightField::Position
+                | LightField::HalfVector,
+            ) => "vec4",
+            GlLight(_) => "float",
+            GlMaterial(MaterialField::Shininess) => "float",
+            GlMaterial(_) | GlLightModelAmbient | GlLightProduct(_) | GlLightModelProduct => "vec4",
             ModelToWorld | WorldToView | ViewToClip | ModelToView | ModelToClip | WorldToClip => {
                 "mat4"
             }
@@ -384,9 +447,36 @@ pub enum AttributeSemantic {
     TexCoord1,
     Tangent,
     Color,
+    /// GL's `gl_MultiTexCoord2`–`7` (the mesh's one set of coordinates, as for TexCoord1).
+    TexCoord2,
+    TexCoord3,
+    TexCoord4,
+    TexCoord5,
+    TexCoord6,
+    TexCoord7,
+    /// GL's `gl_SecondaryColor`: (0, 0, 0, 1) unless a mesh has one.
+    SecondaryColor,
+    /// GL's `gl_FogCoord`: 0 unless a mesh has one.
+    FogCoord,
 }
 
 impl AttributeSemantic {
+    /// The semantic of texture coordinate set `n` (`gl_MultiTexCoordN`).
+    pub fn tex_coord(n: u32) -> Option<AttributeSemantic> {
+        use AttributeSemantic::*;
+        Some(match n {
+            0 => TexCoord,
+            1 => TexCoord1,
+            2 => TexCoord2,
+            3 => TexCoord3,
+            4 => TexCoord4,
+            5 => TexCoord5,
+            6 => TexCoord6,
+            7 => TexCoord7,
+            _ => return None,
+        })
+    }
+
     pub fn is_lighting(self) -> bool {
         matches!(self, AttributeSemantic::Normal | AttributeSemantic::Tangent)
     }

@@ -122,6 +122,8 @@ pub struct StageInfo {
     pub separate: Vec<SeparateDecl>,
     /// (texture, sampler) pairs that `sampler2D(t, s)`-style constructors join, in order.
     pub pairs: Vec<(String, String)>,
+    /// Semantics the compatibility profile implies for the globals [`super::compat`] declared.
+    pub implicit: BTreeMap<String, super::compat::Implicit>,
 }
 
 /// A Vulkan-GLSL texture or sampler declared on its own:
@@ -363,6 +365,7 @@ pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnosti
         struct_fields: BTreeMap::new(),
         separate: Vec::new(),
         pairs: sampler_pairs(&parsed.unit),
+        implicit: BTreeMap::new(),
     };
     let mut errors = Vec::new();
     let shapes = struct_shapes(&parsed.unit);

@@ -1,0 +1,441 @@
+//! GLSL 1.10/1.20's compatibility-profile built-ins (`gl_Vertex`, `gl_ModelViewMatrix`,
+//! `gl_LightSource[n]`, `gl_TexCoord[n]`, `ftransform()`, …), which the fixed-function pipeline
+//! fed and course material still uses, become ordinary declarations before anything else reads
+//! the stage: attributes and uniforms with an implicit semantic (the effect file needs no entry
+//! for them; the runtime fills them from the scene), and varyings.
+//!
+//! Consumes a parsed stage; rewrites its AST in place (each use becomes a reference to an
+//! `effectc_*` global, declared at the top of the unit) and produces the implicit semantics.
+
+use std::collections::BTreeMap;
+
+use glsl_lang::ast;
+use glsl_lang::visitor::{HostMut, Visit, VisitorMut};
+
+use super::analyze::Stage;
+use super::parse::Parsed;
+use crate::diag::Diagnostic;
+use crate::effect::{
+    AttributeSemantic, LightField, LightProductField, MaterialField, UniformSemantic,
+};
+
+/// GL's `gl_MaxLights` and `gl_MaxTextureCoords` (the minimums the specification asks for).
+pub const MAX_LIGHTS: u32 = 8;
+pub const MAX_TEXTURE_COORDS: u32 = 8;
+
+/// A semantic the compatibility profile implies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Implicit {
+    Attribute(AttributeSemantic),
+    Uniform(UniformSemantic),
+}
+
+/// Lowers the stage's compatibility built-ins; returns the implicit semantics of the globals
+/// it declared (by name).
+///
+/// # Errors
+/// `gl_TexCoord` indexed by a value that is not constant (E0217), with its span.
+pub fn lower(
+    parsed: &mut Parsed,
+    stage: Stage,
+) -> Result<BTreeMap<String, Implicit>, Vec<Diagnostic>> {
+    let mut l = Lowering {
+        stage,
+        declarations: BTreeMap::new(),
+        implicit: BTreeMap::new(),
+        parsed_spans: Vec::new(),
+    };
+    parsed.unit.visit_mut(&mut l);
+    let mut errors = Vec::new();
+    for span in l.parsed_spans.drain(..) {
+        errors.push(
+            Diagnostic::error(
+                "E0217",
+                "`gl_TexCoord` indexed by a value that is not a constant",
+            )
+            .with_primary(parsed.span(span), "this index")
+            .with_note(
+                "each texture coordinate set is a varying of its own; index it with a literal",
+            ),
+        );
+    }
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    let text: String = l.declarations.values().map(|d| format!("{d}\n")).collect();
+    let injected = if text.is_empty() {
+        Vec::new()
+    } else {
+        use glsl_lang::parse::Parsable;
+        match ast::TranslationUnit::parse(&text) {
+            Ok(unit) => unit.0,
+            Err(_) => {
+                return Err(vec![Diagnostic::error(
+                    "E0900",
+                    format!("internal error: effectc's declarations do not parse:\n{text}"),
+                )]);
+            }
+        }
+    };
+    // Before the first declaration that is not a preprocessor line (`#version` stays first).
+    let at = parsed
+        .unit
+        .0
+        .iter()
+        .position(|d| !matches!(**d, ast::ExternalDeclarationData::Preprocessor(_)))
+        .unwrap_or(parsed.unit.0.len());
+    parsed.unit.0.splice(at..at, injected);
+    Ok(l.implicit)
+}
+
+struct Lowering {
+    stage: Stage,
+    /// Name → its declaration, in name order (stable output).
+    declarations: BTreeMap<String, String>,
+    implicit: BTreeMap<String, Implicit>,
+    /// Spans of non-constant `gl_TexCoord` indices.
+    parsed_spans: Vec<Option<lang_util::position::NodeSpan>>,
+}
+
+fn var(name: &str, span: Option<lang_util::position::NodeSpan>) -> ast::Expr {
+    ast::Expr::new(
+        ast::ExprData::Variable(ast::Identifier::new(ast::IdentifierData(name.into()), span)),
+        span,
+    )
+}
+
+fn call(
+    name: &str,
+    args: Vec<ast::Expr>,
+    span: Option<lang_util::position::NodeSpan>,
+) -> ast::Expr {
+    let id = ast::Identifier::new(ast::IdentifierData(name.into()), span);
+    let callee = ast::Expr::new(ast::ExprData::Variable(id), span);
+    ast::Expr::new(
+        ast::ExprData::FunCall(
+            ast::FunIdentifier::new(ast::FunIdentifierData::Expr(Box::new(callee)), span),
+            args,
+        ),
+        span,
+    )
+}
+
+/// The uniform semantic of a compatibility matrix, its type and its global's name.
+fn matrix(name: &str) -> Option<(UniformSemantic, &'static str, &'static str)> {
+    Some(match name {
+        "gl_ModelViewMatrix" => (
+            UniformSemantic::ModelToView,
+            "mat4",
+            "effectc_ModelViewMatrix",
+        ),
+        "gl_ProjectionMatrix" => (
+            UniformSemantic::ViewToClip,
+            "mat4",
+            "effectc_ProjectionMatrix",
+        ),
+        "gl_ModelViewProjectionMatrix" => (
+            UniformSemantic::ModelToClip,
+            "mat4",
+            "effectc_ModelViewProjectionMatrix",
+        ),
+        "gl_NormalMatrix" => (
+            UniformSemantic::ViewNormalMatrix,
+            "mat3",
+            "effectc_NormalMatrix",
+        ),
+        _ => return None,
+    })
+}
+
+/// A vertex attribute of the compatibility profile: semantic, type, global name.
+fn attribute(name: &str) -> Option<(AttributeSemantic, &'static str, String)> {
+    let (semantic, ty) = match name {
+        "gl_Vertex" => (AttributeSemantic::Position, "vec4"),
+        "gl_Normal" => (AttributeSemantic::Normal, "vec3"),
+        "gl_Color" => (AttributeSemantic::Color, "vec4"),
+        "gl_SecondaryColor" => (AttributeSemantic::SecondaryColor, "vec4"),
+        "gl_FogCoord" => (AttributeSemantic::FogCoord, "float"),
+        _ => {
+            let n: u32 = name.strip_prefix("gl_MultiTexCoord")?.parse().ok()?;
+            (AttributeSemantic::tex_coord(n)?, "vec4")
+        }
+    };
+    Some((semantic, ty, format!("effectc_{}", &name[3..])))
+}
+
+/// A varying of the compatibility profile, as the vertex stage writes it: type and global name.
+fn vertex_output(name: &str) -> Option<(&'static str, &'static str)> {
+    Some(match name {
+        "gl_FrontColor" => ("vec4", "effectc_FrontColor"),
+        "gl_BackColor" => ("vec4", "effectc_BackColor"),
+        "gl_FrontSecondaryColor" => ("vec4", "effectc_FrontSecondaryColor"),
+        "gl_BackSecondaryColor" => ("vec4", "effectc_BackSecondaryColor"),
+        "gl_FogFragCoord" => ("float", "effectc_FogFragCoord"),
+        _ => return None,
+    })
+}
+
+/// A fragment input of the compatibility profile (without two-sided lighting, GL's default, the
+/// fragment colour is the front colour).
+fn fragment_input(name: &str) -> Option<(&'static str, &'static str)> {
+    Some(match name {
+        "gl_Color" => ("vec4", "effectc_FrontColor"),
+        "gl_SecondaryColor" => ("vec4", "effectc_FrontSecondaryColor"),
+        "gl_FogFragCoord" => ("float", "effectc_FogFragCoord"),
+        _ => return None,
+    })
+}
+
+/// `gl_LightSource[i].FIELD` and the other structured state: the field's semantic and type.
+fn light_field(field: &str) -> Option<(LightField, &'static str)> {
+    use LightField as F;
+    Some(match field {
+        "ambient" => (F::Ambient, "vec4"),
+        "diffuse" => (F::Diffuse, "vec4"),
+        "specular" => (F::Specular, "vec4"),
+        "position" => (F::Position, "vec4"),
+        "halfVector" => (F::HalfVector, "vec4"),
+        "spotDirection" => (F::SpotDirection, "vec3"),
+        "spotExponent" => (F::SpotExponent, "float"),
+        "spotCutoff" => (F::SpotCutoff, "float"),
+        "spotCosCutoff" => (F::SpotCosCutoff, "float"),
+        "constantAttenuation" => (F::ConstantAttenuation, "float"),
+        "linearAttenuation" => (F::LinearAttenuation, "float"),
+        "quadraticAttenuation" => (F::QuadraticAttenuation, "float"),
+        _ => return None,
+    })
+}
+
+fn material_field(field: &str) -> Option<(MaterialField, &'static str)> {
+    use MaterialField as F;
+    Some(match field {
+        "emission" => (F::Emission, "vec4"),
+        "ambient" => (F::Ambient, "vec4"),
+        "diffuse" => (F::Diffuse, "vec4"),
+        "specular" => (F::Specular, "vec4"),
+        "shininess" => (F::Shininess, "float"),
+        _ => return None,
+    })
+}
+
+fn product_field(field: &str) -> Option<LightProductField> {
+    Some(match field {
+        "ambient" => LightProductField::Ambient,
+        "diffuse" => LightProductField::Diffuse,
+        "specular" => LightProductField::Specular,
+        _ => return None,
+    })
+}
+
+impl Lowering {
+    fn uniform(&mut self, name: &str, ty: &str, array: Option<u32>, semantic: UniformSemantic) {
+        let array = array.map(|n| format!("[{n}]")).unwrap_or_default();
+        self.declarations
+            .insert(name.to_string(), format!("uniform {ty} {name}{array};"));
+        self.implicit
+            .insert(name.to_string(), Implicit::Uniform(semantic));
+    }
+
+    fn varying(&mut self, name: &str, ty: &str, output: bool) {
+        let dir = if output { "out" } else { "in" };
+        self.declarations
+            .insert(name.to_string(), format!("{dir} {ty} {name};"));
+    }
+
+    /// The replacement for a plain compatibility identifier.
+    fn identifier(
+        &mut self,
+        name: &str,
+        span: Option<lang_util::position::NodeSpan>,
+    ) -> Option<ast::Expr> {
+        if name == "gl_MaxLights" || name == "gl_MaxTextureCoords" {
+            let n = if name == "gl_MaxLights" {
+                MAX_LIGHTS
+            } else {
+                MAX_TEXTURE_COORDS
+            };
+            return Some(ast::Expr::new(ast::ExprData::IntConst(n as i32), span));
+        }
+        if let Some((semantic, ty, global)) = matrix(name) {
+            self.uniform(global, ty, None, semantic);
+            return Some(var(global, span));
+        }
+        // `gl_ModelViewMatrixInverse`, `…Transpose`, `…InverseTranspose`.
+        for (suffix, wrap) in [
+            ("InverseTranspose", &["inverse", "transpose"][..]),
+            ("Inverse", &["inverse"][..]),
+            ("Transpose", &["transpose"][..]),
+        ] {
+            if let Some(base) = name.strip_suffix(suffix)
+                && let Some((semantic, ty, global)) = matrix(base)
+            {
+                self.uniform(global, ty, None, semantic);
+                let mut e = var(global, span);
+                for f in wrap {
+                    e = call(f, vec![e], span);
+                }
+                return Some(e);
+            }
+        }
+        if self.stage == Stage::Vertex {
+            if let Some((semantic, ty, global)) = attribute(name) {
+                self.declarations
+                    .insert(global.clone(), format!("in {ty} {global};"));
+                self.implicit
+                    .insert(global.clone(), Implicit::Attribute(semantic));
+                return Some(var(&global, span));
+            }
+            if let Some((ty, global)) = vertex_output(name) {
+                self.varying(global, ty, true);
+                return Some(var(global, span));
+            }
+        } else if let Some((ty, global)) = fragment_input(name) {
+            self.varying(global, ty, false);
+            return Some(var(global, span));
+        }
+        None
+    }
+
+    /// `STRUCT.field` of gl_LightModel, gl_FrontMaterial/gl_BackMaterial and the light-model
+    /// products.
+    fn dot(
+        &mut self,
+        base: &str,
+        field: &str,
+        span: Option<lang_util::position::NodeSpan>,
+    ) -> Option<ast::Expr> {
+        let (global, ty, semantic) = match base {
+            "gl_LightModel" if field == "ambient" => (
+                "effectc_LightModel_ambient".to_string(),
+                "vec4",
+                UniformSemantic::GlLightModelAmbient,
+            ),
+            "gl_FrontMaterial" | "gl_BackMaterial" => {
+                let (f, ty) = material_field(field)?;
+                (
+                    format!("effectc_Material_{field}"),
+                    ty,
+                    UniformSemantic::GlMaterial(f),
+                )
+            }
+            "gl_FrontLightModelProduct" | "gl_BackLightModelProduct" if field == "sceneColor" => (
+                "effectc_LightModelProduct_sceneColor".to_string(),
+                "vec4",
+                UniformSemantic::GlLightModelProduct,
+            ),
+            _ => return None,
+        };
+        self.uniform(&global, ty, None, semantic);
+        Some(var(&global, span))
+    }
+
+    /// `ARRAY[i].field` of gl_LightSource and the light products: a uniform array per field.
+    fn indexed_dot(
+        &mut self,
+        base: &str,
+        index: &ast::Expr,
+        field: &str,
+        span: Option<lang_util::position::NodeSpan>,
+    ) -> Option<ast::Expr> {
+        let (global, ty, semantic) = match base {
+            "gl_LightSource" => {
+                let (f, ty) = light_field(field)?;
+                (
+                    format!("effectc_LightSource_{field}"),
+                    ty,
+                    UniformSemantic::GlLight(f),
+                )
+            }
+            "gl_FrontLightProduct" | "gl_BackLightProduct" => {
+                let f = product_field(field)?;
+                (
+                    format!("effectc_LightProduct_{field}"),
+                    "vec4",
+                    UniformSemantic::GlLightProduct(f),
+                )
+            }
+            _ => return None,
+        };
+        self.uniform(&global, ty, Some(MAX_LIGHTS), semantic);
+        Some(ast::Expr::new(
+            ast::ExprData::Bracket(Box::new(var(&global, span)), Box::new(index.clone())),
+            span,
+        ))
+    }
+}
+
+fn variable_name(e: &ast::Expr) -> Option<&str> {
+    match &**e {
+        ast::ExprData::Variable(v) => Some(v.0.as_str()),
+        _ => None,
+    }
+}
+
+impl VisitorMut for Lowering {
+    fn visit_expr(&mut self, e: &mut ast::Expr) -> Visit {
+        let span = e.span;
+        let replacement = match &**e {
+            ast::ExprData::Variable(v) => self.identifier(v.0.as_str(), span),
+            ast::ExprData::Dot(base, field) => match &***base {
+                ast::ExprData::Bracket(array, index) => variable_name(array)
+                    .and_then(|a| self.indexed_dot(a, index, field.0.as_str(), span)),
+                _ => variable_name(base).and_then(|b| self.dot(b, field.0.as_str(), span)),
+            },
+            ast::ExprData::Bracket(array, index) => match variable_name(array) {
+                Some("gl_TexCoord") => match &***index {
+                    ast::ExprData::IntConst(n) if (0..MAX_TEXTURE_COORDS as i32).contains(n) => {
+                        let global = format!("effectc_TexCoord{n}");
+                        self.varying(&global, "vec4", self.stage == Stage::Vertex);
+                        Some(var(&global, span))
+                    }
+                    _ => {
+                        self.parsed_spans.push(index.span);
+                        None
+                    }
+                },
+                Some("gl_TextureMatrix") => {
+                    self.uniform(
+                        "effectc_TextureMatrix",
+                        "mat4",
+                        Some(MAX_TEXTURE_COORDS),
+                        UniformSemantic::TextureMatrix,
+                    );
+                    Some(ast::Expr::new(
+                        ast::ExprData::Bracket(
+                            Box::new(var("effectc_TextureMatrix", span)),
+                            index.clone(),
+                        ),
+                        span,
+                    ))
+                }
+                _ => None,
+            },
+            ast::ExprData::FunCall(f, args) if args.is_empty() => match &**f {
+                ast::FunIdentifierData::Expr(callee)
+                    if variable_name(callee) == Some("ftransform")
+                        && self.stage == Stage::Vertex =>
+                {
+                    let mvp = self.identifier("gl_ModelViewProjectionMatrix", span);
+                    let vertex = self.identifier("gl_Vertex", span);
+                    match (mvp, vertex) {
+                        (Some(m), Some(v)) => Some(ast::Expr::new(
+                            ast::ExprData::Binary(
+                                ast::BinaryOp::new(ast::BinaryOpData::Mult, span),
+                                Box::new(m),
+                                Box::new(v),
+                            ),
+                            span,
+                        )),
+                        _ => None,
+                    }
+                }
+                _ => None,
+            },
+            _ => None,
+        };
+        if let Some(r) = replacement {
+            *e = r;
+        }
+        Visit::Children
+    }
+}
