@@ -10,7 +10,7 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use crate::diag::Diagnostic;
 use crate::effect::{Effect, Locator, TextureKind, ViewMode, WrapMode};
-use crate::glsl::analyze::{SamplerType, Stage, StageInfo};
+use crate::glsl::analyze::{Stage, StageInfo};
 use crate::glsl::rewrite::{Plan, location_count};
 use crate::limits::{MAX_UNIFORMS, MAX_UNITS};
 
@@ -269,6 +269,19 @@ fn units_from_effect(
                 .with_note("WebGPU allows anisotropy above 1 only with mag: Linear and min: LinearMipmapLinear"),
             );
         }
+        if t.sampler.compare.is_some() && !t.kind.is_depth() {
+            diags.push(
+                Diagnostic::error(
+                    "E0110",
+                    format!(
+                        "texture `{name}` gives its sampler a comparison, but it is a {:?} texture",
+                        t.kind
+                    ),
+                )
+                .with_primary(loc.first(&[&format!("{key}/sampler/compare"), &key]), "here")
+                .with_note("only depth kinds (Depth2D, DepthCube, Depth2DArray) are sampled with a comparison"),
+            );
+        }
         let lod = t.sampler.lod;
         if !(lod.min >= 0.0 && lod.max >= lod.min) {
             diags.push(
@@ -309,11 +322,7 @@ fn units_from_effect(
             );
         }
         for s in declared {
-            let want = match t.kind {
-                TextureKind::Tex2D => SamplerType::Sampler2D,
-                TextureKind::Cube => SamplerType::SamplerCube,
-            };
-            if s.ty != want {
+            if s.ty.kind() != t.kind {
                 diags.push(
                     Diagnostic::error(
                         "E0103",
@@ -345,12 +354,9 @@ fn units_from_effect(
                 )
                 .with_primary(s.span.clone(), "sampled here")
                 .with_note(format!(
-                    "add `\"{}\": (unit: N, kind: {}),` to `textures`",
+                    "add `\"{}\": (unit: N, kind: {:?}),` to `textures`",
                     s.name,
-                    match s.ty {
-                        SamplerType::Sampler2D => "Tex2D",
-                        SamplerType::SamplerCube => "Cube",
-                    }
+                    s.ty.kind()
                 )),
             );
         }
@@ -375,11 +381,14 @@ fn separate_on_unit(
     else {
         return false;
     };
-    let want = match t.kind {
-        TextureKind::Tex2D => SamplerType::Sampler2D,
-        TextureKind::Cube => SamplerType::SamplerCube,
+    // A separate texture's kind, without its sampler: depth textures pair with samplerShadow.
+    let base = |k: TextureKind| match k {
+        TextureKind::Depth2D => TextureKind::Tex2D,
+        TextureKind::DepthCube => TextureKind::Cube,
+        TextureKind::Depth2DArray => TextureKind::Tex2DArray,
+        k => k,
     };
-    if decl.texture != Some(want) {
+    if decl.texture.map(|t| t.kind()) != Some(base(t.kind)) {
         diags.push(
             Diagnostic::error(
                 "E0103",

@@ -13,7 +13,7 @@ use crate::backend::Compiled;
 use crate::bundle::{self, ArrayLayout, Slot, TextureBinding, UniformBlock, UniformMember};
 use crate::diag::Diagnostic;
 use crate::effect::{Effect, TextureKind};
-use crate::glsl::analyze::{SamplerType, Stage, StageInfo};
+use crate::glsl::analyze::{Stage, StageInfo};
 use crate::glsl::compat::Implicit;
 use crate::glsl::rewrite::{self, Plan, Renames};
 
@@ -86,8 +86,8 @@ pub fn reflect(
         }
         let kind = match (decl, declared_ty.as_ref().map(|(t, _)| *t)) {
             (Some(d), _) => d.kind,
-            (None, Some(SamplerType::SamplerCube)) => TextureKind::Cube,
-            _ => TextureKind::Tex2D,
+            (None, Some(t)) => t.kind(),
+            (None, None) => TextureKind::Tex2D,
         };
         textures.push(TextureBinding {
             uniform: name.clone(),
@@ -102,7 +102,12 @@ pub fn reflect(
                 group: rewrite::TEXTURE_GROUP,
                 binding: rewrite::sampler_binding(*unit),
             },
-            sampler_state: decl.map(|d| d.sampler.clone()).unwrap_or_default(),
+            // A depth kind's comparison is written out (GL's LessEqual where none is given).
+            sampler_state: {
+                let mut s = decl.map(|d| d.sampler.clone()).unwrap_or_default();
+                s.compare = s.comparison(kind);
+                s
+            },
             stages,
         });
     }

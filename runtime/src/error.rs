@@ -47,6 +47,8 @@ pub enum Error {
     Image { path: PathBuf, message: String },
     #[error("cube map from `{path}`: {message}")]
     CubeMap { path: PathBuf, message: String },
+    #[error("texture from `{path}`: {message}")]
+    Texture { path: PathBuf, message: String },
     #[error("mesh `{mesh}`: {message}")]
     Mesh { mesh: String, message: String },
 

@@ -11,7 +11,7 @@ use effectc_compiler::Stage;
 use effectc_compiler::bundle::TextureBinding;
 use effectc_compiler::effect::{
     AttributeSemantic, BlendMode, CompareFunction, CullMode, MagFilter, MinFilter, SamplerState,
-    TextureKind, WrapMode,
+    WrapMode,
 };
 use glam::Vec4;
 
@@ -160,11 +160,12 @@ impl Pipeline {
                 binding: t.texture.binding,
                 visibility,
                 ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                    view_dimension: match t.kind {
-                        TextureKind::Tex2D => wgpu::TextureViewDimension::D2,
-                        TextureKind::Cube => wgpu::TextureViewDimension::Cube,
+                    sample_type: if t.kind.is_depth() {
+                        wgpu::TextureSampleType::Depth
+                    } else {
+                        wgpu::TextureSampleType::Float { filterable: true }
                     },
+                    view_dimension: crate::texture::view_dimension(t.kind),
                     multisampled: false,
                 },
                 count: None,
@@ -172,7 +173,11 @@ impl Pipeline {
             texture_entries.push(wgpu::BindGroupLayoutEntry {
                 binding: t.sampler.binding,
                 visibility,
-                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                ty: wgpu::BindingType::Sampler(if t.kind.is_depth() {
+                    wgpu::SamplerBindingType::Comparison
+                } else {
+                    wgpu::SamplerBindingType::Filtering
+                }),
                 count: None,
             });
         }
@@ -357,7 +362,7 @@ fn compare(c: CompareFunction) -> wgpu::CompareFunction {
 /// Samplers made from sampler states, each made once.
 #[derive(Default)]
 pub struct Samplers {
-    cache: Mutex<HashMap<[u32; 8], Arc<wgpu::Sampler>>>,
+    cache: Mutex<HashMap<[u32; 9], Arc<wgpu::Sampler>>>,
 }
 
 impl Samplers {
@@ -373,6 +378,7 @@ impl Samplers {
             s.anisotropy,
             s.lod.min.to_bits(),
             s.lod.max.to_bits(),
+            s.compare.map_or(0, |c| c as u32 + 1),
         ];
         let Ok(mut cache) = self.cache.lock() else {
             return Arc::new(create_sampler(gpu, s));
@@ -428,7 +434,7 @@ fn create_sampler(gpu: &Gpu, s: &SamplerState) -> wgpu::Sampler {
         },
         lod_min_clamp: s.lod.min.min(lod_max),
         lod_max_clamp: lod_max,
-        compare: None,
+        compare: s.compare.map(compare),
         anisotropy_clamp: s.anisotropy.clamp(1, 16) as u16,
         border_color: None,
     })

@@ -29,6 +29,8 @@ use crate::units::Units;
 
 /// Largest number of objects in one scene.
 pub const MAX_OBJECTS: usize = 4096;
+/// The most layers a 2D array texture takes (WebGPU's guaranteed maxTextureArrayLayers).
+pub const MAX_ARRAY_LAYERS: usize = 256;
 /// Largest scene file, in bytes.
 pub const MAX_SCENE_BYTES: u64 = 4 << 20;
 
@@ -165,6 +167,11 @@ pub enum TextureSource {
     CubeCross(String),
     /// A generated texture.
     Procedural(Procedural),
+    /// A 2D array texture (`sampler2DArray`), one source per layer, all 2D and of one size.
+    Layers(Vec<TextureSource>),
+    /// A depth texture (for `sampler2DShadow` and the other shadow samplers): the red channel
+    /// of a 2D, cube or array source, 0 to 1.
+    Depth(Box<TextureSource>),
 }
 
 impl Skybox {
@@ -197,6 +204,8 @@ impl TextureSource {
             TextureSource::File(f) | TextureSource::CubeCross(f) => vec![f.as_str()],
             TextureSource::CubeFaces(faces) => faces.iter().map(String::as_str).collect(),
             TextureSource::Procedural(_) => Vec::new(),
+            TextureSource::Layers(layers) => layers.iter().flat_map(|l| l.files()).collect(),
+            TextureSource::Depth(source) => source.files(),
         }
     }
 
@@ -213,6 +222,23 @@ impl TextureSource {
             }
             TextureSource::CubeCross(f) => texture::load_cube_cross(&dir.join(f))?,
             TextureSource::Procedural(p) => p.generate()?,
+            TextureSource::Layers(layers) => {
+                if layers.len() > MAX_ARRAY_LAYERS {
+                    return Err(Error::Texture {
+                        path: dir.to_path_buf(),
+                        message: format!(
+                            "{} layers; at most {MAX_ARRAY_LAYERS} (MAX_ARRAY_LAYERS)",
+                            layers.len()
+                        ),
+                    });
+                }
+                let loaded = layers
+                    .iter()
+                    .map(|l| l.load(dir))
+                    .collect::<Result<Vec<_>>>()?;
+                Texels::new_array(loaded, dir)?
+            }
+            TextureSource::Depth(source) => source.load(dir)?.into_depth(),
         })
     }
 }
@@ -820,6 +846,8 @@ impl Loader<'_> {
             TextureSource::File(f) | TextureSource::CubeCross(f) => f.clone(),
             TextureSource::CubeFaces(f) => f[0].clone(),
             TextureSource::Procedural(p) => format!("{p:?}"),
+            TextureSource::Layers(l) => format!("{} layers", l.len()),
+            TextureSource::Depth(_) => "depth".into(),
         };
         let t = Arc::new(Texture::upload(self.gpu, &texels, &label)?);
         self.report.textures += 1;

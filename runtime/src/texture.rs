@@ -106,8 +106,11 @@ impl Texels {
     }
 
     /// Replaces every layer's levels by a full chain down to 1×1, each level filtered from the
-    /// one above it.
+    /// one above it. A depth texture keeps its base level only: depth is compared, not filtered.
     pub fn with_mipmaps(mut self) -> Texels {
+        if self.kind.is_depth() {
+            return self;
+        }
         for layer in &mut self.layers {
             layer.truncate(1);
             while let Some(last) = layer.last() {
@@ -119,6 +122,87 @@ impl Texels {
             }
         }
         self
+    }
+}
+
+/// The view of a texture of this kind.
+pub fn view_dimension(kind: TextureKind) -> wgpu::TextureViewDimension {
+    match kind {
+        TextureKind::Tex2D | TextureKind::Depth2D => wgpu::TextureViewDimension::D2,
+        TextureKind::Cube | TextureKind::DepthCube => wgpu::TextureViewDimension::Cube,
+        TextureKind::Tex2DArray | TextureKind::Depth2DArray => wgpu::TextureViewDimension::D2Array,
+    }
+}
+
+impl Texels {
+    /// A 2D array from equally sized 2D textures, one layer each.
+    ///
+    /// # Errors
+    /// No layers, a layer that is not 2D, or layers of different sizes.
+    pub fn new_array(layers: Vec<Texels>, origin: &Path) -> Result<Texels> {
+        let bad = |message: String| Error::Texture {
+            path: origin.to_path_buf(),
+            message,
+        };
+        let first = layers
+            .first()
+            .ok_or_else(|| bad("a 2D array needs at least one layer".into()))?;
+        let (w, h) = (first.width(), first.height());
+        let mut out = Vec::with_capacity(layers.len());
+        for (i, t) in layers.into_iter().enumerate() {
+            if t.kind != TextureKind::Tex2D || t.layers.len() != 1 {
+                return Err(bad(format!("layer {i} is not a 2D texture")));
+            }
+            if (t.width(), t.height()) != (w, h) {
+                return Err(bad(format!(
+                    "layer {i} is {}×{}, layer 0 is {w}×{h}",
+                    t.width(),
+                    t.height()
+                )));
+            }
+            out.extend(t.layers.into_iter().map(|mut l| {
+                l.truncate(1);
+                l
+            }));
+        }
+        Ok(Texels {
+            kind: TextureKind::Tex2DArray,
+            layers: out,
+        })
+    }
+
+    /// Depth from the red channel (its stored value over 255, not decoded from sRGB), as 16-bit
+    /// depth (two bytes a texel in [`Level::rgba`]): a depth texture of the same shape, for
+    /// comparison sampling.
+    pub fn into_depth(self) -> Texels {
+        let kind = match self.kind {
+            TextureKind::Cube | TextureKind::DepthCube => TextureKind::DepthCube,
+            TextureKind::Tex2DArray | TextureKind::Depth2DArray => TextureKind::Depth2DArray,
+            _ => TextureKind::Depth2D,
+        };
+        if self.kind.is_depth() {
+            return self;
+        }
+        let layers = self
+            .layers
+            .into_iter()
+            .map(|levels| {
+                levels
+                    .into_iter()
+                    .take(1)
+                    .map(|l| Level {
+                        width: l.width,
+                        height: l.height,
+                        rgba: l
+                            .rgba
+                            .chunks_exact(4)
+                            .flat_map(|p| (u16::from(p[0]) * 257).to_le_bytes())
+                            .collect(),
+                    })
+                    .collect()
+            })
+            .collect();
+        Texels { kind, layers }
     }
 }
 
@@ -625,6 +709,21 @@ impl Texture {
             height: texels.height(),
             depth_or_array_layers: layers,
         };
+        // Depth kinds hold a 16-bit depth per texel: WebGPU lets depth16unorm, not depth32float,
+        // be written from the CPU.
+        let (format, aspect, texel_bytes) = if texels.kind.is_depth() {
+            (
+                wgpu::TextureFormat::Depth16Unorm,
+                wgpu::TextureAspect::DepthOnly,
+                2,
+            )
+        } else {
+            (
+                wgpu::TextureFormat::Rgba8UnormSrgb,
+                wgpu::TextureAspect::All,
+                4,
+            )
+        };
         gpu.scoped(label, "a texture", || {
             let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
@@ -632,7 +731,7 @@ impl Texture {
                 mip_level_count: texels.mip_levels().max(1),
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
-                format: wgpu::TextureFormat::Rgba8UnormSrgb,
+                format,
                 usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
                 view_formats: &[],
             });
@@ -647,12 +746,12 @@ impl Texture {
                                 y: 0,
                                 z: layer as u32,
                             },
-                            aspect: wgpu::TextureAspect::All,
+                            aspect,
                         },
                         &level.rgba,
                         wgpu::TexelCopyBufferLayout {
                             offset: 0,
-                            bytes_per_row: Some(level.width * 4),
+                            bytes_per_row: Some(level.width * texel_bytes),
                             rows_per_image: Some(level.height),
                         },
                         wgpu::Extent3d {
@@ -665,10 +764,7 @@ impl Texture {
             }
             let view = texture.create_view(&wgpu::TextureViewDescriptor {
                 label: Some(label),
-                dimension: Some(match texels.kind {
-                    TextureKind::Tex2D => wgpu::TextureViewDimension::D2,
-                    TextureKind::Cube => wgpu::TextureViewDimension::Cube,
-                }),
+                dimension: Some(view_dimension(texels.kind)),
                 ..Default::default()
             });
             Texture {

@@ -30,6 +30,10 @@ fn kind_name(k: TextureKind) -> &'static str {
     match k {
         TextureKind::Tex2D => "2D",
         TextureKind::Cube => "cube",
+        TextureKind::Tex2DArray => "2D array",
+        TextureKind::Depth2D => "2D depth",
+        TextureKind::DepthCube => "cube depth",
+        TextureKind::Depth2DArray => "2D array depth",
     }
 }
 

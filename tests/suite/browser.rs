@@ -302,18 +302,24 @@ fn pipeline(name: &str, bundle: &Bundle, module: impl Fn(&str) -> String) -> Res
     let mut units = Vec::new();
     for t in &bundle.textures {
         let dimension = match t.kind {
-            TextureKind::Tex2D => "2d",
-            TextureKind::Cube => "cube",
+            TextureKind::Tex2D | TextureKind::Depth2D => "2d",
+            TextureKind::Cube | TextureKind::DepthCube => "cube",
+            TextureKind::Tex2DArray | TextureKind::Depth2DArray => "2d-array",
+        };
+        let (sample_type, sampler) = if t.kind.is_depth() {
+            ("depth", "comparison")
+        } else {
+            ("float", "filtering")
         };
         units.push(json!({
             "binding": t.texture.binding,
             "visibility": visibility,
-            "texture": { "sampleType": "float", "viewDimension": dimension, "multisampled": false },
+            "texture": { "sampleType": sample_type, "viewDimension": dimension, "multisampled": false },
         }));
         units.push(json!({
             "binding": t.sampler.binding,
             "visibility": visibility,
-            "sampler": { "type": "filtering" },
+            "sampler": { "type": sampler },
         }));
     }
     let buffers: Vec<Value> = bundle

@@ -470,3 +470,120 @@ void main()
     assert!(lit > 400, "the ball is drawn and lit ({lit} pixels)");
     assert!(worst < 1e-3, "the frames differ by up to {worst}");
 }
+
+#[test]
+fn a_shadow_sampler_compares_against_a_depth_texture() {
+    // A depth texture made from a 2×2 checker (depths 0.8 and 0.2) and sampled with
+    // `sampler2DShadow` at depth 0.5, GL's LessEqual comparison: lit (1) where the stored depth
+    // is farther, shadowed (0) where it is nearer. The squares at (0, 0) and (1, 1) hold `a`.
+    let Some(_) = gpu() else { return };
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(
+        dir.path(),
+        &[
+            ("effect.vert", VERTEX),
+            (
+                "effect.frag",
+                "#version 120
+uniform sampler2DShadow shadowMap;
+varying vec2 uv;
+void main() {
+    float lit = shadow2D(shadowMap, vec3(uv, 0.5)).r;
+    gl_FragColor = vec4(lit, 0.0, 0.0, 1.0);
+}
+",
+            ),
+            (
+                "effect.ron",
+                r#"Effect(
+    name: "shadow",
+    vertex: File("effect.vert"),
+    fragment: File("effect.frag"),
+    textures: { "shadowMap": (unit: 0, kind: Depth2D, mipmaps: false,
+        sampler: (min: Nearest, mag: Nearest, wrap: (s: ClampToEdge, t: ClampToEdge, r: ClampToEdge))) },
+    uniforms: { "viewProjection": (semantic: WorldToClip), "model": (semantic: ModelToWorld) },
+    attributes: { "position": Position, "texcoord": TexCoord },
+)"#,
+            ),
+            (
+                "scene.ron",
+                &plane_scene(
+                    "0: Depth(Procedural(Checker(size: 8, squares: 2, a: (0.8, 0.8, 0.8), b: (0.2, 0.2, 0.2))))",
+                    1,
+                ),
+            ),
+        ],
+    );
+    let frame = render(dir.path());
+    // Columns 24 and 40, rows 24 and 40: the plane's four squares (v = 0 at the bottom).
+    let lit = |x, y| pixel(&frame, x, y)[0];
+    assert_eq!(lit(24, 40), 1.0, "square (0, 0): depth 0.8 ≥ 0.5, lit");
+    assert_eq!(lit(40, 24), 1.0, "square (1, 1): lit");
+    assert_eq!(
+        lit(40, 40),
+        0.0,
+        "square (1, 0): depth 0.2 < 0.5, in shadow"
+    );
+    assert_eq!(lit(24, 24), 0.0, "square (0, 1): in shadow");
+}
+
+#[test]
+fn an_array_texture_rounds_its_layer_as_gl_does() {
+    // Three layers, red, green and blue; layer coordinate 0.6 is layer 1 in GL (rounded), where
+    // truncating it would read layer 0.
+    let Some(_) = gpu() else { return };
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let layer = |c: &str| format!("Procedural(Checker(size: 4, squares: 1, a: {c}, b: {c}))");
+    write(
+        dir.path(),
+        &[
+            ("effect.vert", VERTEX),
+            (
+                "effect.frag",
+                "#version 330 core
+uniform sampler2DArray layers;
+uniform float layer;
+in vec2 uv;
+out vec4 color;
+void main() {
+    color = texture(layers, vec3(uv, layer));
+}
+",
+            ),
+            (
+                "effect.ron",
+                r#"Effect(
+    name: "layers",
+    vertex: File("effect.vert"),
+    fragment: File("effect.frag"),
+    textures: { "layers": (unit: 0, kind: Tex2DArray) },
+    uniforms: {
+        "viewProjection": (semantic: WorldToClip),
+        "model": (semantic: ModelToWorld),
+        "layer": (default: Float(0.6)),
+    },
+    attributes: { "position": Position, "texcoord": TexCoord },
+)"#,
+            ),
+            (
+                "scene.ron",
+                &plane_scene(
+                    &format!(
+                        "0: Layers([{}, {}, {}])",
+                        layer("(1.0, 0.0, 0.0)"),
+                        layer("(0.0, 1.0, 0.0)"),
+                        layer("(0.0, 0.0, 1.0)")
+                    ),
+                    1,
+                ),
+            ),
+        ],
+    );
+    let [r, g, b, _] = pixel(&render(dir.path()), 32, 32);
+    assert!(
+        g > 0.99 && r < 0.01 && b < 0.01,
+        "layer 0.6 reads layer 1 (green): ({r}, {g}, {b})"
+    );
+}

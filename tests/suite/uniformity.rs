@@ -232,11 +232,20 @@ fn vertex_stage_texture_reads_take_the_base_level() {
 fn w0030_fires_exactly_on_the_divergent_shaders() {
     at_root();
     let expected = [
+        "es100_distance_detail.frag",
         "es100_projective_decal.frag",
+        "es300_derivative_branch.frag",
         "gl120_early_return.frag",
+        "gl120_loop_break_raymarch.frag",
         "gl120_projective_texture.frag",
+        "gl130_detail_branch.frag",
+        "gl140_lod_fade_branch.frag",
+        "gl150_triplanar_branch.frag",
         "gl330_divergent_control_flow.frag",
+        "gl330_relief_mapping.frag",
         "gl420_parallax.frag",
+        "gl430_grid_fwidth_branch.frag",
+        "noversion_divergent_lookup.frag",
     ];
     let mut fired = Vec::new();
     let files = crate::acceptance::corpus();

@@ -134,14 +134,33 @@ pub enum TextureKind {
     #[default]
     Tex2D,
     Cube,
+    /// A 2D array texture (`sampler2DArray`; the runtime loads its layers from a list).
+    Tex2DArray,
+    /// Depth textures, sampled with a comparison (`sampler2DShadow`, `samplerCubeShadow`,
+    /// `sampler2DArrayShadow`).
+    Depth2D,
+    DepthCube,
+    Depth2DArray,
 }
 
 impl TextureKind {
+    /// Whether the kind holds depth, sampled with a comparison.
+    pub fn is_depth(self) -> bool {
+        matches!(
+            self,
+            TextureKind::Depth2D | TextureKind::DepthCube | TextureKind::Depth2DArray
+        )
+    }
+
     /// The GLSL sampler type that samples this kind.
     pub fn glsl_sampler(self) -> &'static str {
         match self {
             TextureKind::Tex2D => "sampler2D",
             TextureKind::Cube => "samplerCube",
+            TextureKind::Tex2DArray => "sampler2DArray",
+            TextureKind::Depth2D => "sampler2DShadow",
+            TextureKind::DepthCube => "samplerCubeShadow",
+            TextureKind::Depth2DArray => "sampler2DArrayShadow",
         }
     }
 }
@@ -156,6 +175,18 @@ pub struct SamplerState {
     /// Maximum anisotropy, 1 (off) to 16.
     pub anisotropy: u32,
     pub lod: LodClamp,
+    /// The depth comparison of a depth texture's sampler (GL's `GL_TEXTURE_COMPARE_FUNC`);
+    /// `LessEqual`, GL's default, when a depth kind gives none. Only depth kinds take one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub compare: Option<CompareFunction>,
+}
+
+impl SamplerState {
+    /// The comparison a sampler of this kind makes, if any.
+    pub fn comparison(&self, kind: TextureKind) -> Option<CompareFunction> {
+        kind.is_depth()
+            .then(|| self.compare.unwrap_or(CompareFunction::LessEqual))
+    }
 }
 
 impl Default for SamplerState {
@@ -166,6 +197,7 @@ impl Default for SamplerState {
             min: MinFilter::LinearMipmapLinear,
             anisotropy: 1,
             lod: LodClamp::default(),
+            compare: None,
         }
     }
 }

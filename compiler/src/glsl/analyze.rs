@@ -45,6 +45,11 @@ impl Stage {
 pub enum SamplerType {
     Sampler2D,
     SamplerCube,
+    Sampler2DArray,
+    /// Depth textures sampled with a comparison (`texture(s, vec3(uv, ref))`, `shadow2D`).
+    Sampler2DShadow,
+    SamplerCubeShadow,
+    Sampler2DArrayShadow,
 }
 
 impl SamplerType {
@@ -52,12 +57,46 @@ impl SamplerType {
         match self {
             SamplerType::Sampler2D => "sampler2D",
             SamplerType::SamplerCube => "samplerCube",
+            SamplerType::Sampler2DArray => "sampler2DArray",
+            SamplerType::Sampler2DShadow => "sampler2DShadow",
+            SamplerType::SamplerCubeShadow => "samplerCubeShadow",
+            SamplerType::Sampler2DArrayShadow => "sampler2DArrayShadow",
         }
     }
+    /// The Vulkan-GLSL texture type of its texture half.
     pub fn texture_glsl(self) -> &'static str {
         match self {
-            SamplerType::Sampler2D => "texture2D",
-            SamplerType::SamplerCube => "textureCube",
+            SamplerType::Sampler2D | SamplerType::Sampler2DShadow => "texture2D",
+            SamplerType::SamplerCube | SamplerType::SamplerCubeShadow => "textureCube",
+            SamplerType::Sampler2DArray | SamplerType::Sampler2DArrayShadow => "texture2DArray",
+        }
+    }
+    /// The Vulkan-GLSL type of its sampler half.
+    pub fn sampler_glsl(self) -> &'static str {
+        if self.is_shadow() {
+            "samplerShadow"
+        } else {
+            "sampler"
+        }
+    }
+    pub fn is_shadow(self) -> bool {
+        matches!(
+            self,
+            SamplerType::Sampler2DShadow
+                | SamplerType::SamplerCubeShadow
+                | SamplerType::Sampler2DArrayShadow
+        )
+    }
+    /// The texture kind an effect declares for it.
+    pub fn kind(self) -> crate::effect::TextureKind {
+        use crate::effect::TextureKind as K;
+        match self {
+            SamplerType::Sampler2D => K::Tex2D,
+            SamplerType::SamplerCube => K::Cube,
+            SamplerType::Sampler2DArray => K::Tex2DArray,
+            SamplerType::Sampler2DShadow => K::Depth2D,
+            SamplerType::SamplerCubeShadow => K::DepthCube,
+            SamplerType::Sampler2DArrayShadow => K::Depth2DArray,
         }
     }
 }
@@ -188,7 +227,8 @@ pub fn separate_type(ty: &ast::TypeSpecifierNonArray) -> Option<Option<SamplerTy
     match **ty {
         TS::Texture2D => Some(Some(SamplerType::Sampler2D)),
         TS::TextureCube => Some(Some(SamplerType::SamplerCube)),
-        TS::Sampler => Some(None),
+        TS::Texture2DArray => Some(Some(SamplerType::Sampler2DArray)),
+        TS::Sampler | TS::SamplerShadow => Some(None),
         _ => None,
     }
 }
@@ -242,6 +282,10 @@ pub fn sampler_type(ty: &ast::TypeSpecifierNonArray) -> Option<SamplerType> {
     match **ty {
         TS::Sampler2D => Some(SamplerType::Sampler2D),
         TS::SamplerCube => Some(SamplerType::SamplerCube),
+        TS::Sampler2DArray => Some(SamplerType::Sampler2DArray),
+        TS::Sampler2DShadow => Some(SamplerType::Sampler2DShadow),
+        TS::SamplerCubeShadow => Some(SamplerType::SamplerCubeShadow),
+        TS::Sampler2DArrayShadow => Some(SamplerType::Sampler2DArrayShadow),
         _ => None,
     }
 }

@@ -187,12 +187,23 @@ const RESERVED: &[&str] = &[
 /// GLSL 1.x texture functions → their GLSL 1.30+ names.
 fn modern_builtin(name: &str) -> Option<&'static str> {
     Some(match name {
-        "texture1D" | "texture2D" | "texture3D" | "textureCube" | "shadow2D" => "texture",
+        "texture1D" | "texture2D" | "texture3D" | "textureCube" => "texture",
         "texture2DLod" | "textureCubeLod" | "texture2DLodEXT" | "textureCubeLodEXT" => "textureLod",
         "texture2DProj" | "texture2DProjEXT" => "textureProj",
         "texture2DProjLod" | "texture2DProjLodEXT" => "textureProjLod",
         "texture2DGradEXT" | "textureCubeGradEXT" | "texture2DGrad" => "textureGrad",
         "texture2DProjGradEXT" => "textureProjGrad",
+        _ => return None,
+    })
+}
+
+/// GLSL 1.x shadow lookups → the GLSL 1.30+ function (whose float result they return as vec4).
+fn legacy_shadow(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "shadow2D" | "shadow2DEXT" => "texture",
+        "shadow2DProj" | "shadow2DProjEXT" => "textureProj",
+        "shadow2DLod" => "textureLod",
+        "shadow2DProjLod" => "textureProjLod",
         _ => return None,
     })
 }
@@ -315,6 +326,7 @@ pub fn rewrite(
     let mut globals = Globals {
         isnan: namer.fresh("effectc_isnan"),
         isinf: namer.fresh("effectc_isinf"),
+        layer: namer.fresh("effectc_layer"),
         ..Globals::default()
     };
     let mut polyfills_used = false;
@@ -327,10 +339,11 @@ pub fn rewrite(
         let smp = namer.fresh(&format!("{base}_sampler"));
         items.push(Item::Text(
             format!(
-                "layout(set = {TEXTURE_GROUP}, binding = {}) uniform {} {tex};\nlayout(set = {TEXTURE_GROUP}, binding = {}) uniform sampler {smp};",
+                "layout(set = {TEXTURE_GROUP}, binding = {}) uniform {} {tex};\nlayout(set = {TEXTURE_GROUP}, binding = {}) uniform {} {smp};",
                 texture_binding(*unit),
                 s.ty.texture_glsl(),
-                sampler_binding(*unit)
+                sampler_binding(*unit),
+                s.ty.sampler_glsl()
             ),
             s.span.clone(),
         ));
@@ -540,7 +553,10 @@ pub fn rewrite(
     if polyfills_used {
         items.insert(
             0,
-            Item::Text(nan_inf_polyfills(&globals.isnan, &globals.isinf), None),
+            Item::Text(
+                nan_inf_polyfills(&globals.isnan, &globals.isinf, &globals.layer),
+                None,
+            ),
         );
     }
     // Rewriting may have declared sampler functions after their first call site; that was
@@ -663,6 +679,8 @@ struct Globals {
     /// Names of the `isnan`/`isinf` polyfills (naga cannot write either to WGSL).
     isnan: String,
     isinf: String,
+    /// Name of the array-layer rounding helper.
+    layer: String,
     /// Named interface block instance → (member → flattened varying).
     blocks: HashMap<String, HashMap<String, String>>,
     frag_color: Option<String>,
@@ -1098,14 +1116,20 @@ impl<'a> Rewriter<'a> {
                     .unwrap_or_else(|| format!("p{}", params.len()));
                 let tex = format!("{base}_texture");
                 let smp = format!("{base}_sampler");
+                use ast::TypeSpecifierNonArrayData as TS;
                 let tex_ty = match t {
-                    SamplerType::Sampler2D => ast::TypeSpecifierNonArrayData::Texture2D,
-                    SamplerType::SamplerCube => ast::TypeSpecifierNonArrayData::TextureCube,
+                    SamplerType::Sampler2D | SamplerType::Sampler2DShadow => TS::Texture2D,
+                    SamplerType::SamplerCube | SamplerType::SamplerCubeShadow => TS::TextureCube,
+                    SamplerType::Sampler2DArray | SamplerType::Sampler2DArrayShadow => {
+                        TS::Texture2DArray
+                    }
                 };
-                for (ty, n) in [
-                    (tex_ty, &tex),
-                    (ast::TypeSpecifierNonArrayData::Sampler, &smp),
-                ] {
+                let smp_ty = if t.is_shadow() {
+                    TS::SamplerShadow
+                } else {
+                    TS::Sampler
+                };
+                for (ty, n) in [(tex_ty, &tex), (smp_ty, &smp)] {
                     let declarator = ast::FunctionParameterDeclaratorData {
                         ty: ast::TypeSpecifierData::from(ty).into(),
                         ident: ast::ArrayedIdentifierData::new(ident(n, p.span), None).into(),
@@ -1389,6 +1413,19 @@ impl<'a> Rewriter<'a> {
             }
             ast::ExprData::FunCall(fid, args) => {
                 let name = fid.as_ident().map(|i| i.0.to_string());
+                // GLSL 1.x's shadow lookups return the comparison as a vec4.
+                if let Some(name) = &name
+                    && !self.user_functions.contains(name)
+                    && let Some(modern) = legacy_shadow(name)
+                {
+                    let mut args = std::mem::take(args);
+                    for a in &mut args {
+                        self.expr(a);
+                    }
+                    let lookup = call(modern, args, span, false);
+                    *e = call("vec4", vec![lookup], span, false);
+                    return;
+                }
                 if let Some(name) = &name {
                     if !self.user_functions.contains(name)
                         && let Some(modern) = modern_builtin(name)
@@ -1431,8 +1468,41 @@ impl<'a> Rewriter<'a> {
                 {
                     self.expr(callee);
                 }
+                // GL picks an array texture's layer by rounding (floor(z + 0.5)); WGSL's
+                // integer layer would truncate.
+                let arrayed =
+                    args.first()
+                        .and_then(|a| self.sampler_of(a))
+                        .is_some_and(|(_, _, t)| {
+                            matches!(
+                                t,
+                                SamplerType::Sampler2DArray | SamplerType::Sampler2DArrayShadow
+                            )
+                        });
+                let sampling = fid.as_ident().is_some_and(|i| {
+                    matches!(
+                        i.0.as_str(),
+                        "texture"
+                            | "textureLod"
+                            | "textureGrad"
+                            | "textureOffset"
+                            | "textureLodOffset"
+                            | "textureGradOffset"
+                    )
+                });
                 for a in args.iter_mut() {
                     self.expr(a);
+                }
+                if arrayed
+                    && sampling
+                    && let Some(coordinate) = args.get_mut(1)
+                {
+                    let c = std::mem::replace(
+                        coordinate,
+                        ast::Expr::new(ast::ExprData::IntConst(0), span),
+                    );
+                    *coordinate = call(&self.globals.layer, vec![c], span, false);
+                    self.polyfills_used = true;
                 }
                 None
             }
@@ -1477,9 +1547,14 @@ fn call(
     type_ctor: bool,
 ) -> ast::Expr {
     let fid = if type_ctor {
+        use ast::TypeSpecifierNonArrayData as TS;
         let ty = match name {
-            "sampler2D" => ast::TypeSpecifierNonArrayData::Sampler2D,
-            _ => ast::TypeSpecifierNonArrayData::SamplerCube,
+            "sampler2D" => TS::Sampler2D,
+            "sampler2DArray" => TS::Sampler2DArray,
+            "sampler2DShadow" => TS::Sampler2DShadow,
+            "samplerCubeShadow" => TS::SamplerCubeShadow,
+            "sampler2DArrayShadow" => TS::Sampler2DArrayShadow,
+            _ => TS::SamplerCube,
         };
         ast::FunIdentifierData::TypeSpecifier(Box::new(ast::TypeSpecifierData::from(ty).into()))
     } else {
@@ -1516,8 +1591,10 @@ fn bool_of_uint_expr(
 
 /// GLSL for exact `isnan`/`isinf` on the bits (NaN: exponent all ones and a non-zero mantissa;
 /// infinity: exponent all ones, mantissa zero), for float and each vector width.
-fn nan_inf_polyfills(isnan: &str, isinf: &str) -> String {
-    let mut out = String::from("// isnan/isinf on the bits (naga cannot write them to WGSL).\n");
+fn nan_inf_polyfills(isnan: &str, isinf: &str, layer: &str) -> String {
+    let mut out = format!(
+        "// GL rounds an array texture's layer coordinate.\nvec3 {layer}(vec3 p) {{ return vec3(p.xy, floor(p.z + 0.5)); }}\nvec4 {layer}(vec4 p) {{ return vec4(p.xy, floor(p.z + 0.5), p.w); }}\n// isnan/isinf on the bits (naga cannot write them to WGSL).\n"
+    );
     for (name, scalar_op, vector_op) in [(isnan, ">", "greaterThan"), (isinf, "==", "equal")] {
         out.push_str(&format!(
             "bool {name}(float x) {{ return (floatBitsToUint(x) & 0x7fffffffu) {scalar_op} 0x7f800000u; }}\n"
