@@ -280,7 +280,22 @@ pub fn emit(
 
     let wgsl = directives(&module)
         + &naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
-            .map_err(|e| internal("WGSL", &e))?;
+            .map_err(|e| {
+                if e.to_string().contains("fall-through") {
+                    vec![
+                        Diagnostic::error(
+                            "E0218",
+                            format!(
+                                "a `switch` case of the {} stage falls through to the next",
+                                stage.short()
+                            ),
+                        )
+                        .with_note("WGSL has no fall-through between cases: end each case with `break` (or `return`), repeating the shared code"),
+                    ]
+                } else {
+                    internal("WGSL", &e)
+                }
+            })?;
     // Round trip: the WGSL must itself parse and validate.
     match naga::front::wgsl::parse_str(&wgsl) {
         Ok(m) => {

@@ -516,6 +516,7 @@ fn compile_stages(
     for (stage, input) in &mut stages {
         match input {
             StageInput::Glsl(parsed) => {
+                parsed.struct_pads = glsl::layout::pad_structs(parsed);
                 let implicit = match glsl::compat::lower(parsed, *stage) {
                     Ok(i) => i,
                     Err(mut e) => {

@@ -307,6 +307,10 @@ fn flatten(
         TypeInner::Struct { members, .. } => {
             for m in members {
                 let field = m.name.clone().unwrap_or_default();
+                // std140 padding the legalizer put into the struct (see `glsl::layout`).
+                if field.starts_with("effectc_pad") {
+                    continue;
+                }
                 flatten(
                     module,
                     layouter,

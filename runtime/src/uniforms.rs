@@ -5,7 +5,7 @@
 
 use effectc_compiler::bundle::{UniformBlock, UniformMember};
 use effectc_compiler::effect::{
-    LightField, LightProductField, MaterialField, UniformSemantic, Value,
+    FogField, LightField, LightProductField, MaterialField, UniformSemantic, Value,
 };
 use glam::{Mat3, Mat4, Vec3, Vec4};
 
@@ -231,6 +231,12 @@ impl Uniforms {
                 UniformSemantic::ViewNormalMatrix => Value::Mat3(view_normal.to_cols_array()),
                 UniformSemantic::GlLightModelAmbient => Value::Vec4(LIGHT_MODEL_AMBIENT.into()),
                 UniformSemantic::GlMaterial(field) => f.gl_material(field),
+                // GL's initial fog state (scenes set no fog).
+                UniformSemantic::GlFog(field) => match field {
+                    FogField::Color => Value::Vec4((0.0, 0.0, 0.0, 0.0)),
+                    FogField::Density | FogField::End | FogField::Scale => Value::Float(1.0),
+                    FogField::Start => Value::Float(0.0),
+                },
                 UniformSemantic::GlLightModelProduct => {
                     let m = &f.material;
                     let scene =

@@ -118,7 +118,8 @@ fn samplers_in_structs_become_bindings() {
         &f,
         &[
             "uniform texture2D m_diffuse_texture;",
-            "struct M {\n    float shininess;\n};",
+            // std140 rounds the struct to 16 bytes; naga needs the padding said.
+            "struct M {\n    float shininess;\n    float effectc_pad0_;\n    float effectc_pad1_;\n    float effectc_pad2_;\n};",
             "M m;",
             "sampler2D(m_diffuse_texture, m_diffuse_sampler)",
         ],
@@ -308,4 +309,46 @@ fn vulkan_glsl_keeps_its_bindings_or_takes_the_effects_units() {
     assert_eq!(t.len(), 1);
     assert_eq!((t[0].uniform.as_str(), t[0].unit), ("tex", 3));
     assert_eq!((t[0].texture.binding, t[0].sampler.binding), (6, 7));
+}
+
+#[test]
+fn structs_in_uniforms_take_std140_offsets() {
+    // std140: a struct member starts on 16 bytes and a struct's size rounds to 16, which naga's
+    // frontend does not do by itself: `a` after a vec3 at 16, `after` at 16 + 16, and the
+    // constructor of the padded struct still takes the user's arguments.
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("s.frag");
+    std::fs::write(
+        &path,
+        "#version 330\nstruct A { float k; };\nstruct B { vec3 p; A a; float after; };\nuniform B b;\nuniform float tail;\nout vec4 o;\nvoid main() { B local = B(vec3(1.0), A(2.0), 3.0); o = vec4(b.p + local.p, b.a.k + b.after + tail + local.after); }\n",
+    )
+    .expect("write");
+    let out = compile_shader(&path, None, &Options::default())
+        .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
+    validate_outputs(&out.files, "std140 structs");
+    let block = out.bundle.uniform_block.expect("a uniform block");
+    let offset = |n: &str| {
+        block
+            .members
+            .iter()
+            .find(|m| m.name == n)
+            .map(|m| m.offset)
+            .unwrap_or_else(|| panic!("no member {n}"))
+    };
+    assert_eq!(
+        (
+            offset("b.p"),
+            offset("b.a.k"),
+            offset("b.after"),
+            offset("tail")
+        ),
+        (0, 16, 32, 48)
+    );
+    assert!(
+        block
+            .members
+            .iter()
+            .all(|m| !m.name.contains("effectc_pad"))
+    );
 }

@@ -331,6 +331,8 @@ pub enum UniformSemantic {
     GlLightProduct(LightProductField),
     /// vec4: `gl_FrontLightModelProduct.sceneColor` (emission + ambient × model ambient).
     GlLightModelProduct,
+    /// A field of `gl_Fog`: GL's defaults (colour 0, density 1, start 0, end 1, scale 1).
+    GlFog(FogField),
     /// mat3: inverse transpose of the model-to-world rotation part.
     NormalMatrix,
     CameraPosition,
@@ -367,6 +369,16 @@ pub enum MaterialField {
     Shininess,
 }
 
+/// A field of GL's `gl_FogParameters`.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, PartialOrd, Ord)]
+pub enum FogField {
+    Color,
+    Density,
+    Start,
+    End,
+    Scale,
+}
+
 /// A field of GL's `gl_LightProducts`.
 #[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, PartialOrd, Ord)]
 pub enum LightProductField {
@@ -392,6 +404,8 @@ impl UniformSemantic {
             ) => "vec4",
             GlLight(_) => "float",
             GlMaterial(MaterialField::Shininess) => "float",
+            GlFog(FogField::Color) => "vec4",
+            GlFog(_) => "float",
             GlMaterial(_) | GlLightModelAmbient | GlLightProduct(_) | GlLightModelProduct => "vec4",
             ModelToWorld | WorldToView | ViewToClip | ModelToView | ModelToClip | WorldToClip => {
                 "mat4"

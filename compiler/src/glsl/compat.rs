@@ -16,7 +16,7 @@ use super::analyze::Stage;
 use super::parse::Parsed;
 use crate::diag::Diagnostic;
 use crate::effect::{
-    AttributeSemantic, LightField, LightProductField, MaterialField, UniformSemantic,
+    AttributeSemantic, FogField, LightField, LightProductField, MaterialField, UniformSemantic,
 };
 
 /// GL's `gl_MaxLights` and `gl_MaxTextureCoords` (the minimums the specification asks for).
@@ -318,6 +318,21 @@ impl Lowering {
                     UniformSemantic::GlMaterial(f),
                 )
             }
+            "gl_Fog" => {
+                let (f, ty) = match field {
+                    "color" => (FogField::Color, "vec4"),
+                    "density" => (FogField::Density, "float"),
+                    "start" => (FogField::Start, "float"),
+                    "end" => (FogField::End, "float"),
+                    "scale" => (FogField::Scale, "float"),
+                    _ => return None,
+                };
+                (
+                    format!("effectc_Fog_{field}"),
+                    ty,
+                    UniformSemantic::GlFog(f),
+                )
+            }
             "gl_FrontLightModelProduct" | "gl_BackLightModelProduct" if field == "sceneColor" => (
                 "effectc_LightModelProduct_sceneColor".to_string(),
                 "vec4",
@@ -393,20 +408,33 @@ impl VisitorMut for Lowering {
                         None
                     }
                 },
-                Some("gl_TextureMatrix") => {
+                Some(
+                    name @ ("gl_TextureMatrix"
+                    | "gl_TextureMatrixInverse"
+                    | "gl_TextureMatrixTranspose"
+                    | "gl_TextureMatrixInverseTranspose"),
+                ) => {
                     self.uniform(
                         "effectc_TextureMatrix",
                         "mat4",
                         Some(MAX_TEXTURE_COORDS),
                         UniformSemantic::TextureMatrix,
                     );
-                    Some(ast::Expr::new(
+                    let mut e = ast::Expr::new(
                         ast::ExprData::Bracket(
                             Box::new(var("effectc_TextureMatrix", span)),
                             index.clone(),
                         ),
                         span,
-                    ))
+                    );
+                    let suffix = &name["gl_TextureMatrix".len()..];
+                    if suffix.starts_with("Inverse") {
+                        e = call("inverse", vec![e], span);
+                    }
+                    if suffix.ends_with("Transpose") {
+                        e = call("transpose", vec![e], span);
+                    }
+                    Some(e)
                 }
                 _ => None,
             },

@@ -5,6 +5,7 @@
 
 pub mod analyze;
 pub mod compat;
+pub mod layout;
 pub mod parse;
 pub mod rewrite;
 pub mod show;

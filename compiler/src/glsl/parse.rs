@@ -53,6 +53,8 @@ pub struct Parsed {
     pub inputs: Vec<(PathBuf, String)>,
     /// Global `const int`/`const uint` values, for array sizes (`uniform Light lights[N];`).
     pub int_constants: HashMap<String, i64>,
+    /// Struct name → positions of the std140 padding fields [`super::layout`] added.
+    pub struct_pads: std::collections::BTreeMap<String, Vec<usize>>,
 }
 
 impl Parsed {
@@ -297,6 +299,7 @@ pub fn parse(
     match outcome {
         Ok((unit, version)) => Ok(Parsed {
             int_constants: int_constants(&unit),
+            struct_pads: Default::default(),
             unit,
             version,
             files,
@@ -953,7 +956,79 @@ const LATER_KEYWORDS: &[(&str, u32, u32)] = &[
     ("buffer", 430, 310),
     ("shared", 430, 310),
     ("resource", u32::MAX, u32::MAX),
+    // Qualifiers of GLSL 1.20–1.40 (ES 3.00): identifiers before, unless the shader uses them as
+    // qualifiers anyway (through an extension), which `used_as_qualifier` tells.
+    ("centroid", 120, 300),
+    ("smooth", 130, 300),
+    ("flat", 130, 300),
+    ("noperspective", 130, 300),
+    ("layout", 140, 300),
+    ("uint", 130, 300),
 ];
+
+/// The later keywords a shader of an earlier version may still use as keywords through an
+/// extension (`GL_ARB_explicit_attrib_location`, `GL_EXT_gpu_shader4`).
+const QUALIFIERS: &[&str] = &[
+    "centroid",
+    "smooth",
+    "flat",
+    "noperspective",
+    "layout",
+    "uint",
+];
+
+/// Whether `word` is written as a qualifier or type somewhere in the text (`layout(…)`,
+/// `flat in`, `uint n`, through an extension), so that it must stay a keyword even in a version
+/// that does not reserve it. An identifier is never followed by another word or by `(` for
+/// `layout`.
+fn used_as_qualifier(text: &str, word: &str) -> bool {
+    let code = without_comments(text);
+    let mut rest = code.as_str();
+    while let Some(at) = rest.find(word) {
+        let before = rest[..at].chars().next_back();
+        let after = &rest[at + word.len()..];
+        rest = after;
+        if before.is_some_and(|c| c.is_alphanumeric() || c == '_')
+            || after
+                .chars()
+                .next()
+                .is_some_and(|c| c.is_alphanumeric() || c == '_')
+        {
+            continue;
+        }
+        let next = after.trim_start();
+        let starts_word = next
+            .chars()
+            .next()
+            .is_some_and(|c| c.is_alphabetic() || c == '_');
+        if starts_word || (word == "layout" && next.starts_with('(')) {
+            return true;
+        }
+    }
+    false
+}
+
+/// The text with its comments blanked out (each comment becomes one space).
+fn without_comments(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = rest.find('/') {
+        out.push_str(&rest[..at]);
+        let tail = &rest[at..];
+        if let Some(line) = tail.strip_prefix("//") {
+            out.push(' ');
+            rest = line.find('\n').map_or("", |n| &line[n..]);
+        } else if let Some(block) = tail.strip_prefix("/*") {
+            out.push(' ');
+            rest = block.find("*/").map_or("", |n| &block[n + 2..]);
+        } else {
+            out.push('/');
+            rest = &tail[1..];
+        }
+    }
+    out.push_str(rest);
+    out
+}
 
 /// The later keywords that the shader's `#version` leaves as identifiers; each is read as
 /// `NAME_` (a macro given to the preprocessor, so spans stay on the user's text).
@@ -963,6 +1038,7 @@ fn later_keywords(text: &str) -> Vec<&'static str> {
         .iter()
         .filter(|(_, desktop, embedded)| number < if es { *embedded } else { *desktop })
         .map(|(word, _, _)| *word)
+        .filter(|word| !QUALIFIERS.contains(word) || !used_as_qualifier(text, word))
         .collect()
 }
 

@@ -197,6 +197,28 @@ fn modern_builtin(name: &str) -> Option<&'static str> {
     })
 }
 
+/// `case 2: { …; break; }` → `case 2: { … } break;`: naga's frontend sees no `break` ending the
+/// case when it sits inside the braces, takes the case as falling through, and WGSL has no
+/// fall-through.
+fn hoist_case_breaks(body: &mut Vec<ast::Statement>) {
+    let mut out = Vec::with_capacity(body.len());
+    for mut s in std::mem::take(body) {
+        let mut hoisted = None;
+        if let ast::StatementData::Compound(c) = &mut *s
+            && let Some(last) = c.statement_list.last()
+            && matches!(
+                &**last,
+                ast::StatementData::Jump(j) if matches!(**j, ast::JumpStatementData::Break)
+            )
+        {
+            hoisted = c.statement_list.pop();
+        }
+        out.push(s);
+        out.extend(hoisted);
+    }
+    *body = out;
+}
+
 /// GLSL 1.x shadow lookups → the GLSL 1.30+ function (whose float result they return as vec4).
 fn legacy_shadow(name: &str) -> Option<&'static str> {
     Some(match name {
@@ -1177,6 +1199,7 @@ impl<'a> Rewriter<'a> {
                     self.statement(s, main_finals);
                 }
                 self.scopes.pop();
+                hoist_case_breaks(&mut sw.body);
             }
             ast::StatementData::CaseLabel(c) => {
                 if let ast::CaseLabelData::Case(e) = &mut **c {
@@ -1503,6 +1526,17 @@ impl<'a> Rewriter<'a> {
                     );
                     *coordinate = call(&self.globals.layer, vec![c], span, false);
                     self.polyfills_used = true;
+                }
+                // A struct that gained std140 padding takes zeros there in its constructor.
+                if let ast::FunIdentifierData::TypeSpecifier(t) = &**fid
+                    && let ast::TypeSpecifierNonArrayData::TypeName(n) = &*t.ty
+                    && let Some(pads) = self.parsed.struct_pads.get(n.0.as_str())
+                {
+                    for &at in pads {
+                        if at <= args.len() {
+                            args.insert(at, ast::Expr::new(ast::ExprData::FloatConst(0.0), span));
+                        }
+                    }
                 }
                 None
             }
