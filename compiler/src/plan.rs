@@ -587,7 +587,16 @@ fn lints(
                     .with_note("cube faces meet at their edges; any other wrap blends in the wrong texels and shows seams"),
             );
         }
-        if !t.sampler.min.uses_mipmaps() {
+        // A texture only the vertex stage samples reads its base level (GLSL's rule there):
+        // minification does not apply.
+        let vertex_only = stages
+            .iter()
+            .filter(|s| {
+                s.samplers.iter().any(|d| &d.name == name)
+                    || s.separate.iter().any(|d| &d.name == name)
+            })
+            .all(|s| s.stage == Stage::Vertex);
+        if !t.sampler.min.uses_mipmaps() && !vertex_only {
             diags.push(
                 Diagnostic::warning("W0005", format!("texture `{name}` is minified without mipmaps"))
                     .with_primary(loc.first(&[&format!("{key}/sampler/min"), &key]), format!("min: {:?}", t.sampler.min))

@@ -587,3 +587,79 @@ void main() {
         "layer 0.6 reads layer 1 (green): ({r}, {g}, {b})"
     );
 }
+
+/// Counts the frame's pixels that look like the lab's rock (grey) and grass (green), below `from`.
+fn rock_and_grass(frame: &Frame, from: u32) -> (u32, u32) {
+    let (mut rock, mut grass) = (0, 0);
+    for y in from..frame.height {
+        for x in 0..frame.width {
+            let [r, g, b, _] = pixel(frame, x, y);
+            if (r - g).abs() < 0.04 && (g - b).abs() < 0.04 && r > 0.05 {
+                rock += 1;
+            } else if g > 1.3 * r && g > 1.3 * b {
+                grass += 1;
+            }
+        }
+    }
+    (rock, grass)
+}
+
+#[test]
+fn the_course_lab_renders_as_the_course_intends() {
+    // tests/ports/lab: a course's lab shaders (GLSL 1.20 and 1.50 with projMatrix, camMatrix
+    // and mdlMatrix, a sky box, a terrain displaced by a height map in the vertex shader,
+    // grass and rock blended by height, light 0 through gl_LightSource), unmodified, with only
+    // the RON files written for effectc.
+    let Some(gpu) = gpu() else { return };
+    let scene = at_root().join("tests/ports/lab/lab.ron");
+    let options = scene::Options {
+        format: ColorFormat::Float32,
+        ..Default::default()
+    };
+    let mut s = Scene::load(gpu, &scene, &options).unwrap_or_else(|e| panic!("{e}"));
+    let frame = s.render(gpu).expect("renders");
+    let [r, g, b, _] = pixel(&frame, frame.width / 2, 2);
+    assert!(b > g && g > r, "the sky box fills the top: ({r}, {g}, {b})");
+    let (rock, grass) = rock_and_grass(&frame, frame.height / 2);
+    let half = frame.width * frame.height / 2;
+    assert!(
+        rock > half / 20,
+        "the hills' tops are rock ({rock} of {half} pixels)"
+    );
+    assert!(
+        grass > half / 5,
+        "the valleys are grass ({grass} of {half} pixels)"
+    );
+
+    // With the height scale at 0 the vertex stage lifts nothing: a flat, all-grass plain.
+    let flat = std::fs::read_to_string(&scene)
+        .expect("the lab scene")
+        .replace(
+            "transform:",
+            "uniforms: { \"heightScale\": Float(0.0) },\n            transform:",
+        );
+    let dir = tempfile::tempdir().expect("temp dir");
+    for f in [
+        "skybox.vert",
+        "skybox.frag",
+        "terrain.vert",
+        "terrain.frag",
+        "skybox.ron",
+        "terrain.ron",
+    ] {
+        std::fs::copy(
+            at_root().join("tests/ports/lab").join(f),
+            dir.path().join(f),
+        )
+        .expect("copy");
+    }
+    std::fs::write(dir.path().join("flat.ron"), flat).expect("write");
+    let mut s =
+        Scene::load(gpu, &dir.path().join("flat.ron"), &options).unwrap_or_else(|e| panic!("{e}"));
+    let (rock, grass) = rock_and_grass(&s.render(gpu).expect("renders"), frame.height / 2);
+    assert_eq!(rock, 0, "no rock on a flat plain");
+    assert!(
+        grass > half / 2,
+        "grass all over ({grass} of {half} pixels)"
+    );
+}
