@@ -172,9 +172,54 @@ fn bench(c: &mut Criterion) {
     }
 }
 
+/// A fragment shader of `n` blocks, each a divergent branch, a loop and a helper call around
+/// texture samples: what the uniformity analysis walks, growing linearly with `n`.
+fn uniformity_module(n: usize) -> naga::Module {
+    let mut body = String::new();
+    for i in 0..n {
+        body.push_str(&format!(
+            "    if (uv.x > {k}) {{ c += texture(sampler2D(t, s), uv * {k}); }}\n    for (int j = 0; j < 4; j++) {{ c += f(uv.y + float(j)); }}\n",
+            k = 0.01 * i as f32
+        ));
+    }
+    let text = format!(
+        "#version 450\nlayout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 o;\nlayout(set = 1, binding = 0) uniform texture2D t;\nlayout(set = 1, binding = 1) uniform sampler s;\nvec4 f(float v) {{ if (v > 0.5) {{ return texture(sampler2D(t, s), vec2(v)); }} return vec4(0.0); }}\nvoid main() {{\n    vec4 c = vec4(0.0);\n{body}    o = c;\n}}\n"
+    );
+    naga::front::glsl::Frontend::default()
+        .parse(
+            &naga::front::glsl::Options::from(naga::ShaderStage::Fragment),
+            &text,
+        )
+        .unwrap()
+}
+
+/// The uniformity analysis over modules of 50 to 800 blocks: the time per block should stay
+/// flat (linear in the IR's size).
+fn uniformity(c: &mut Criterion) {
+    let mut group = c.benchmark_group("uniformity");
+    for n in [50, 100, 200, 400, 800] {
+        let module = uniformity_module(n);
+        let statements: usize = module
+            .entry_points
+            .iter()
+            .map(|e| e.function.expressions.len())
+            .sum::<usize>()
+            + module
+                .functions
+                .iter()
+                .map(|(_, f)| f.expressions.len())
+                .sum::<usize>();
+        group.throughput(criterion::Throughput::Elements(statements as u64));
+        group.bench_function(format!("{n}_blocks"), |b| {
+            b.iter(|| black_box(effectc_compiler::uniformity::analyze(&module).len()))
+        });
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20).warm_up_time(std::time::Duration::from_millis(300)).measurement_time(std::time::Duration::from_secs(1));
-    targets = bench
+    targets = bench, uniformity
 }
 criterion_main!(benches);

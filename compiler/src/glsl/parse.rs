@@ -1039,6 +1039,8 @@ fn later_keywords(text: &str) -> Vec<&'static str> {
         .filter(|(_, desktop, embedded)| number < if es { *embedded } else { *desktop })
         .map(|(word, _, _)| *word)
         .filter(|word| !QUALIFIERS.contains(word) || !used_as_qualifier(text, word))
+        // A macro for each costs the preprocessor; only words the text (or an include) may use.
+        .filter(|word| text.contains(*word) || text.contains("include"))
         .collect()
 }
 

@@ -441,11 +441,6 @@ pub fn rewrite(
     let mut private_inits: Vec<String> = Vec::new(); // run at the start of main
     let mut private_finals: Vec<String> = Vec::new(); // run before main returns
     let mut global_inits: Vec<ast::Statement> = Vec::new(); // moved initializers, before main
-    if stage == Stage::Vertex && plan.gl_clip_depth {
-        // GL's clip space keeps −w ≤ z ≤ w, WebGPU's 0 ≤ z ≤ w: remap at every return of main,
-        // as ANGLE does on D3D and Vulkan.
-        private_finals.push("gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;".into());
-    }
 
     let unit = std::mem::take(&mut parsed.unit.0);
     for decl in unit {
@@ -460,8 +455,17 @@ pub fn rewrite(
                 let mut rw = Rewriter::new(&globals, &user_functions, &parsed);
                 rw.function(&mut f.prototype);
                 let is_main = f.prototype.name.0 == "main";
+                // What runs at every return of main: matrix outputs written back, then GL's clip
+                // depth mapped to WebGPU's (z = (z + w) / 2, as ANGLE does on D3D and Vulkan).
+                let mut finals: Vec<ast::Statement> = Vec::new();
+                if is_main {
+                    finals.extend(private_finals.iter().filter_map(|s| parse_statement(s)));
+                    if stage == Stage::Vertex && plan.gl_clip_depth {
+                        finals.push(clip_depth_statement());
+                    }
+                }
                 for s in &mut f.statement.statement_list {
-                    rw.statement(s, is_main.then_some(&private_finals));
+                    rw.statement(s, is_main.then_some(finals.as_slice()));
                 }
                 errors.append(&mut rw.errors);
                 polyfills_used |= rw.polyfills_used;
@@ -477,7 +481,7 @@ pub fn rewrite(
                     errors.append(&mut at_global.errors);
                     polyfills_used |= at_global.polyfills_used;
                     body.append(&mut f.statement.statement_list);
-                    body.extend(private_finals.iter().filter_map(|s| parse_statement(s)));
+                    body.extend(finals);
                     f.statement.statement_list = body;
                 }
                 items.push(Item::Decl(Box::new(ast::ExternalDeclaration::new(
@@ -596,6 +600,44 @@ fn decl_node(
     ast::ExternalDeclaration::new(
         ast::ExternalDeclarationData::Declaration(ast::Declaration::new(d, d_span)),
         span,
+    )
+}
+
+/// `gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;`, built directly (parsing it would
+/// cost more than the rest of the rewrite).
+fn clip_depth_statement() -> ast::Statement {
+    let component = |c: &str| {
+        ast::Expr::new(
+            ast::ExprData::Dot(Box::new(var("gl_Position", None)), ident(c, None)),
+            None,
+        )
+    };
+    let binary = |op, a, b| {
+        ast::Expr::new(
+            ast::ExprData::Binary(ast::BinaryOp::new(op, None), Box::new(a), Box::new(b)),
+            None,
+        )
+    };
+    let sum = binary(ast::BinaryOpData::Add, component("z"), component("w"));
+    let half = binary(
+        ast::BinaryOpData::Mult,
+        sum,
+        ast::Expr::new(ast::ExprData::FloatConst(0.5), None),
+    );
+    let assign = ast::Expr::new(
+        ast::ExprData::Assignment(
+            Box::new(component("z")),
+            ast::AssignmentOp::new(ast::AssignmentOpData::Equal, None),
+            Box::new(half),
+        ),
+        None,
+    );
+    ast::Statement::new(
+        ast::StatementData::Expression(ast::ExprStatement::new(
+            ast::ExprStatementData(Some(assign)),
+            None,
+        )),
+        None,
     )
 }
 
@@ -1174,7 +1216,7 @@ impl<'a> Rewriter<'a> {
         proto.parameters = params;
     }
 
-    fn statement(&mut self, s: &mut ast::Statement, main_finals: Option<&Vec<String>>) {
+    fn statement(&mut self, s: &mut ast::Statement, main_finals: Option<&[ast::Statement]>) {
         match &mut **s {
             ast::StatementData::Declaration(d) => self.declaration(d),
             ast::StatementData::Expression(e) => {
@@ -1242,10 +1284,17 @@ impl<'a> Rewriter<'a> {
                 if let (Some(finals), ast::JumpStatementData::Return(None)) = (main_finals, &**j)
                     && !finals.is_empty()
                 {
-                    let text = format!("{{ {} return; }}", finals.join(" "));
-                    if let Some(new) = parse_statement(&text) {
-                        *s = ast::Statement::new(new.content, s.span);
-                    }
+                    let mut list = finals.to_vec();
+                    list.push(s.clone());
+                    *s = ast::Statement::new(
+                        ast::StatementData::Compound(ast::CompoundStatement::new(
+                            ast::CompoundStatementData {
+                                statement_list: list,
+                            },
+                            s.span,
+                        )),
+                        s.span,
+                    );
                 }
             }
             ast::StatementData::Compound(c) => {
@@ -1258,7 +1307,7 @@ impl<'a> Rewriter<'a> {
         }
     }
 
-    fn scoped(&mut self, s: &mut ast::Statement, main_finals: Option<&Vec<String>>) {
+    fn scoped(&mut self, s: &mut ast::Statement, main_finals: Option<&[ast::Statement]>) {
         self.scopes.push(HashSet::new());
         self.statement(s, main_finals);
         self.scopes.pop();
