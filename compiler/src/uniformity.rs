@@ -242,13 +242,146 @@ struct Requirement {
     cause: Option<Place>,
 }
 
+/// Each variable's taint at a point of a function, as a chain of scopes: a branch starts a scope
+/// of its own (O(1), nothing is copied), writes go to the innermost, and a merge touches only the
+/// variables written since the scopes parted. So the analysis stays linear in the IR however many
+/// locals a function has (naga gives every loop counter one).
+#[derive(Clone)]
+struct Vars(std::rc::Rc<Scope>);
+
+#[derive(Clone)]
+struct Scope {
+    parent: Option<std::rc::Rc<Scope>>,
+    depth: usize,
+    written: std::collections::HashMap<usize, Taint>,
+}
+
+impl Vars {
+    fn new(initial: std::collections::HashMap<usize, Taint>) -> Vars {
+        Vars(std::rc::Rc::new(Scope {
+            parent: None,
+            depth: 0,
+            written: initial,
+        }))
+    }
+
+    /// A scope inside this one (a branch, a loop pass).
+    fn child(&self) -> Vars {
+        Vars(std::rc::Rc::new(Scope {
+            parent: Some(self.0.clone()),
+            depth: self.0.depth + 1,
+            written: Default::default(),
+        }))
+    }
+
+    /// A variable's taint; an unwritten local is zero-initialised, so uniform.
+    fn get(&self, slot: usize) -> Taint {
+        let mut scope = Some(&self.0);
+        while let Some(s) = scope {
+            if let Some(t) = s.written.get(&slot) {
+                return *t;
+            }
+            scope = s.parent.as_ref();
+        }
+        0
+    }
+
+    /// Folds this scope into its parent where nothing else holds the parent any more (after a
+    /// branch merged), so that a function's straight-line sequence of branches keeps the chain
+    /// short: each fold costs what the scope wrote.
+    fn settle(self) -> Vars {
+        let mut node = self.0;
+        loop {
+            let unique_parent = node
+                .parent
+                .as_ref()
+                .is_some_and(|p| std::rc::Rc::strong_count(p) == 1);
+            if !unique_parent {
+                return Vars(node);
+            }
+            let mut scope = match std::rc::Rc::try_unwrap(node) {
+                Ok(s) => s,
+                Err(shared) => return Vars(shared),
+            };
+            let Some(parent) = scope.parent.take() else {
+                return Vars(std::rc::Rc::new(scope));
+            };
+            match std::rc::Rc::try_unwrap(parent) {
+                Ok(mut p) => {
+                    // Key by key: the child wrote few, the parent may hold many.
+                    for (slot, t) in std::mem::take(&mut scope.written) {
+                        p.written.insert(slot, t);
+                    }
+                    node = std::rc::Rc::new(p);
+                }
+                Err(parent) => {
+                    scope.parent = Some(parent);
+                    return Vars(std::rc::Rc::new(scope));
+                }
+            }
+        }
+    }
+
+    fn set(&mut self, slot: usize, t: Taint) {
+        std::rc::Rc::make_mut(&mut self.0).written.insert(slot, t);
+    }
+
+    /// Both states merged (each variable may hold either's value), and whether the merge holds
+    /// more than `self` did.
+    fn join(&self, other: &Vars) -> (Vars, bool) {
+        // The scope both descend from: variables not written below it agree.
+        let (mut a, mut b) = (Some(&self.0), Some(&other.0));
+        let mut slots = std::collections::HashSet::new();
+        loop {
+            match (a, b) {
+                (Some(x), Some(y)) if std::rc::Rc::ptr_eq(x, y) => break,
+                (Some(x), Some(y)) => {
+                    if x.depth >= y.depth {
+                        slots.extend(x.written.keys().copied());
+                        a = x.parent.as_ref();
+                    } else {
+                        slots.extend(y.written.keys().copied());
+                        b = y.parent.as_ref();
+                    }
+                }
+                (Some(x), None) => {
+                    slots.extend(x.written.keys().copied());
+                    a = x.parent.as_ref();
+                }
+                (None, Some(y)) => {
+                    slots.extend(y.written.keys().copied());
+                    b = y.parent.as_ref();
+                }
+                (None, None) => break,
+            }
+        }
+        let base = a.cloned();
+        let mut written = std::collections::HashMap::new();
+        let mut grew = false;
+        for slot in slots {
+            let (x, y) = (self.get(slot), other.get(slot));
+            grew |= (x | y) != x;
+            written.insert(slot, x | y);
+        }
+        let depth = base.as_ref().map_or(0, |s| s.depth + 1);
+        (
+            Vars(std::rc::Rc::new(Scope {
+                parent: base,
+                depth,
+                written,
+            })),
+            grew,
+        )
+    }
+}
+
 /// The state at a point of a function: the control flow's taint and each variable's.
 #[derive(Clone)]
 struct Flow {
     cf: Taint,
     cause: Option<Place>,
     /// Local variables, then one slot per pointer parameter (its pointee).
-    vars: Vec<Taint>,
+    vars: Vars,
 }
 
 impl Flow {
@@ -257,26 +390,32 @@ impl Flow {
         Flow {
             cf: self.cf | t,
             cause: self.cause.or(if t != 0 { Some(condition) } else { None }),
-            vars: self.vars.clone(),
+            vars: self.vars.child(),
         }
-    }
-
-    fn same(&self, other: &Flow) -> bool {
-        self.cf == other.cf && self.vars == other.vars
     }
 }
 
 fn join(a: Option<Flow>, b: Option<Flow>) -> Option<Flow> {
+    join_grew(a, b).map(|(f, _)| f)
+}
+
+/// The merged flow, and whether it holds more than `a`.
+fn join_grew(a: Option<Flow>, b: Option<Flow>) -> Option<(Flow, bool)> {
     match (a, b) {
-        (Some(mut a), Some(b)) => {
-            a.cf |= b.cf;
-            a.cause = a.cause.or(b.cause);
-            for (x, y) in a.vars.iter_mut().zip(&b.vars) {
-                *x |= *y;
-            }
-            Some(a)
+        (Some(a), Some(b)) => {
+            let (vars, grew) = a.vars.join(&b.vars);
+            let cf = a.cf | b.cf;
+            Some((
+                Flow {
+                    cf,
+                    cause: a.cause.or(b.cause),
+                    vars,
+                },
+                grew || cf != a.cf,
+            ))
         }
-        (a, b) => a.or(b),
+        (Some(a), None) => Some((a, false)),
+        (None, b) => b.map(|f| (f, true)),
     }
 }
 
@@ -304,6 +443,8 @@ struct Analysis<'a> {
     /// Argument index → its slot, for pointer parameters.
     pointer_slots: Vec<Option<usize>>,
     targets: Vec<Target>,
+    /// Local variables and pointer parameters: the slots of [`Flow::vars`].
+    slots: usize,
     /// Every jump taken so far: the index of its target, `None` for `return`.
     jumps: Vec<Option<usize>>,
     summary: Summary,
@@ -321,11 +462,12 @@ impl<'a> Analysis<'a> {
     ) -> Summary {
         let locals = f.local_variables.len();
         let mut pointer_slots = Vec::with_capacity(f.arguments.len());
-        let mut vars = vec![0; locals];
+        let mut vars = std::collections::HashMap::new();
         for (i, arg) in f.arguments.iter().enumerate() {
             if matches!(module.types[arg.ty].inner, TypeInner::Pointer { .. }) {
-                pointer_slots.push(Some(vars.len()));
-                vars.push(param(i));
+                let slot = locals + vars.len();
+                pointer_slots.push(Some(slot));
+                vars.insert(slot, param(i));
             } else {
                 pointer_slots.push(None);
             }
@@ -362,6 +504,7 @@ impl<'a> Analysis<'a> {
             expr,
             pointer_slots,
             targets: Vec::new(),
+            slots: 0,
             jumps: Vec::new(),
             summary: Summary {
                 ret: 0,
@@ -373,8 +516,9 @@ impl<'a> Analysis<'a> {
         let start = Flow {
             cf: if entry { 0 } else { CALLER_FLOW },
             cause: None,
-            vars,
+            vars: Vars::new(vars),
         };
+        a.slots = locals + f.arguments.len();
         if let Some(end) = a.block(&f.body, start) {
             a.returned(&end, 0);
         }
@@ -396,7 +540,7 @@ impl<'a> Analysis<'a> {
         self.summary.ret |= value | flow.cf;
         for (i, slot) in self.pointer_slots.iter().enumerate() {
             if let Some(s) = slot {
-                self.summary.stores[i] |= flow.vars[*s] | flow.cf;
+                self.summary.stores[i] |= flow.vars.get(*s) | flow.cf;
             }
         }
     }
@@ -429,7 +573,7 @@ impl<'a> Analysis<'a> {
         let (root, indices) = self.root(pointer);
         indices
             | match root {
-                Root::Slot(s) => flow.vars.get(s).copied().unwrap_or(NON_UNIFORM),
+                Root::Slot(s) => flow.vars.get(s),
                 Root::Global(g) => match self.module.global_variables[g].space {
                     As::Uniform | As::Handle | As::Immediate => 0,
                     As::Storage { access } if !access.contains(naga::StorageAccess::STORE) => 0,
@@ -567,6 +711,7 @@ impl<'a> Analysis<'a> {
                     let r = self.block(reject, inner);
                     let merged = join(a, r)?;
                     flow = self.after(&flow, merged, mark);
+                    flow.vars = flow.vars.settle();
                 }
                 Statement::Switch {
                     selector,
@@ -594,12 +739,16 @@ impl<'a> Analysis<'a> {
                     let target = self.targets.pop();
                     out = join(out, target.and_then(|t| t.breaks));
                     flow = self.after(&flow, out?, mark);
+                    flow.vars = flow.vars.settle();
                 }
                 Statement::Loop {
                     ref body,
                     ref continuing,
                     break_if,
-                } => flow = self.loop_statement(body, continuing, break_if, flow)?,
+                } => {
+                    flow = self.loop_statement(body, continuing, break_if, flow)?;
+                    flow.vars = flow.vars.settle();
+                }
                 Statement::Break => {
                     let top = self.targets.len().checked_sub(1)?;
                     let t = &mut self.targets[top];
@@ -628,9 +777,8 @@ impl<'a> Analysis<'a> {
                             Expression::LocalVariable(_) | Expression::FunctionArgument(_)
                         );
                         let v = self.t(value) | indices | flow.cf;
-                        if let Some(var) = flow.vars.get_mut(s) {
-                            *var = if whole { v } else { *var | v };
-                        }
+                        let new = if whole { v } else { flow.vars.get(s) | v };
+                        flow.vars.set(s, new);
                     }
                 }
                 Statement::Call {
@@ -662,11 +810,18 @@ impl<'a> Analysis<'a> {
         for pass in 0..MAX_LOOP_PASSES {
             if pass + 1 == MAX_LOOP_PASSES {
                 head.cf |= NON_UNIFORM;
-                for v in &mut head.vars {
-                    *v |= NON_UNIFORM;
+                for slot in 0..self.slots {
+                    let t = head.vars.get(slot);
+                    head.vars.set(slot, t | NON_UNIFORM);
                 }
             }
-            let end = self.block(body, head.clone());
+            let end = self.block(
+                body,
+                Flow {
+                    vars: head.vars.child(),
+                    ..head.clone()
+                },
+            );
             let continued = join(end, self.targets[top].continues.take());
             let back = match continued.and_then(|c| self.block(continuing, c)) {
                 Some(end) => match break_if {
@@ -679,10 +834,10 @@ impl<'a> Analysis<'a> {
                 },
                 None => None,
             };
-            let Some(next) = join(Some(head.clone()), back) else {
+            let Some((next, grew)) = join_grew(Some(head.clone()), back) else {
                 break;
             };
-            if next.same(&head) {
+            if !grew {
                 break;
             }
             head = next;
@@ -760,9 +915,9 @@ impl<'a> Analysis<'a> {
         for (i, t) in stores {
             if let Some(&a) = arguments.get(i)
                 && let (Root::Slot(s), indices) = self.root(a)
-                && let Some(v) = flow.vars.get_mut(s)
             {
-                *v |= t | indices;
+                let v = flow.vars.get(s) | t | indices;
+                flow.vars.set(s, v);
             }
         }
         if let Some(r) = result

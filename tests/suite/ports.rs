@@ -44,14 +44,7 @@ fn plane_scene(textures: &str, segments: u32) -> String {
 }
 
 fn render(dir: &Path) -> Frame {
-    let gpu = gpu().expect("checked by the caller");
-    let options = scene::Options {
-        format: ColorFormat::Float32,
-        ..Default::default()
-    };
-    let mut s = Scene::load(gpu, &dir.join("scene.ron"), &options)
-        .unwrap_or_else(|e| panic!("the scene loads: {e}"));
-    s.render(gpu).expect("renders")
+    render_scene(dir, "scene.ron")
 }
 
 fn pixel(frame: &Frame, x: u32, y: u32) -> [f32; 4] {
@@ -305,8 +298,8 @@ fn a_cube_written_straight_to_clip_space_keeps_its_near_half() {
     );
 }
 
-/// Renders the scene in `dir` to RGBA32F, 48 × 48.
-fn render_small(dir: &Path, scene: &str) -> Frame {
+/// Renders `dir/scene` to RGBA32F.
+fn render_scene(dir: &Path, scene: &str) -> Frame {
     let gpu = gpu().expect("checked by the caller");
     let options = scene::Options {
         format: ColorFormat::Float32,
@@ -454,8 +447,8 @@ void main()
             ),
         ],
     );
-    let compat = render_small(dir.path(), "compat_scene.ron");
-    let loose = render_small(dir.path(), "loose_scene.ron");
+    let compat = render_scene(dir.path(), "compat_scene.ron");
+    let loose = render_scene(dir.path(), "loose_scene.ron");
     let mut lit = 0;
     let mut worst = 0f32;
     for y in 0..48 {

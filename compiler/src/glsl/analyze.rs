@@ -338,24 +338,7 @@ pub fn interpolation(q: &Option<ast::TypeQualifier>) -> Option<String> {
 }
 
 pub fn location(q: &Option<ast::TypeQualifier>) -> Option<u32> {
-    q.as_ref()?
-        .qualifiers
-        .iter()
-        .find_map(|spec| match &**spec {
-            ast::TypeQualifierSpecData::Layout(l) => l.ids.iter().find_map(|id| match &**id {
-                ast::LayoutQualifierSpecData::Identifier(name, Some(value))
-                    if name.0 == "location" =>
-                {
-                    match &***value {
-                        ast::ExprData::IntConst(n) => u32::try_from(*n).ok(),
-                        ast::ExprData::UIntConst(n) => Some(*n),
-                        _ => None,
-                    }
-                }
-                _ => None,
-            }),
-            _ => None,
-        })
+    layout_int(q, "location")
 }
 
 pub fn array_len(
