@@ -385,7 +385,12 @@ pub fn emit(
         let (text, _) = naga::back::msl::write_string(
             &module,
             &info,
-            &naga::back::msl::Options::default(),
+            // Metal 2.1 (macOS 10.14, iOS 12): what every device WebGPU runs on has, and what
+            // instance ids and the like need (naga's default, 1.0, lacks them).
+            &naga::back::msl::Options {
+                lang_version: (2, 1),
+                ..naga::back::msl::Options::default()
+            },
             &pipeline,
         )
         .map_err(|e| unsupported("MSL", &e))?;

@@ -47,6 +47,31 @@ fn every_accepted_classic_shader_compiles_and_validates() {
     );
 }
 
+/// Every target naga can write, for every corpus shader: no internal error (E0900). A target
+/// naga's writer cannot express for a shader is E0304 at the user's call (MSL has no `inverse`).
+#[test]
+fn every_target_gives_an_output_or_a_coded_error() {
+    let options = Options {
+        targets: effectc_compiler::Targets {
+            wgsl: true,
+            spirv: true,
+            glsl: true,
+            msl: true,
+            hlsl: true,
+        },
+        ..Options::default()
+    };
+    let mut internal = Vec::new();
+    for path in corpus() {
+        if let Err(f) = compile_shader(&path, None, &options) {
+            for d in f.diagnostics.iter().filter(|d| d.code != "E0304") {
+                internal.push(format!("{}: {} {}", path.display(), d.code, d.message));
+            }
+        }
+    }
+    assert!(internal.is_empty(), "{}", internal.join("\n"));
+}
+
 /// A few shaders of each style, as snapshots of what the legalizer hands naga and what comes out.
 #[test]
 fn selected_classic_shaders_match_snapshots() {
