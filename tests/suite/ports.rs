@@ -656,3 +656,54 @@ fn the_course_lab_renders_as_the_course_intends() {
         "grass all over ({grass} of {half} pixels)"
     );
 }
+
+#[test]
+fn isnan_and_isinf_see_the_bits() {
+    // naga cannot write isnan/isinf to WGSL; effectc's polyfills test the bits, so a NaN made on
+    // the GPU (0/0) and an infinity (1/0) are told from each other and from a finite value,
+    // even where a compiler may assume no NaN appears.
+    let Some(_) = gpu() else { return };
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    write(
+        dir.path(),
+        &[
+            ("effect.vert", VERTEX),
+            (
+                "effect.frag",
+                "#version 330 core
+uniform float zero;
+uniform float one;
+in vec2 uv;
+out vec4 color;
+void main() {
+    float nan = zero / zero;
+    float inf = one / zero;
+    color = vec4(
+        isnan(nan) && !isinf(nan) ? 1.0 : 0.0,
+        isinf(inf) && !isnan(inf) ? 1.0 : 0.0,
+        isnan(one) || isinf(one) ? 0.0 : 1.0,
+        any(isnan(vec3(one, nan, one))) ? 1.0 : 0.0);
+}
+",
+            ),
+            (
+                "effect.ron",
+                r#"Effect(
+    name: "nan",
+    vertex: File("effect.vert"),
+    fragment: File("effect.frag"),
+    uniforms: {
+        "viewProjection": (semantic: WorldToClip),
+        "model": (semantic: ModelToWorld),
+        "zero": (default: Float(0.0)),
+        "one": (default: Float(1.0)),
+    },
+    attributes: { "position": Position, "texcoord": TexCoord },
+)"#,
+            ),
+            ("scene.ron", &plane_scene("", 1)),
+        ],
+    );
+    assert_eq!(pixel(&render(dir.path()), 32, 32), [1.0, 1.0, 1.0, 1.0]);
+}
