@@ -22,7 +22,13 @@ fuzz_target!(init: known_panics::install(), |data: &[u8]| {
         targets: effectc_compiler::Targets { wgsl: true, spirv: true, glsl: true, msl: true, hlsl: true },
         ..Default::default()
     };
-    let _ = effectc_compiler::compile_shader(&path, None, &options);
+    // An internal error (E0900) for anything a user can write is a finding, like a panic.
+    if let Err(f) = effectc_compiler::compile_shader(&path, None, &options)
+        && let Some(d) = f.diagnostics.iter().find(|d| d.code == "E0900")
+    {
+        eprintln!("internal error: {}", d.message);
+        std::process::abort();
+    }
 });
 
 #[path = "known_panics.rs"]
