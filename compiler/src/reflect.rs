@@ -308,7 +308,7 @@ fn flatten(
             for m in members {
                 let field = m.name.clone().unwrap_or_default();
                 // std140 padding the legalizer put into the struct (see `glsl::layout`).
-                if field.starts_with("effectc_pad") {
+                if crate::glsl::layout::is_padding(&field) {
                     continue;
                 }
                 flatten(
@@ -401,9 +401,7 @@ fn type_name(t: &TypeInner) -> String {
     }
 }
 
-/// A block member that is only the legalizer's std140 padding (`effectc_padN`).
+/// A block member that is only the legalizer's std140 padding, not a uniform of the user's.
 fn decl_is_padding(name: &str, plan: &Plan) -> bool {
-    name.strip_prefix("effectc_pad")
-        .is_some_and(|n| n.trim_end_matches('_').parse::<u32>().is_ok())
-        && !plan.block.iter().any(|u| u.name == name)
+    crate::glsl::layout::is_padding(name) && !plan.block.iter().any(|u| u.name == name)
 }

@@ -204,8 +204,6 @@ impl Uniforms {
     /// Fills every member that has a semantic from the frame's state.
     pub fn fill_semantics(&mut self, f: &Frame) {
         let normal = Mat3::from_mat4(f.model_to_world).inverse().transpose();
-        let model_to_view = f.world_to_view * f.model_to_world;
-        let view_normal = Mat3::from_mat4(model_to_view).inverse().transpose();
         for m in &self.members {
             let Some(s) = m.semantic else { continue };
             let mat4 = |x: Mat4| Value::Mat4(x.to_cols_array());
@@ -228,7 +226,15 @@ impl Uniforms {
                 continue;
             }
             let v = match s {
-                UniformSemantic::ViewNormalMatrix => Value::Mat3(view_normal.to_cols_array()),
+                UniformSemantic::ViewNormalMatrix => {
+                    let model_to_view = f.world_to_view * f.model_to_world;
+                    Value::Mat3(
+                        Mat3::from_mat4(model_to_view)
+                            .inverse()
+                            .transpose()
+                            .to_cols_array(),
+                    )
+                }
                 UniformSemantic::GlLightModelAmbient => Value::Vec4(LIGHT_MODEL_AMBIENT.into()),
                 UniformSemantic::GlMaterial(field) => f.gl_material(field),
                 // GL's initial fog state (scenes set no fog).

@@ -43,6 +43,41 @@ fn plane_scene(textures: &str, segments: u32) -> String {
     )
 }
 
+/// Writes an effect `name` over [`VERTEX`] with this fragment stage, its `textures` and extra
+/// `uniforms` (RON), and a [`plane_scene`] of one segment binding `scene_textures`.
+fn plane_effect(
+    dir: &Path,
+    name: &str,
+    fragment: &str,
+    textures: &str,
+    uniforms: &str,
+    scene_textures: &str,
+) {
+    let effect = format!(
+        r#"Effect(
+    name: "{name}",
+    vertex: File("effect.vert"),
+    fragment: File("effect.frag"),
+    textures: {textures},
+    uniforms: {{
+        "viewProjection": (semantic: WorldToClip),
+        "model": (semantic: ModelToWorld),
+        {uniforms}
+    }},
+    attributes: {{ "position": Position, "texcoord": TexCoord }},
+)"#
+    );
+    write(
+        dir,
+        &[
+            ("effect.vert", VERTEX),
+            ("effect.frag", fragment),
+            ("effect.ron", &effect),
+            ("scene.ron", &plane_scene(scene_textures, 1)),
+        ],
+    );
+}
+
 fn render(dir: &Path) -> Frame {
     render_scene(dir, "scene.ron")
 }
@@ -58,13 +93,10 @@ fn global_initializers_reach_the_frame() {
     let Some(_) = gpu() else { return };
     at_root();
     let dir = tempfile::tempdir().expect("temp dir");
-    write(
+    plane_effect(
         dir.path(),
-        &[
-            ("effect.vert", VERTEX),
-            (
-                "effect.frag",
-                "#version 150
+        "globals",
+        "#version 150
 in vec2 uv;
 out vec4 color;
 uniform vec3 tint;
@@ -74,23 +106,9 @@ void main() {
     color = vec4(halfTint.r, h, 1.0);
 }
 ",
-            ),
-            (
-                "effect.ron",
-                r#"Effect(
-    name: "globals",
-    vertex: File("effect.vert"),
-    fragment: File("effect.frag"),
-    uniforms: {
-        "viewProjection": (semantic: WorldToClip),
-        "model": (semantic: ModelToWorld),
-        "tint": (default: Vec3((0.8, 0.2, 0.2))),
-    },
-    attributes: { "position": Position, "texcoord": TexCoord },
-)"#,
-            ),
-            ("scene.ron", &plane_scene("", 1)),
-        ],
+        "{}",
+        r#""tint": (default: Vec3((0.8, 0.2, 0.2)))"#,
+        "",
     );
     let frame = render(dir.path());
     let [r, g, b, _] = pixel(&frame, 32, 32);
@@ -472,13 +490,10 @@ fn a_shadow_sampler_compares_against_a_depth_texture() {
     let Some(_) = gpu() else { return };
     at_root();
     let dir = tempfile::tempdir().expect("temp dir");
-    write(
+    plane_effect(
         dir.path(),
-        &[
-            ("effect.vert", VERTEX),
-            (
-                "effect.frag",
-                "#version 120
+        "shadow",
+        "#version 120
 uniform sampler2DShadow shadowMap;
 varying vec2 uv;
 void main() {
@@ -486,27 +501,10 @@ void main() {
     gl_FragColor = vec4(lit, 0.0, 0.0, 1.0);
 }
 ",
-            ),
-            (
-                "effect.ron",
-                r#"Effect(
-    name: "shadow",
-    vertex: File("effect.vert"),
-    fragment: File("effect.frag"),
-    textures: { "shadowMap": (unit: 0, kind: Depth2D, mipmaps: false,
-        sampler: (min: Nearest, mag: Nearest, wrap: (s: ClampToEdge, t: ClampToEdge, r: ClampToEdge))) },
-    uniforms: { "viewProjection": (semantic: WorldToClip), "model": (semantic: ModelToWorld) },
-    attributes: { "position": Position, "texcoord": TexCoord },
-)"#,
-            ),
-            (
-                "scene.ron",
-                &plane_scene(
-                    "0: Depth(Procedural(Checker(size: 8, squares: 2, a: (0.8, 0.8, 0.8), b: (0.2, 0.2, 0.2))))",
-                    1,
-                ),
-            ),
-        ],
+        r#"{ "shadowMap": (unit: 0, kind: Depth2D, mipmaps: false,
+        sampler: (min: Nearest, mag: Nearest, wrap: (s: ClampToEdge, t: ClampToEdge, r: ClampToEdge))) }"#,
+        "",
+        "0: Depth(Procedural(Checker(size: 8, squares: 2, a: (0.8, 0.8, 0.8), b: (0.2, 0.2, 0.2))))",
     );
     let frame = render(dir.path());
     // Columns 24 and 40, rows 24 and 40: the plane's four squares (v = 0 at the bottom).
@@ -529,13 +527,10 @@ fn an_array_texture_rounds_its_layer_as_gl_does() {
     at_root();
     let dir = tempfile::tempdir().expect("temp dir");
     let layer = |c: &str| format!("Procedural(Checker(size: 4, squares: 1, a: {c}, b: {c}))");
-    write(
+    plane_effect(
         dir.path(),
-        &[
-            ("effect.vert", VERTEX),
-            (
-                "effect.frag",
-                "#version 330 core
+        "layers",
+        "#version 330 core
 uniform sampler2DArray layers;
 uniform float layer;
 in vec2 uv;
@@ -544,35 +539,14 @@ void main() {
     color = texture(layers, vec3(uv, layer));
 }
 ",
-            ),
-            (
-                "effect.ron",
-                r#"Effect(
-    name: "layers",
-    vertex: File("effect.vert"),
-    fragment: File("effect.frag"),
-    textures: { "layers": (unit: 0, kind: Tex2DArray) },
-    uniforms: {
-        "viewProjection": (semantic: WorldToClip),
-        "model": (semantic: ModelToWorld),
-        "layer": (default: Float(0.6)),
-    },
-    attributes: { "position": Position, "texcoord": TexCoord },
-)"#,
-            ),
-            (
-                "scene.ron",
-                &plane_scene(
-                    &format!(
-                        "0: Layers([{}, {}, {}])",
-                        layer("(1.0, 0.0, 0.0)"),
-                        layer("(0.0, 1.0, 0.0)"),
-                        layer("(0.0, 0.0, 1.0)")
-                    ),
-                    1,
-                ),
-            ),
-        ],
+        r#"{ "layers": (unit: 0, kind: Tex2DArray) }"#,
+        r#""layer": (default: Float(0.6))"#,
+        &format!(
+            "0: Layers([{}, {}, {}])",
+            layer("(1.0, 0.0, 0.0)"),
+            layer("(0.0, 1.0, 0.0)"),
+            layer("(0.0, 0.0, 1.0)")
+        ),
     );
     let [r, g, b, _] = pixel(&render(dir.path()), 32, 32);
     assert!(
@@ -665,13 +639,10 @@ fn isnan_and_isinf_see_the_bits() {
     let Some(_) = gpu() else { return };
     at_root();
     let dir = tempfile::tempdir().expect("temp dir");
-    write(
+    plane_effect(
         dir.path(),
-        &[
-            ("effect.vert", VERTEX),
-            (
-                "effect.frag",
-                "#version 330 core
+        "nan",
+        "#version 330 core
 uniform float zero;
 uniform float one;
 in vec2 uv;
@@ -686,24 +657,10 @@ void main() {
         any(isnan(vec3(one, nan, one))) ? 1.0 : 0.0);
 }
 ",
-            ),
-            (
-                "effect.ron",
-                r#"Effect(
-    name: "nan",
-    vertex: File("effect.vert"),
-    fragment: File("effect.frag"),
-    uniforms: {
-        "viewProjection": (semantic: WorldToClip),
-        "model": (semantic: ModelToWorld),
-        "zero": (default: Float(0.0)),
-        "one": (default: Float(1.0)),
-    },
-    attributes: { "position": Position, "texcoord": TexCoord },
-)"#,
-            ),
-            ("scene.ron", &plane_scene("", 1)),
-        ],
+        "{}",
+        r#""zero": (default: Float(0.0)),
+        "one": (default: Float(1.0))"#,
+        "",
     );
     assert_eq!(pixel(&render(dir.path()), 32, 32), [1.0, 1.0, 1.0, 1.0]);
 }

@@ -43,11 +43,11 @@ pub fn lower(
         stage,
         declarations: BTreeMap::new(),
         implicit: BTreeMap::new(),
-        parsed_spans: Vec::new(),
+        texcoord_indices: Vec::new(),
     };
     parsed.unit.visit_mut(&mut l);
     let mut errors = Vec::new();
-    for span in l.parsed_spans.drain(..) {
+    for span in l.texcoord_indices.drain(..) {
         errors.push(
             Diagnostic::error(
                 "E0217",
@@ -93,8 +93,8 @@ struct Lowering {
     /// Name → its declaration, in name order (stable output).
     declarations: BTreeMap<String, String>,
     implicit: BTreeMap<String, Implicit>,
-    /// Spans of non-constant `gl_TexCoord` indices.
-    parsed_spans: Vec<Option<lang_util::position::NodeSpan>>,
+    /// Spans of `gl_TexCoord` indices that are not constant.
+    texcoord_indices: Vec<Option<lang_util::position::NodeSpan>>,
 }
 
 fn var(name: &str, span: Option<lang_util::position::NodeSpan>) -> ast::Expr {
@@ -404,7 +404,7 @@ impl VisitorMut for Lowering {
                         Some(var(&global, span))
                     }
                     _ => {
-                        self.parsed_spans.push(index.span);
+                        self.texcoord_indices.push(index.span);
                         None
                     }
                 },

@@ -93,6 +93,13 @@ pub fn pad_structs(parsed: &mut Parsed) -> BTreeMap<String, Vec<usize>> {
     pads
 }
 
+/// Whether a member is padding the legalizer added for std140 (`effectc_padN`, in a struct
+/// `effectc_padN_`): reflection leaves such members out.
+pub fn is_padding(name: &str) -> bool {
+    name.strip_prefix("effectc_pad")
+        .is_some_and(|n| n.trim_end_matches('_').parse::<u32>().is_ok())
+}
+
 fn pad_field(n: usize) -> ast::StructFieldSpecifier {
     let id = ast::ArrayedIdentifier::new(
         ast::ArrayedIdentifierData::new(

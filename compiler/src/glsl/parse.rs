@@ -172,13 +172,14 @@ pub fn parse(
             Input::Inline { text, .. } => Some(text.to_string()),
             Input::File(_) => fs.read.borrow().last().map(|(_, t)| t.clone()),
         };
-        keywords = main_text.as_deref().map(later_keywords).unwrap_or_default();
+        let version = main_text.as_deref().map(declared_version);
+        keywords = match (&main_text, version) {
+            (Some(text), Some(v)) => later_keywords(text, v),
+            _ => Vec::new(),
+        };
         // GLSL 4.40+ is what Vulkan GLSL is written in (and all naga reads): its separate
         // `texture2D`/`sampler` types are types there, not the 1.x function names.
-        vulkan = main_text
-            .as_deref()
-            .map(declared_version)
-            .is_some_and(|(n, es)| !es && n >= 440);
+        vulkan = version.is_some_and(|(n, es)| !es && n >= 440);
         let simple = main_text
             .as_deref()
             .is_some_and(|t| !has_directive(t, &["define", "include", "if", "ifdef", "ifndef"]))
@@ -941,40 +942,122 @@ fn declared_version(text: &str) -> (u32, bool) {
         .unwrap_or((110, false))
 }
 
-/// Words glsl-lang 0.8 always reads as keywords that earlier GLSL versions leave to the user
-/// (`vec4 sample(vec2 uv)` in a 1.50 shader): the first desktop and ES version that reserves
-/// each (`u32::MAX`: none does).
-const LATER_KEYWORDS: &[(&str, u32, u32)] = &[
-    ("sample", 400, 320),
-    ("patch", 400, 320),
-    ("subroutine", 400, u32::MAX),
-    ("precise", 400, 320),
-    ("coherent", 420, 310),
-    ("restrict", 420, 310),
-    ("readonly", 420, 310),
-    ("writeonly", 420, 310),
-    ("buffer", 430, 310),
-    ("shared", 430, 310),
-    ("resource", u32::MAX, u32::MAX),
-    // Qualifiers of GLSL 1.20–1.40 (ES 3.00): identifiers before, unless the shader uses them as
-    // qualifiers anyway (through an extension), which `used_as_qualifier` tells.
-    ("centroid", 120, 300),
-    ("smooth", 130, 300),
-    ("flat", 130, 300),
-    ("noperspective", 130, 300),
-    ("layout", 140, 300),
-    ("uint", 130, 300),
-];
+/// A word glsl-lang 0.8 always reads as a keyword that earlier GLSL versions leave to the user
+/// (`vec4 sample(vec2 uv)` in a 1.50 shader).
+struct LaterKeyword {
+    word: &'static str,
+    /// The first desktop and ES version that reserves it (`u32::MAX`: none does).
+    desktop: u32,
+    es: u32,
+    /// A qualifier or type of GLSL 1.20–1.40 (ES 3.00) that a shader of an earlier version may
+    /// still use as one through an extension (`GL_ARB_explicit_attrib_location`,
+    /// `GL_EXT_gpu_shader4`): an identifier only where `used_as_qualifier` says it is not used so.
+    qualifier: bool,
+}
 
-/// The later keywords a shader of an earlier version may still use as keywords through an
-/// extension (`GL_ARB_explicit_attrib_location`, `GL_EXT_gpu_shader4`).
-const QUALIFIERS: &[&str] = &[
-    "centroid",
-    "smooth",
-    "flat",
-    "noperspective",
-    "layout",
-    "uint",
+const LATER_KEYWORDS: &[LaterKeyword] = &[
+    LaterKeyword {
+        word: "sample",
+        desktop: 400,
+        es: 320,
+        qualifier: false,
+    },
+    LaterKeyword {
+        word: "patch",
+        desktop: 400,
+        es: 320,
+        qualifier: false,
+    },
+    LaterKeyword {
+        word: "subroutine",
+        desktop: 400,
+        es: u32::MAX,
+        qualifier: false,
+    },
+    LaterKeyword {
+        word: "precise",
+        desktop: 400,
+        es: 320,
+        qualifier: false,
+    },
+    LaterKeyword {
+        word: "coherent",
+        desktop: 420,
+        es: 310,
+        qualifier: false,
+    },
+    LaterKeyword {
+        word: "restrict",
+        desktop: 420,
+        es: 310,
+        qualifier: false,
+    },
+    LaterKeyword {
+        word: "readonly",
+        desktop: 420,
+        es: 310,
+        qualifier: false,
+    },
+    LaterKeyword {
+        word: "writeonly",
+        desktop: 420,
+        es: 310,
+        qualifier: false,
+    },
+    LaterKeyword {
+        word: "buffer",
+        desktop: 430,
+        es: 310,
+        qualifier: false,
+    },
+    LaterKeyword {
+        word: "shared",
+        desktop: 430,
+        es: 310,
+        qualifier: false,
+    },
+    LaterKeyword {
+        word: "resource",
+        desktop: u32::MAX,
+        es: u32::MAX,
+        qualifier: false,
+    },
+    LaterKeyword {
+        word: "centroid",
+        desktop: 120,
+        es: 300,
+        qualifier: true,
+    },
+    LaterKeyword {
+        word: "smooth",
+        desktop: 130,
+        es: 300,
+        qualifier: true,
+    },
+    LaterKeyword {
+        word: "flat",
+        desktop: 130,
+        es: 300,
+        qualifier: true,
+    },
+    LaterKeyword {
+        word: "noperspective",
+        desktop: 130,
+        es: 300,
+        qualifier: true,
+    },
+    LaterKeyword {
+        word: "layout",
+        desktop: 140,
+        es: 300,
+        qualifier: true,
+    },
+    LaterKeyword {
+        word: "uint",
+        desktop: 130,
+        es: 300,
+        qualifier: true,
+    },
 ];
 
 /// Whether `word` is written as a qualifier or type somewhere in the text (`layout(…)`,
@@ -1032,13 +1115,12 @@ fn without_comments(text: &str) -> String {
 
 /// The later keywords that the shader's `#version` leaves as identifiers; each is read as
 /// `NAME_` (a macro given to the preprocessor, so spans stay on the user's text).
-fn later_keywords(text: &str) -> Vec<&'static str> {
-    let (number, es) = declared_version(text);
+fn later_keywords(text: &str, (number, es): (u32, bool)) -> Vec<&'static str> {
     LATER_KEYWORDS
         .iter()
-        .filter(|(_, desktop, embedded)| number < if es { *embedded } else { *desktop })
-        .map(|(word, _, _)| *word)
-        .filter(|word| !QUALIFIERS.contains(word) || !used_as_qualifier(text, word))
+        .filter(|k| number < if es { k.es } else { k.desktop })
+        .filter(|k| !k.qualifier || !used_as_qualifier(text, k.word))
+        .map(|k| k.word)
         // A macro for each costs the preprocessor; only words the text (or an include) may use.
         .filter(|word| text.contains(*word) || text.contains("include"))
         .collect()

@@ -580,7 +580,7 @@ pub fn rewrite(
         items.insert(
             0,
             Item::Text(
-                nan_inf_polyfills(&globals.isnan, &globals.isinf, &globals.layer),
+                polyfills(&globals.isnan, &globals.isinf, &globals.layer),
                 None,
             ),
         );
@@ -1133,7 +1133,7 @@ struct Rewriter<'a> {
     user_functions: &'a BTreeSet<String>,
     errors: Vec<Diagnostic>,
     parsed: &'a Parsed,
-    /// A call to `isnan`/`isinf` was rewritten to the polyfill.
+    /// A call was rewritten to one of the [`polyfills`] (`isnan`, `isinf`, the array layer).
     polyfills_used: bool,
 }
 
@@ -1672,9 +1672,10 @@ fn bool_of_uint_expr(
     call("notEqual", vec![e, zeros], span, false)
 }
 
-/// GLSL for exact `isnan`/`isinf` on the bits (NaN: exponent all ones and a non-zero mantissa;
-/// infinity: exponent all ones, mantissa zero), for float and each vector width.
-fn nan_inf_polyfills(isnan: &str, isinf: &str, layer: &str) -> String {
+/// GLSL helpers for what naga cannot write or would change: GL's rounded array layer, and exact
+/// `isnan`/`isinf` on the bits (NaN: exponent all ones and a non-zero mantissa; infinity:
+/// exponent all ones, mantissa zero), for float and each vector width.
+fn polyfills(isnan: &str, isinf: &str, layer: &str) -> String {
     let mut out = format!(
         "// GL rounds an array texture's layer coordinate.\nvec3 {layer}(vec3 p) {{ return vec3(p.xy, floor(p.z + 0.5)); }}\nvec4 {layer}(vec4 p) {{ return vec4(p.xy, floor(p.z + 0.5), p.w); }}\n// isnan/isinf on the bits (naga cannot write them to WGSL).\n"
     );
