@@ -103,6 +103,11 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Explain a diagnostic code (`effectc explain E0103`); without one, list every code.
+    Explain {
+        /// A code such as E0103 or W0002.
+        code: Option<String>,
+    },
     /// Render a scene headlessly to a PNG.
     Render(render::RenderArgs),
     /// Render a scene under each quality setting and measure error against the reference and time.
@@ -184,6 +189,7 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
             compile_all(&args, Some(&output), &access, &mut reporter)
         }
         Command::Check { args } => compile_all(&args, None, &access, &mut reporter),
+        Command::Explain { code } => explain(code.as_deref(), out, reporter.err),
         Command::Reflect {
             path,
             stage,
@@ -401,4 +407,30 @@ fn table(out: &Output) -> String {
         );
     }
     s
+}
+
+/// `effectc explain`: one code's class and meaning, or the whole table.
+fn explain(code: Option<&str>, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
+    use compiler::diag::Code;
+    match code {
+        None => {
+            for c in Code::ALL {
+                let _ = writeln!(out, "{c}  {:<22} {}", c.class().describe(), c.doc());
+            }
+            0
+        }
+        Some(text) => match Code::parse(text) {
+            Some(c) => {
+                let _ = writeln!(out, "{c} ({}): {}", c.class().describe(), c.doc());
+                0
+            }
+            None => {
+                let _ = writeln!(
+                    err,
+                    "error: `{text}` is not an effectc diagnostic code (run `effectc explain` for the list)"
+                );
+                2
+            }
+        },
+    }
 }

@@ -10,8 +10,8 @@ use naga::Module;
 use naga::back::spv::WriterFlags as SpvFlags;
 use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
 
-use crate::diag::{Diagnostic, Span};
-use crate::glsl::analyze::Stage;
+use crate::Stage;
+use crate::diag::{Code, Diagnostic, Span};
 use crate::glsl::show::Printed;
 
 /// Which outputs to write besides the bundle.
@@ -74,6 +74,19 @@ pub struct Compiled {
     pub extra: Vec<(&'static str, String)>,
 }
 
+/// One compiled stage: what the lints, reflection and the output files need of it.
+pub struct CompiledStage {
+    pub stage: Stage,
+    /// naga's module and validation info, and the target texts.
+    pub out: Compiled,
+    /// For a GLSL stage: the legalized GLSL 450 naga read, with its line map to the user's text.
+    pub legalized: Option<Printed>,
+    /// The file id of the text naga read (the legalized text, or the WGSL source).
+    pub file: crate::diag::FileId,
+    /// For a GLSL stage: the legalizer's renames of the user's names.
+    pub renames: Option<crate::glsl::rewrite::Renames>,
+}
+
 /// The capabilities WebGPU offers a shader.
 fn capabilities() -> Capabilities {
     Capabilities::empty()
@@ -112,7 +125,7 @@ pub fn parse_glsl(
                 .map(|e| {
                     let range = e.meta.to_range();
                     located(
-                        Diagnostic::error("E0300", format!("GLSL error: {}", e.kind)),
+                        Diagnostic::error(Code::Frontend, format!("GLSL error: {}", e.kind)),
                         range,
                         printed,
                         legalized_file,
@@ -125,7 +138,7 @@ pub fn parse_glsl(
 /// Parses a WGSL stage.
 pub fn parse_wgsl(text: &str, file: usize) -> Result<Module, Vec<Diagnostic>> {
     naga::front::wgsl::parse_str(text).map_err(|e| {
-        let mut d = Diagnostic::error("E0300", format!("WGSL error: {}", e.message()));
+        let mut d = Diagnostic::error(Code::Frontend, format!("WGSL error: {}", e.message()));
         for (span, label) in e.labels() {
             if let Some(r) = span.to_range() {
                 d = d.with_primary(Some(Span::new(file, r)), label.to_string());
@@ -178,8 +191,10 @@ pub fn compile(
             .map(|d| {
                 let range = quoted(&d.message).and_then(|w| first_math_call(&copy, &w));
                 match (d.code, range, printed) {
-                    ("E0304", Some(r), Some(p)) => located(d, Some(r), p, file),
-                    ("E0304", Some(r), None) => d.with_primary(Some(Span::new(file, r)), "here"),
+                    (Code::TargetUnsupported, Some(r), Some(p)) => located(d, Some(r), p, file),
+                    (Code::TargetUnsupported, Some(r), None) => {
+                        d.with_primary(Some(Span::new(file, r)), "here")
+                    }
                     _ => d,
                 }
             })
@@ -236,7 +251,7 @@ pub fn validate(
             })
             .map(|(r, _)| r.clone())
             .or(function);
-        let mut d = Diagnostic::error("E0301", format!("validation failed: {message}"));
+        let mut d = Diagnostic::error(Code::Validation, format!("validation failed: {message}"));
         if message.contains("doesn't match the type stored in") {
             d = d.with_note("the value's type differs from the variable's (a vec3 stored into a vec4, say); [N] are naga's numbers for expressions");
         }
@@ -256,7 +271,7 @@ pub fn emit(
 ) -> Result<Compiled, Vec<Diagnostic>> {
     let internal = |what: &str, e: &dyn std::fmt::Display| {
         vec![Diagnostic::error(
-            "E0900",
+            Code::Internal,
             format!("internal error: naga could not write {what}: {e}"),
         )]
     };
@@ -265,7 +280,7 @@ pub fn emit(
     let unsupported = |what: &str, e: &dyn std::fmt::Display| {
         vec![
             Diagnostic::error(
-                "E0304",
+                Code::TargetUnsupported,
                 format!(
                     "naga cannot write the {} stage as {what}: {e}",
                     stage.short()
@@ -284,7 +299,7 @@ pub fn emit(
                 if e.to_string().contains("fall-through") {
                     vec![
                         Diagnostic::error(
-                            "E0218",
+                            Code::FallThrough,
                             format!(
                                 "a `switch` case of the {} stage falls through to the next",
                                 stage.short()
@@ -301,7 +316,7 @@ pub fn emit(
         Ok(m) => {
             if let Err(e) = validator().validate(&m) {
                 return Err(vec![Diagnostic::error(
-                    "E0302",
+                    Code::WgslRoundTrip,
                     format!(
                         "the WGSL written for the {} stage does not validate: {}",
                         stage.short(),
@@ -314,7 +329,7 @@ pub fn emit(
             // Not a compiler bug: wgpu's own WGSL parser would refuse the shader the same way.
             return Err(vec![
                 Diagnostic::error(
-                    "E0303",
+                    Code::TooDeep,
                     format!(
                         "an expression of the {} stage is nested too deeply for WGSL",
                         stage.short()
@@ -325,7 +340,7 @@ pub fn emit(
         }
         Err(e) => {
             return Err(vec![Diagnostic::error(
-                "E0302",
+                Code::WgslRoundTrip,
                 format!(
                     "the WGSL written for the {} stage does not parse: {}",
                     stage.short(),

@@ -11,11 +11,11 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use crate::Stage;
 use crate::effect::{
     AttributeSemantic, ClipDepth, RenderState, SamplerState, TextureKind, UniformSemantic, Value,
     ViewMode,
 };
-use crate::glsl::analyze::Stage;
 
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Bundle {

@@ -16,26 +16,29 @@
 
 use naga::{Expression, Function, Handle, MathFunction, Module, Statement};
 
-use crate::diag::{Diagnostic, Span};
-use crate::glsl::analyze::Stage;
+use crate::Stage;
+use crate::backend::CompiledStage;
+use crate::diag::{Code, Diagnostic, Span};
 use crate::glsl::show::Printed;
 
 /// Runs every numeric lint on the stages of one effect.
-pub fn lint(stages: &[(Stage, &Module, Option<&Printed>, usize)], diags: &mut Vec<Diagnostic>) {
+pub(crate) fn lint(stages: &[CompiledStage], diags: &mut Vec<Diagnostic>) {
     let mut normalized_varyings = Vec::new();
-    for (stage, module, _, _) in stages {
-        if *stage == Stage::Vertex {
-            normalized_varyings = varyings_normalized(module);
+    for s in stages {
+        if s.stage == Stage::Vertex {
+            normalized_varyings = varyings_normalized(&s.out.module);
         }
     }
-    for (stage, module, printed, file) in stages {
+    for s in stages {
+        let (stage, module, printed, file) =
+            (&s.stage, &s.out.module, s.legalized.as_ref(), &s.file);
         for (_, f) in module.functions.iter() {
             let cx = Cx::new(module, f);
             for (h, e) in f.expressions.iter() {
                 let Expression::Math { fun, arg, arg1, .. } = *e else {
                     continue;
                 };
-                let at = |d: Diagnostic| located(d, f, h, *printed, *file);
+                let at = |d: Diagnostic| located(d, f, h, printed, *file);
                 match fun {
                     MathFunction::Asin | MathFunction::Acos if !cx.clamped(arg, 0) => {
                         let name = if fun == MathFunction::Asin {
@@ -44,7 +47,7 @@ pub fn lint(stages: &[(Stage, &Module, Option<&Printed>, usize)], diags: &mut Ve
                             "acos"
                         };
                         diags.push(at(Diagnostic::warning(
-                            "W0020",
+                            Code::UnclampedAsin,
                             format!("`{name}` of a value that is not clamped to [-1, 1]"),
                         )
                         .with_note(format!(
@@ -61,7 +64,7 @@ pub fn lint(stages: &[(Stage, &Module, Option<&Printed>, usize)], diags: &mut Ve
                         ) =>
                     {
                         diags.push(at(Diagnostic::warning(
-                            "W0021",
+                            Code::AtanQuotient,
                             "`atan(y / x)` loses the quadrant and divides by zero at x = 0",
                         )
                         .with_note(
@@ -73,7 +76,7 @@ pub fn lint(stages: &[(Stage, &Module, Option<&Printed>, usize)], diags: &mut Ve
                             && !cx.normalized(n, 0)
                         {
                             diags.push(at(Diagnostic::warning(
-                                "W0022",
+                                Code::ReflectUnnormalized,
                                 "`reflect` with a normal that is not normalised",
                             )
                             .with_note("reflect(I, N) = I - 2 dot(N, I) N assumes |N| = 1; write reflect(I, normalize(N))")));
@@ -96,7 +99,7 @@ pub fn lint(stages: &[(Stage, &Module, Option<&Printed>, usize)], diags: &mut Ve
                             && normalized_varyings.contains(&name)
                         {
                             diags.push(at(Diagnostic::warning(
-                                "W0023",
+                                Code::VaryingNotRenormalized,
                                 format!("the varying `{name}` is normalised per vertex but used here without normalising it again"),
                             )
                             .with_note("interpolating unit vectors gives shorter ones between the vertices; write normalize(...) in the fragment stage")));

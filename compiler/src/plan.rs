@@ -8,11 +8,36 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use crate::diag::Diagnostic;
+use crate::Stage;
+use crate::binding::location_count;
+use crate::diag::{Code, Diagnostic};
 use crate::effect::{Effect, Locator, TextureKind, ViewMode, WrapMode};
-use crate::glsl::analyze::{Stage, StageInfo};
-use crate::glsl::rewrite::{Plan, location_count};
+use crate::glsl::analyze::{StageInfo, UniformDecl};
 use crate::limits::{MAX_UNIFORMS, MAX_UNITS};
+
+/// Decisions shared by the stages of one effect.
+#[derive(Clone, Debug, Default)]
+pub struct Plan {
+    /// Sampler uniform (original name) → texture unit.
+    pub units: BTreeMap<String, u32>,
+    /// Members of the shared uniform block, in order.
+    pub block: Vec<UniformDecl>,
+    /// Struct definitions the block needs, by name.
+    pub structs: BTreeMap<String, String>,
+    /// Fields of every struct the stages define, for std140 layout.
+    pub struct_fields: BTreeMap<String, Vec<(String, Option<u32>)>>,
+    /// Varying name → first location.
+    pub varyings: BTreeMap<String, u32>,
+    /// Vertex input name → first location.
+    pub attributes: BTreeMap<String, u32>,
+    /// Fragment output name → location.
+    pub frag_outputs: BTreeMap<String, u32>,
+    /// The vertex stage maps GL's clip depth to WebGPU's before main returns.
+    pub gl_clip_depth: bool,
+    /// Vulkan-GLSL textures and samplers moved onto an effect unit: name → (set, binding).
+    /// The others keep the bindings they were written with.
+    pub separate: BTreeMap<String, (u32, u32)>,
+}
 
 /// Builds the plan; errors and warnings go to `diags`.
 pub fn plan(
@@ -37,7 +62,7 @@ pub fn plan(
                 if next == MAX_UNITS {
                     diags.push(
                         Diagnostic::error(
-                            "E0105",
+                            Code::TooManyUnits,
                             format!(
                                 "`{}` is texture {}; WebGPU has {MAX_UNITS} textures per stage (MAX_UNITS)",
                                 s.name,
@@ -60,7 +85,7 @@ pub fn plan(
             match plan.block.iter().find(|b| b.name == u.name) {
                 Some(b) if b.ty != u.ty || b.array != u.array => diags.push(
                     Diagnostic::error(
-                        "E0141",
+                        Code::UniformTwoTypes,
                         format!(
                             "uniform `{}` is declared with two types: `{}` and `{}`",
                             u.name,
@@ -75,7 +100,7 @@ pub fn plan(
                 None if plan.block.len() == MAX_UNIFORMS => {
                     diags.push(
                         Diagnostic::error(
-                            "E0144",
+                            Code::TooManyUniforms,
                             format!(
                                 "`{}` is uniform {}; an effect has at most {MAX_UNIFORMS} (MAX_UNIFORMS)",
                                 u.name,
@@ -96,7 +121,7 @@ pub fn plan(
         for (name, text) in &s.structs {
             match plan.structs.get(name) {
                 Some(existing) if existing != text => diags.push(Diagnostic::error(
-                    "E0142",
+                    Code::StructTwoDefinitions,
                     format!("struct `{name}` is defined differently in the two stages"),
                 )),
                 _ => {
@@ -194,7 +219,7 @@ fn units_from_effect(
         {
             diags.push(
                 Diagnostic::error(
-                    "E0150",
+                    Code::UnknownFeature,
                     format!("texture `{name}` names the unknown feature `{f}`"),
                 )
                 .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
@@ -204,7 +229,7 @@ fn units_from_effect(
         if t.unit >= MAX_UNITS {
             diags.push(
                 Diagnostic::error(
-                    "E0105",
+                    Code::TooManyUnits,
                     format!(
                         "texture `{name}` is on unit {}, beyond WebGPU's {MAX_UNITS} textures per stage",
                         t.unit
@@ -216,7 +241,7 @@ fn units_from_effect(
         if let Some(other) = by_unit.get(&t.unit) {
             diags.push(
                 Diagnostic::error(
-                    "E0104",
+                    Code::UnitTaken,
                     format!(
                         "textures `{other}` and `{name}` are both on unit {}",
                         t.unit
@@ -234,7 +259,7 @@ fn units_from_effect(
         if t.sampler.min.uses_mipmaps() && !t.mipmaps {
             diags.push(
                 Diagnostic::error(
-                    "E0106",
+                    Code::MipmapsMissing,
                     format!(
                         "texture `{name}` has the mipmapped min filter {:?} but is declared without mipmaps",
                         t.sampler.min
@@ -248,7 +273,7 @@ fn units_from_effect(
         if !(1..=16).contains(&a) {
             diags.push(
                 Diagnostic::error(
-                    "E0107",
+                    Code::AnisotropyRange,
                     format!("anisotropy {a} of texture `{name}` is outside 1 to 16"),
                 )
                 .with_primary(
@@ -262,7 +287,7 @@ fn units_from_effect(
         {
             diags.push(
                 Diagnostic::error(
-                    "E0108",
+                    Code::AnisotropyFilters,
                     format!("texture `{name}` asks for anisotropy {a} with non-linear filters"),
                 )
                 .with_primary(loc.first(&[&format!("{key}/sampler/anisotropy"), &key]), "here")
@@ -272,7 +297,7 @@ fn units_from_effect(
         if t.sampler.compare.is_some() && !t.kind.is_depth() {
             diags.push(
                 Diagnostic::error(
-                    "E0110",
+                    Code::CompareOnColor,
                     format!(
                         "texture `{name}` gives its sampler a comparison, but it is a {:?} texture",
                         t.kind
@@ -286,7 +311,7 @@ fn units_from_effect(
         if !(lod.min >= 0.0 && lod.max >= lod.min) {
             diags.push(
                 Diagnostic::error(
-                    "E0109",
+                    Code::LodClamp,
                     format!(
                         "texture `{name}` has the LOD clamp {} to {}",
                         lod.min, lod.max
@@ -311,7 +336,7 @@ fn units_from_effect(
         if declared.is_empty() {
             diags.push(
                 Diagnostic::error(
-                    "E0102",
+                    Code::TextureNotSampled,
                     format!("texture `{name}` is declared but no stage samples it"),
                 )
                 .with_primary(at.clone(), "declared here")
@@ -325,7 +350,7 @@ fn units_from_effect(
             if s.ty.kind() != t.kind {
                 diags.push(
                     Diagnostic::error(
-                        "E0103",
+                        Code::KindMismatch,
                         format!(
                             "texture `{name}` is declared {:?} but the shader samples it as `{}`",
                             t.kind,
@@ -346,7 +371,7 @@ fn units_from_effect(
         if !e.textures.contains_key(&s.name) {
             diags.push(
                 Diagnostic::error(
-                    "E0101",
+                    Code::SamplerWithoutTexture,
                     format!(
                         "the sampler uniform `{}` has no texture in the effect file",
                         s.name
@@ -373,7 +398,7 @@ fn separate_on_unit(
     plan: &mut Plan,
     diags: &mut Vec<Diagnostic>,
 ) -> bool {
-    use crate::glsl::rewrite::{TEXTURE_GROUP, sampler_binding, texture_binding};
+    use crate::binding::{TEXTURE_GROUP, sampler_binding, texture_binding};
     let Some(decl) = stages
         .iter()
         .flat_map(|s| &s.separate)
@@ -391,7 +416,7 @@ fn separate_on_unit(
     if decl.texture.map(|t| t.kind()) != Some(base(t.kind)) {
         diags.push(
             Diagnostic::error(
-                "E0103",
+                Code::KindMismatch,
                 format!(
                     "texture `{name}` is declared {:?} but the shader declares another kind",
                     t.kind
@@ -419,7 +444,7 @@ fn separate_on_unit(
                     .and_then(|d| d.span.clone());
                 diags.push(
                     Diagnostic::error(
-                        "E0216",
+                        Code::SamplerOnTwoUnits,
                         format!("the sampler `{smp}` samples textures on two units"),
                     )
                     .with_primary(span, "this sampler")
@@ -441,7 +466,7 @@ fn interface(v: &StageInfo, f: &StageInfo, diags: &mut Vec<Diagnostic>) {
         match v.outputs.iter().find(|o| o.name == input.name) {
             None => diags.push(
                 Diagnostic::error(
-                    "E0120",
+                    Code::VaryingNotWritten,
                     format!(
                         "the fragment input `{}` is not written by the vertex stage",
                         input.name
@@ -454,7 +479,7 @@ fn interface(v: &StageInfo, f: &StageInfo, diags: &mut Vec<Diagnostic>) {
                 if out.ty != input.ty || out.array != input.array {
                     diags.push(
                         Diagnostic::error(
-                            "E0121",
+                            Code::VaryingType,
                             format!(
                                 "the varying `{}` is `{}` in the vertex stage but `{}` in the fragment stage",
                                 input.name,
@@ -470,7 +495,7 @@ fn interface(v: &StageInfo, f: &StageInfo, diags: &mut Vec<Diagnostic>) {
                 if norm(&out.interpolation) != norm(&input.interpolation) {
                     diags.push(
                         Diagnostic::error(
-                            "E0122",
+                            Code::VaryingInterpolation,
                             format!(
                                 "the varying `{}` is interpolated `{}` by the vertex stage but `{}` by the fragment stage",
                                 input.name,
@@ -493,7 +518,7 @@ fn attributes(e: &Effect, loc: &Locator, vertex: Option<&StageInfo>, diags: &mut
         if !e.attributes.contains_key(&input.name) && !v.implicit.contains_key(&input.name) {
             diags.push(
                 Diagnostic::error(
-                    "E0130",
+                    Code::AttributeWithoutSemantic,
                     format!("the vertex input `{}` has no semantic in the effect file", input.name),
                 )
                 .with_primary(input.span.clone(), "declared here")
@@ -508,7 +533,7 @@ fn attributes(e: &Effect, loc: &Locator, vertex: Option<&StageInfo>, diags: &mut
         if !v.inputs.iter().any(|i| &i.name == name) {
             diags.push(
                 Diagnostic::warning(
-                    "W0010",
+                    Code::AttributeNotInput,
                     format!("the attribute `{name}` is not an input of the vertex stage"),
                 )
                 .with_primary(loc.key(&format!("attributes/{name}")), "declared here"),
@@ -528,7 +553,7 @@ fn lints(
     if skybox && e.render.depth_test && e.render.depth_write {
         diags.push(
             Diagnostic::warning(
-                "W0001",
+                Code::SkyboxDepth,
                 "a RotationOnly (skybox) effect draws with depth test and depth write on",
             )
             .with_primary(loc.first(&["render/depth_test", "render", "view"]), "depth test on")
@@ -544,7 +569,7 @@ fn lints(
         {
             diags.push(
                 Diagnostic::warning(
-                    "W0003",
+                    Code::SkyboxLit,
                     format!("the skybox effect takes the lighting input `{name}`"),
                 )
                 .with_primary(loc.key(&format!("uniforms/{name}")), "a lighting input")
@@ -555,7 +580,7 @@ fn lints(
             if sem.is_lighting() {
                 diags.push(
                     Diagnostic::warning(
-                        "W0003",
+                        Code::SkyboxLit,
                         format!("the skybox effect takes the lighting input `{name}` ({sem:?})"),
                     )
                     .with_primary(loc.key(&format!("attributes/{name}")), "a lighting input")
@@ -575,14 +600,14 @@ fn lints(
         ]);
         if skybox && t.sampler.wrap.any(WrapMode::Repeat) {
             diags.push(
-                Diagnostic::warning("W0002", format!("the skybox texture `{name}` wraps with Repeat"))
+                Diagnostic::warning(Code::SkyboxRepeat, format!("the skybox texture `{name}` wraps with Repeat"))
                     .with_primary(wrap_at.clone(), "Repeat")
                     .with_note("filtering across the wrap blends the opposite edge in: seams show at the cube edges; use ClampToEdge"),
             );
         }
         if t.kind == TextureKind::Cube && !t.sampler.wrap.all(WrapMode::ClampToEdge) && !skybox {
             diags.push(
-                Diagnostic::warning("W0004", format!("the cube map `{name}` is not clamped to edge"))
+                Diagnostic::warning(Code::CubeNotClamped, format!("the cube map `{name}` is not clamped to edge"))
                     .with_primary(wrap_at.clone(), "not ClampToEdge on every axis")
                     .with_note("cube faces meet at their edges; any other wrap blends in the wrong texels and shows seams"),
             );
@@ -598,7 +623,7 @@ fn lints(
             .all(|s| s.stage == Stage::Vertex);
         if !t.sampler.min.uses_mipmaps() && !vertex_only {
             diags.push(
-                Diagnostic::warning("W0005", format!("texture `{name}` is minified without mipmaps"))
+                Diagnostic::warning(Code::NoMipmaps, format!("texture `{name}` is minified without mipmaps"))
                     .with_primary(loc.first(&[&format!("{key}/sampler/min"), &key]), format!("min: {:?}", t.sampler.min))
                     .with_note("far away, many texels fall into one pixel and the texture aliases (moiré, shimmering): use LinearMipmapLinear"),
             );
@@ -612,7 +637,7 @@ fn lints(
         {
             diags.push(
                 Diagnostic::error(
-                    "E0150",
+                    Code::UnknownFeature,
                     format!("uniform `{name}` names the unknown feature `{f}`"),
                 )
                 .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
@@ -625,7 +650,7 @@ fn lints(
         match found {
             None if crate::effect::feature_active(&u.feature, features) => diags.push(
                 Diagnostic::warning(
-                    "W0011",
+                    Code::UniformNotDeclared,
                     format!("the uniform `{name}` is not declared by any stage"),
                 )
                 .with_primary(loc.key(&key), "declared here"),
@@ -638,7 +663,7 @@ fn lints(
                 {
                     diags.push(
                         Diagnostic::error(
-                            "E0140",
+                            Code::UniformType,
                             format!(
                                 "uniform `{name}` is `{ty}` but its semantic {s:?} fills a `{}`",
                                 s.glsl_type()
@@ -653,7 +678,7 @@ fn lints(
                 {
                     diags.push(
                         Diagnostic::error(
-                            "E0140",
+                            Code::UniformType,
                             format!(
                                 "uniform `{name}` is `{ty}` but its default is a `{}`",
                                 v.glsl_type()

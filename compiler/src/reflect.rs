@@ -9,13 +9,16 @@ use std::collections::BTreeMap;
 
 use naga::{AddressSpace, ArraySize, Module, TypeInner};
 
-use crate::backend::Compiled;
+use crate::Stage;
+use crate::backend::CompiledStage;
+use crate::binding;
 use crate::bundle::{self, ArrayLayout, Slot, TextureBinding, UniformBlock, UniformMember};
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use crate::effect::{Effect, TextureKind};
-use crate::glsl::analyze::{Stage, StageInfo};
+use crate::glsl::analyze::StageInfo;
 use crate::glsl::compat::Implicit;
-use crate::glsl::rewrite::{self, Plan, Renames};
+use crate::glsl::rewrite::Renames;
+use crate::plan::Plan;
 
 pub struct Reflected {
     pub textures: Vec<TextureBinding>,
@@ -44,22 +47,25 @@ pub fn reflect(
     effect: Option<&Effect>,
     plan: &Plan,
     infos: &[StageInfo],
-    compiled: &[(Stage, Compiled)],
-    renames: &[(Stage, Renames)],
+    compiled: &[CompiledStage],
     diags: &mut Vec<Diagnostic>,
 ) -> Reflected {
+    let renames: Vec<(Stage, &Renames)> = compiled
+        .iter()
+        .filter_map(|c| Some((c.stage, c.renames.as_ref()?)))
+        .collect();
     // Textures.
     let mut textures = Vec::new();
     let used: Vec<(Stage, Vec<String>)> = compiled
         .iter()
-        .map(|(s, c)| (*s, used_globals(&c.module, &c.info)))
+        .map(|c| (c.stage, used_globals(&c.out.module, &c.out.info)))
         .collect();
     let mut units: Vec<(&String, &u32)> = plan.units.iter().collect();
     units.sort_by_key(|(n, u)| (**u, (*n).clone()));
     for (name, unit) in units {
         let mut stages = Vec::new();
         let mut declared_ty = None;
-        for (stage, names) in renames {
+        for (stage, names) in &renames {
             if let Some((tex, _)) = names.samplers.get(name)
                 && used.iter().any(|(s, u)| s == stage && u.contains(tex))
             {
@@ -75,7 +81,7 @@ pub fn reflect(
         if stages.is_empty() && effect.is_some() {
             diags.push(
                 Diagnostic::error(
-                    "E0102",
+                    Code::TextureNotSampled,
                     format!("texture `{name}` is declared but no stage samples it"),
                 )
                 .with_primary(
@@ -95,12 +101,12 @@ pub fn reflect(
             kind,
             mipmaps: decl.is_none_or(|d| d.mipmaps),
             texture: Slot {
-                group: rewrite::TEXTURE_GROUP,
-                binding: rewrite::texture_binding(*unit),
+                group: binding::TEXTURE_GROUP,
+                binding: binding::texture_binding(*unit),
             },
             sampler: Slot {
-                group: rewrite::TEXTURE_GROUP,
-                binding: rewrite::sampler_binding(*unit),
+                group: binding::TEXTURE_GROUP,
+                binding: binding::sampler_binding(*unit),
             },
             // A depth kind's comparison is written out (GL's LessEqual where none is given).
             sampler_state: {
@@ -114,8 +120,8 @@ pub fn reflect(
 
     // The uniform block, as naga laid it out.
     let mut uniform_block = None;
-    for (_, c) in compiled {
-        if let Some(b) = uniform_layout(&c.module, effect, plan, infos, renames) {
+    for c in compiled {
+        if let Some(b) = uniform_layout(&c.out.module, effect, plan, infos, &renames) {
             uniform_block = Some(b);
             break;
         }
@@ -127,7 +133,7 @@ pub fn reflect(
         let first = infos.iter().flat_map(|i| &i.uniforms).next();
         diags.push(
             Diagnostic::error(
-                "E0143",
+                Code::UniformsTooLarge,
                 format!(
                     "the uniforms take {} bytes; WebGPU guarantees {} bytes for a uniform buffer (MAX_UNIFORM_BYTES)",
                     b.size,
@@ -161,7 +167,7 @@ pub fn reflect(
                 }),
                 None => {
                     // A matrix attribute: one vec input per column.
-                    let cols = rewrite::location_count(&input.ty, None);
+                    let cols = binding::location_count(&input.ty, None);
                     let col_format = match input.ty.chars().last() {
                         Some('2') => "Float32x2",
                         Some('3') => "Float32x3",
@@ -220,12 +226,12 @@ fn uniform_layout(
     effect: Option<&Effect>,
     plan: &Plan,
     infos: &[StageInfo],
-    renames: &[(Stage, Renames)],
+    renames: &[(Stage, &Renames)],
 ) -> Option<UniformBlock> {
     let (_, global) = module.global_variables.iter().find(|(_, g)| {
         g.space == AddressSpace::Uniform
             && g.binding.as_ref().is_some_and(|b| {
-                b.group == rewrite::UNIFORM_GROUP && b.binding == rewrite::UNIFORM_BINDING
+                b.group == binding::UNIFORM_GROUP && b.binding == binding::UNIFORM_BINDING
             })
     })?;
     let mut layouter = naga::proc::Layouter::default();
@@ -278,8 +284,8 @@ fn uniform_layout(
     }
     Some(UniformBlock {
         slot: Slot {
-            group: rewrite::UNIFORM_GROUP,
-            binding: rewrite::UNIFORM_BINDING,
+            group: binding::UNIFORM_GROUP,
+            binding: binding::UNIFORM_BINDING,
         },
         size: *span,
         members: out,

@@ -23,6 +23,7 @@
 //! the branch left the construct (`break`, `continue`, `return`) in non-uniform control flow;
 //! `discard` is WGSL's demote-to-helper and does not disturb uniformity.
 
+use crate::diag::Code;
 use naga::{
     Block, Expression, Function, GlobalVariable, Handle, Module, SampleLevel, Statement, TypeInner,
 };
@@ -984,7 +985,7 @@ pub fn apply(module: &mut Module, policy: &Policy) -> Vec<crate::Diagnostic> {
 
 fn warning(module: &Module, finding: &Finding, policy: &Policy) -> crate::Diagnostic {
     let mut d = crate::Diagnostic::warning(
-        "W0030",
+        Code::NonUniformDerivative,
         format!("{} in non-uniform control flow", finding.op.glsl()),
     )
     .with_primary(

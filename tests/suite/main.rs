@@ -5,6 +5,7 @@
 
 mod acceptance;
 mod accuracy;
+mod architecture;
 mod bad;
 mod browser;
 mod cache;

@@ -257,7 +257,7 @@ fn w0030_fires_exactly_on_the_divergent_shaders() {
             .warnings
             .iter()
             .filter(|d| d.code != "W0030")
-            .map(|d| d.code)
+            .map(|d| d.code.as_str())
             .collect();
         assert!(others.is_empty(), "{}: {others:?}", path.display());
         if !w0030(&out).is_empty() {

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 pub use locate::Locator;
 
-use crate::diag::{Diagnostic, FileId, Span};
+use crate::diag::{Code, Diagnostic, FileId, Span};
 
 /// A whole effect file.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
@@ -601,8 +601,11 @@ pub fn parse(text: &str, file: FileId) -> Result<Effect, Diagnostic> {
         .map_err(|e| {
             let offset = offset_of(text, e.position.line, e.position.col);
             let end = offset + 1;
-            Diagnostic::error("E0001", format!("invalid effect file: {}", e.code))
-                .with_primary(Some(Span::new(file, offset..end.min(text.len()))), "here")
+            Diagnostic::error(
+                Code::InvalidEffect,
+                format!("invalid effect file: {}", e.code),
+            )
+            .with_primary(Some(Span::new(file, offset..end.min(text.len()))), "here")
         })
 }
 

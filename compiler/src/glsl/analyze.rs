@@ -12,33 +12,9 @@ use glsl_lang::visitor::{Host, Visit, Visitor};
 
 use super::parse::{Parsed, Version};
 use super::show;
-use crate::diag::{Diagnostic, Span};
+use crate::Stage;
+use crate::diag::{Code, Diagnostic, Span};
 use crate::effect::Value;
-
-/// A pipeline stage.
-#[derive(
-    Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
-)]
-pub enum Stage {
-    Vertex,
-    Fragment,
-}
-
-impl Stage {
-    /// The short name used in file names (`NAME.vert.wgsl`).
-    pub fn short(self) -> &'static str {
-        match self {
-            Stage::Vertex => "vert",
-            Stage::Fragment => "frag",
-        }
-    }
-    pub fn naga(self) -> naga::ShaderStage {
-        match self {
-            Stage::Vertex => naga::ShaderStage::Vertex,
-            Stage::Fragment => naga::ShaderStage::Fragment,
-        }
-    }
-}
 
 /// What a sampler uniform samples.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -352,7 +328,7 @@ pub fn array_len(
                 match super::parse::const_int(e, &parsed.int_constants, 0) {
                     Some(n) if n > 0 && n <= i64::from(i32::MAX) => Ok(Some(n as u32)),
                     _ => Err(Diagnostic::error(
-                        "E0203",
+                        Code::ArraySize,
                         "array sizes of uniforms and varyings must be positive integer constant expressions",
                     )
                     .with_primary(parsed.span(spec.span), "this size")
@@ -360,13 +336,13 @@ pub fn array_len(
                 }
             }
             ast::ArraySpecifierDimensionData::Unsized => Err(Diagnostic::error(
-                "E0203",
+                Code::ArraySize,
                 "an unsized array cannot be a uniform or varying",
             )
             .with_primary(parsed.span(spec.span), "no size")),
         },
         _ => Err(
-            Diagnostic::error("E0203", "arrays of arrays are not supported here")
+            Diagnostic::error(Code::ArraySize, "arrays of arrays are not supported here")
                 .with_primary(parsed.span(spec.span), "several dimensions"),
         ),
     }
@@ -408,7 +384,7 @@ pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnosti
                         && let Some(name) = &s.name
                     {
                         info.structs
-                            .insert(name.0.to_string(), show::struct_without_samplers(s));
+                            .insert(name.0.to_string(), struct_without_samplers(s));
                         let mut fields = Vec::new();
                         for field in &s.fields {
                             if sampler_type(&field.ty.ty).is_some() {
@@ -445,8 +421,11 @@ pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnosti
     info.frag_data = finder.frag_data;
     if finder.dynamic_frag_data {
         errors.push(
-            Diagnostic::error("E0204", "gl_FragData must be indexed with a constant")
-                .with_primary(parsed.span(finder.dynamic_span), "not a constant index"),
+            Diagnostic::error(
+                Code::DynamicFragData,
+                "gl_FragData must be indexed with a constant",
+            )
+            .with_primary(parsed.span(finder.dynamic_span), "not a constant index"),
         );
     }
 
@@ -505,7 +484,7 @@ fn analyze_list(
 
     match st {
         SQ::Buffer | SQ::Shared => Err(Diagnostic::error(
-            "E0205",
+            Code::StorageBuffer,
             "storage buffers and shared memory are not part of classic effects",
         )
         .with_primary(parsed.span(head.span), "declared here")),
@@ -514,7 +493,7 @@ fn analyze_list(
                 for (name, array, span, _) in names {
                     if array.is_some() {
                         return Err(Diagnostic::error(
-                            "E0207",
+                            Code::SamplerArray,
                             "arrays of textures or samplers are not supported: declare one per texture unit",
                         )
                         .with_primary(span, "an array"));
@@ -531,7 +510,7 @@ fn analyze_list(
             }
             if let Some(other) = unsupported_opaque(ty) {
                 return Err(Diagnostic::error(
-                    "E0206",
+                    Code::SamplerType,
                     format!("`{other}` is not supported: effects sample sampler2D and samplerCube"),
                 )
                 .with_primary(parsed.span(head.ty.span), "this type"));
@@ -540,7 +519,7 @@ fn analyze_list(
                 if let Some(t) = sampler_type(ty) {
                     if array.is_some() {
                         return Err(Diagnostic::error(
-                            "E0207",
+                            Code::SamplerArray,
                             "arrays of samplers are not supported: declare one sampler per texture unit",
                         )
                         .with_primary(span, "an array of samplers"));
@@ -557,7 +536,7 @@ fn analyze_list(
                 if let Some(shape) = shape {
                     if !shape.samplers.is_empty() && array.is_some() {
                         return Err(Diagnostic::error(
-                            "E0207",
+                            Code::SamplerArray,
                             "arrays of structs that contain samplers are not supported",
                         )
                         .with_primary(span, "an array of structs with samplers"));
@@ -631,7 +610,7 @@ fn analyze_block(
                 .is_some_and(|i| i.array_spec.is_some())
             {
                 return Err(Diagnostic::error(
-                    "E0208",
+                    Code::ArrayedBlock,
                     "arrayed interface blocks belong to geometry and tessellation stages, which WebGPU does not have",
                 )
                 .with_primary(parsed.span(block.span), "this block"));
@@ -699,7 +678,7 @@ fn analyze_block(
             Ok(())
         }
         SQ::Buffer => Err(Diagnostic::error(
-            "E0205",
+            Code::StorageBuffer,
             "storage buffers are not part of classic effects",
         )
         .with_primary(parsed.span(block.span), "declared here")),
@@ -808,4 +787,34 @@ impl Visitor for FragOutputs {
         }
         Visit::Children
     }
+}
+
+/// A struct definition as GLSL, without its sampler fields (they become separate bindings).
+pub fn struct_without_samplers(s: &ast::StructSpecifier) -> String {
+    let mut out = String::new();
+    out.push_str("struct ");
+    if let Some(n) = &s.name {
+        out.push_str(&n.0);
+    }
+    out.push_str(" {\n");
+    for field in &s.fields {
+        if sampler_type(&field.ty.ty).is_some() {
+            continue;
+        }
+        let ty = show::type_specifier(&field.ty);
+        let names: Vec<String> = field
+            .identifiers
+            .iter()
+            .map(|id| {
+                let mut n = id.ident.0.to_string();
+                if let Some(a) = &id.array_spec {
+                    n.push_str(&show::array_spec(a));
+                }
+                n
+            })
+            .collect();
+        out.push_str(&format!("    {ty} {};\n", names.join(", ")));
+    }
+    out.push_str("};");
+    out
 }

@@ -12,9 +12,9 @@ use std::collections::BTreeMap;
 use glsl_lang::ast;
 use glsl_lang::visitor::{HostMut, Visit, VisitorMut};
 
-use super::analyze::Stage;
 use super::parse::Parsed;
-use crate::diag::Diagnostic;
+use crate::Stage;
+use crate::diag::{Code, Diagnostic};
 use crate::effect::{
     AttributeSemantic, FogField, LightField, LightProductField, MaterialField, UniformSemantic,
 };
@@ -50,7 +50,7 @@ pub fn lower(
     for span in l.texcoord_indices.drain(..) {
         errors.push(
             Diagnostic::error(
-                "E0217",
+                Code::DynamicTexCoord,
                 "`gl_TexCoord` indexed by a value that is not a constant",
             )
             .with_primary(parsed.span(span), "this index")
@@ -71,7 +71,7 @@ pub fn lower(
             Ok(unit) => unit.0,
             Err(_) => {
                 return Err(vec![Diagnostic::error(
-                    "E0900",
+                    Code::Internal,
                     format!("internal error: effectc's declarations do not parse:\n{text}"),
                 )]);
             }

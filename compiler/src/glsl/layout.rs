@@ -14,8 +14,8 @@ use glsl_lang::ast::{self, TypeSpecifierNonArrayData as TS};
 
 use super::analyze::{self};
 use super::parse::Parsed;
-use super::rewrite::std140;
 use super::show;
+use crate::binding::std140;
 
 /// Pads every struct the stage defines; returns, per struct that changed, the positions of the
 /// padding among its (one-identifier-per-declaration) fields.

@@ -21,7 +21,7 @@ use glsl_lang_pp::processor::fs::{FileSystem, Processor};
 use glsl_lang_pp::processor::nodes::{Define, DefineObject, ExtensionBehavior, ExtensionName};
 
 use crate::confine::{Root, Violation};
-use crate::diag::{Diagnostic, FileId, Sources, Span};
+use crate::diag::{Code, Diagnostic, FileId, Sources, Span};
 use crate::limits;
 
 /// The `#version` line of a stage.
@@ -155,7 +155,7 @@ pub fn parse(
             Input::Inline { text, dir, .. } => {
                 if text.len() > limits::MAX_SOURCE_BYTES {
                     return Err(Diagnostic::error(
-                        "E0011",
+                        Code::TooLarge,
                         format!(
                             "{display}: the source is {} bytes; the limit for shader sources is {} bytes",
                             text.len(),
@@ -190,7 +190,7 @@ pub fn parse(
         };
         if let Some(mut e) = found {
             if let Some(v) = fs.refused.borrow().as_ref() {
-                e.code = "E0030";
+                e.code = Code::Outside;
                 e.message = v.to_string();
                 e.note = Some(Violation::help());
             }
@@ -220,7 +220,9 @@ pub fn parse(
     };
     // Take what is needed out of the result, ending its borrow of the processor.
     let outcome: Result<(ast::TranslationUnit, Version), Early> = match result {
-        None => Err(pass1_error.unwrap_or_else(|| Early::new("E0900", "internal error", None))),
+        None => {
+            Err(pass1_error.unwrap_or_else(|| Early::new(Code::Internal, "internal error", None)))
+        }
         Some(Ok((unit, _ctx, lexer))) => {
             let version = lexer
                 .into_directives()
@@ -248,7 +250,7 @@ pub fn parse(
             let end = (u32::from(pos.end()) as usize).max(start + 1);
             let message = format!("GLSL syntax error: {}", err.inner());
             Err(Early {
-                code: "E0010",
+                code: Code::Syntax,
                 message,
                 at: Some((err.current_file().map(u32::from).unwrap_or(0), start, end)),
                 label: "here",
@@ -335,7 +337,7 @@ pub fn parse(
 
 /// An error found before the AST exists: code, message and (glsl-lang file, start, end).
 struct Early {
-    code: &'static str,
+    code: Code,
     message: String,
     at: Option<(u32, usize, usize)>,
     label: &'static str,
@@ -343,11 +345,7 @@ struct Early {
 }
 
 impl Early {
-    fn new(
-        code: &'static str,
-        message: impl Into<String>,
-        at: Option<(u32, usize, usize)>,
-    ) -> Self {
+    fn new(code: Code, message: impl Into<String>, at: Option<(u32, usize, usize)>) -> Self {
         Early {
             code,
             message: message.into(),
@@ -361,7 +359,7 @@ impl Early {
 /// The nesting-limit error at a bracket.
 fn too_deep(at: Option<(u32, usize, usize)>) -> Early {
     let mut e = Early::new(
-        "E0012",
+        Code::Limit,
         format!(
             "limit exceeded: brackets are nested deeper than {} (MAX_NESTING)",
             limits::MAX_NESTING
@@ -424,7 +422,7 @@ where
                 }
                 if tokens > limits::MAX_TOKENS {
                     return Some(Early::new(
-                        "E0012",
+                        Code::Limit,
                         format!(
                             "limit exceeded: the preprocessed source has more than {} tokens (MAX_TOKENS)",
                             limits::MAX_TOKENS
@@ -437,7 +435,7 @@ where
                 entered += 1;
                 if entered > limits::MAX_INCLUDES + 1 {
                     let mut e = Early::new(
-                        "E0012",
+                        Code::Limit,
                         format!(
                             "limit exceeded: more than {} #include expansions (MAX_INCLUDES); this usually means an include cycle",
                             limits::MAX_INCLUDES
@@ -495,7 +493,7 @@ where
                 let pos = e.pos();
                 let file = e.current_file().map(u32::from).unwrap_or(0);
                 let mut early = Early::new(
-                    "E0002",
+                    Code::Unreadable,
                     format!("cannot read an included file: {}", e.inner()),
                     Some((
                         file,
@@ -511,7 +509,7 @@ where
     }
     if let Some(open) = conditionals.pop() {
         let mut e = Early::new(
-            "E0010",
+            Code::Syntax,
             "unterminated conditional: this `#if` has no `#endif`",
             open,
         );
@@ -610,7 +608,7 @@ fn is_operator(token: &str) -> bool {
 /// The statement-length error at an operator.
 fn too_long(at: Option<(u32, usize, usize)>) -> Early {
     let mut e = Early::new(
-        "E0012",
+        Code::Limit,
         format!(
             "limit exceeded: more than {} operators in one statement (MAX_STATEMENT_OPERATORS)",
             limits::MAX_STATEMENT_OPERATORS
@@ -624,7 +622,7 @@ fn too_long(at: Option<(u32, usize, usize)>) -> Early {
 /// The error for a macro whose estimated expansion is over MAX_TOKENS.
 fn macro_too_large(name: &str, at: Option<(u32, usize, usize)>, grown: bool) -> Early {
     let mut e = Early::new(
-        "E0012",
+        Code::Limit,
         format!(
             "limit exceeded: the macro `{name}` expands to more than {} tokens (MAX_TOKENS)",
             limits::MAX_TOKENS
@@ -1143,11 +1141,5 @@ fn relative_name(path: &Path, dir: &Path, main: &str) -> String {
 }
 
 fn read_error(display: &str, e: &std::io::Error) -> Diagnostic {
-    Diagnostic::error("E0002", format!("cannot read `{display}`: {e}"))
-}
-
-impl super::show::SpanMap for Parsed {
-    fn span(&self, s: Option<lang_util::position::NodeSpan>) -> Option<Span> {
-        Parsed::span(self, s)
-    }
+    Diagnostic::error(Code::Unreadable, format!("cannot read `{display}`: {e}"))
 }

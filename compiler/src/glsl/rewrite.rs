@@ -20,107 +20,16 @@ use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use glsl_lang::ast::{self, StorageQualifierData as SQ};
 use glsl_lang::visitor::{Host, HostMut, Visit, Visitor, VisitorMut};
 
-use super::analyze::{self, SamplerType, Stage, StageInfo, UniformDecl};
+use super::analyze::{self, SamplerType, StageInfo};
 use super::parse::Parsed;
 use super::show::{self, Item};
-use crate::diag::{Diagnostic, Span};
-
-/// Bind group of the shared uniform block.
-pub const UNIFORM_GROUP: u32 = 0;
-/// Binding of the shared uniform block.
-pub const UNIFORM_BINDING: u32 = 0;
-/// Bind group of the textures and samplers.
-pub const TEXTURE_GROUP: u32 = 1;
-/// Name of the shared uniform block.
-pub const BLOCK_NAME: &str = "EffectUniforms";
-
-/// The shared block's member for a uniform: `Material.diffuse` (a member of an instance-named
-/// block) becomes `Material_diffuse`.
-pub fn block_member(name: &str) -> String {
-    name.replace('.', "_")
-}
-
-/// Binding of unit `u`'s texture; its sampler is the next binding.
-pub fn texture_binding(unit: u32) -> u32 {
-    2 * unit
-}
-pub fn sampler_binding(unit: u32) -> u32 {
-    2 * unit + 1
-}
-
-/// Decisions shared by the stages of one effect.
-#[derive(Clone, Debug, Default)]
-pub struct Plan {
-    /// Sampler uniform (original name) → texture unit.
-    pub units: BTreeMap<String, u32>,
-    /// Members of the shared uniform block, in order.
-    pub block: Vec<UniformDecl>,
-    /// Struct definitions the block needs, by name.
-    pub structs: BTreeMap<String, String>,
-    /// Fields of every struct the stages define, for std140 layout.
-    pub struct_fields: BTreeMap<String, Vec<(String, Option<u32>)>>,
-    /// Varying name → first location.
-    pub varyings: BTreeMap<String, u32>,
-    /// Vertex input name → first location.
-    pub attributes: BTreeMap<String, u32>,
-    /// Fragment output name → location.
-    pub frag_outputs: BTreeMap<String, u32>,
-    /// The vertex stage maps GL's clip depth to WebGPU's before main returns.
-    pub gl_clip_depth: bool,
-    /// Vulkan-GLSL textures and samplers moved onto an effect unit: name → (set, binding).
-    /// The others keep the bindings they were written with.
-    pub separate: BTreeMap<String, (u32, u32)>,
-}
-
-/// How a uniform is stored in the block when its GLSL type cannot be stored as is.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Packing {
-    /// `bool`/`bvecN` stored as `uint`/`uvecN`.
-    Bool(u32),
-    /// Scalar or vec2 array elements padded to 16 bytes: stored type and swizzle.
-    Padded(&'static str, &'static str),
-    /// An array of `bool`/`bvecN`: `uvec4` (or `uvec3`) elements, read as `bool`s of that width.
-    BoolArray(u32),
-}
-
-pub fn packing(u: &UniformDecl) -> Option<Packing> {
-    let bool_width = match u.ty.as_str() {
-        "bool" => Some(1),
-        "bvec2" => Some(2),
-        "bvec3" => Some(3),
-        "bvec4" => Some(4),
-        _ => None,
-    };
-    if let Some(n) = bool_width {
-        return Some(if u.array.is_some() {
-            Packing::BoolArray(n)
-        } else {
-            Packing::Bool(n)
-        });
-    }
-    u.array?;
-    match u.ty.as_str() {
-        "float" => Some(Packing::Padded("vec4", "x")),
-        "int" => Some(Packing::Padded("ivec4", "x")),
-        "uint" => Some(Packing::Padded("uvec4", "x")),
-        "vec2" => Some(Packing::Padded("vec4", "xy")),
-        "ivec2" => Some(Packing::Padded("ivec4", "xy")),
-        "uvec2" => Some(Packing::Padded("uvec4", "xy")),
-        _ => None,
-    }
-}
-
-/// The type a uniform has inside the block.
-pub fn stored_type(u: &UniformDecl) -> String {
-    match packing(u) {
-        Some(Packing::Bool(1)) => "uint".into(),
-        Some(Packing::Bool(n)) => format!("uvec{n}"),
-        Some(Packing::Padded(t, _)) => t.into(),
-        Some(Packing::BoolArray(3)) => "uvec3".into(),
-        Some(Packing::BoolArray(_)) => "uvec4".into(),
-        None => u.ty.clone(),
-    }
-}
+use crate::Stage;
+use crate::binding::{
+    BLOCK_NAME, Packing, TEXTURE_GROUP, UNIFORM_BINDING, UNIFORM_GROUP, block_member, is_integer,
+    matrix_columns, packing, sampler_binding, std140, stored_type, texture_binding,
+};
+use crate::diag::{Code, Diagnostic, Span};
+use crate::plan::Plan;
 
 /// Names that are keywords or built-ins in Vulkan GLSL 4.50 but ordinary identifiers in the
 /// classic GLSL versions users write. User declarations with these names are renamed.
@@ -419,7 +328,7 @@ pub fn rewrite(
     // The shared uniform block: every stage declares all members so the layouts agree.
     for u in &plan.block {
         let member = block_member(&glsl_name(&u.name));
-        match packing(u) {
+        match packing(&u.ty, u.array) {
             Some(Packing::Bool(n)) => {
                 globals.bools.insert(member.clone(), n);
             }
@@ -536,7 +445,7 @@ pub fn rewrite(
                             if list.head.name.is_none() {
                                 if shapes.get(&n).is_some_and(|sh| sh.plain > 0) {
                                     items.push(Item::Text(
-                                        show::struct_without_samplers(s),
+                                        analyze::struct_without_samplers(s),
                                         span.clone(),
                                     ));
                                     structs_defined.insert(n);
@@ -670,7 +579,7 @@ fn emit_block(
     let mut offset = 0u32;
     let mut pad = 0;
     for u in &plan.block {
-        let stored = stored_type(u);
+        let stored = stored_type(&u.ty, u.array);
         let (size, align) = std140(&stored, u.array, &plan.struct_fields, 0);
         let aligned = offset.div_ceil(align) * align;
         if plan.struct_fields.contains_key(&stored) {
@@ -689,42 +598,6 @@ fn emit_block(
     }
     text.push_str("};");
     items.push(Item::Text(text, span));
-}
-
-/// std140 size and alignment of a type (with array length).
-pub fn std140(
-    ty: &str,
-    array: Option<u32>,
-    structs: &BTreeMap<String, Vec<(String, Option<u32>)>>,
-    depth: usize,
-) -> (u32, u32) {
-    let round16 = |x: u32| x.div_ceil(16) * 16;
-    let (size, align) = match ty {
-        "float" | "int" | "uint" | "bool" => (4, 4),
-        "vec2" | "ivec2" | "uvec2" | "bvec2" => (8, 8),
-        "vec3" | "ivec3" | "uvec3" | "bvec3" => (12, 16),
-        "vec4" | "ivec4" | "uvec4" | "bvec4" => (16, 16),
-        _ => match matrix_columns(ty) {
-            Some((cols, _)) => (cols * 16, 16),
-            None => match structs.get(ty) {
-                Some(fields) if depth < 8 => {
-                    let mut offset: u32 = 0;
-                    let mut max_align: u32 = 16;
-                    for (fty, farray) in fields {
-                        let (s, a) = std140(fty, *farray, structs, depth + 1);
-                        offset = offset.div_ceil(a) * a + s;
-                        max_align = max_align.max(a);
-                    }
-                    (offset.div_ceil(max_align) * max_align, max_align)
-                }
-                _ => (16, 16),
-            },
-        },
-    };
-    match array {
-        Some(n) => (round16(size) * n, 16),
-        None => (size, align),
-    }
 }
 
 /// Facts about globals the expression rewriter needs.
@@ -933,34 +806,6 @@ fn global_list(
     }
 }
 
-fn is_integer(ty: &str) -> bool {
-    matches!(
-        ty,
-        "int" | "uint" | "ivec2" | "ivec3" | "ivec4" | "uvec2" | "uvec3" | "uvec4" | "bool"
-    )
-}
-
-/// Number of columns (and their type) of a matrix type.
-fn matrix_columns(ty: &str) -> Option<(u32, &'static str)> {
-    Some(match ty {
-        "mat2" | "mat2x2" => (2, "vec2"),
-        "mat3" | "mat3x3" => (3, "vec3"),
-        "mat4" | "mat4x4" => (4, "vec4"),
-        "mat2x3" => (2, "vec3"),
-        "mat2x4" => (2, "vec4"),
-        "mat3x2" => (3, "vec2"),
-        "mat3x4" => (3, "vec4"),
-        "mat4x2" => (4, "vec2"),
-        "mat4x3" => (4, "vec3"),
-        _ => return None,
-    })
-}
-
-/// Locations a varying of this type takes.
-pub fn location_count(ty: &str, array: Option<u32>) -> u32 {
-    matrix_columns(ty).map_or(1, |(c, _)| c) * array.unwrap_or(1)
-}
-
 fn location_for(stage: Stage, is_input: bool, name: &str, plan: &Plan) -> Option<u32> {
     match (stage, is_input) {
         (Stage::Vertex, true) => plan.attributes.get(name).copied(),
@@ -1015,7 +860,7 @@ fn declare_io(
         }
         (Some(_), Some(_)) => {
             return Err(Diagnostic::error(
-                "E0209",
+                Code::MatrixArrayVarying,
                 "arrays of matrices cannot be stage inputs or outputs in WebGPU",
             )
             .with_primary(parsed.span(span), "an array of matrices"));
@@ -1111,7 +956,7 @@ fn global_block(
                 Ok(None)
             }
             _ => Err(Diagnostic::error(
-                "E0210",
+                Code::BlockArray,
                 "arrays of uniform blocks are not supported",
             )
             .with_primary(parsed.span(block.span), "this block")
@@ -1418,7 +1263,7 @@ impl<'a> Rewriter<'a> {
                 {
                     self.errors.push(
                         Diagnostic::error(
-                            "E0211",
+                            Code::PaddedArrayWhole,
                             format!(
                                 "the uniform array `{n}` can only be used element by element here"
                             ),

@@ -8,6 +8,7 @@
 use glsl_lang::ast;
 use glsl_lang::transpiler::glsl as tg;
 
+use super::parse::Parsed;
 use crate::diag::Span;
 
 /// One top-level piece of the legalized stage.
@@ -39,6 +40,12 @@ impl Printed {
 /// Maps glsl-lang spans to diagnostics spans.
 pub trait SpanMap {
     fn span(&self, s: Option<lang_util::position::NodeSpan>) -> Option<Span>;
+}
+
+impl SpanMap for Parsed {
+    fn span(&self, s: Option<lang_util::position::NodeSpan>) -> Option<Span> {
+        Parsed::span(self, s)
+    }
 }
 
 pub fn print(items: &[Item], header: &str, map: &dyn SpanMap) -> Printed {
@@ -213,34 +220,4 @@ pub fn array_spec(a: &ast::ArraySpecifier) -> String {
     let mut s = String::new();
     let _ = tg::show_array_spec(&mut s, a, &mut state());
     s
-}
-
-/// A struct definition as GLSL, without its sampler fields (they become separate bindings).
-pub fn struct_without_samplers(s: &ast::StructSpecifier) -> String {
-    let mut out = String::new();
-    out.push_str("struct ");
-    if let Some(n) = &s.name {
-        out.push_str(&n.0);
-    }
-    out.push_str(" {\n");
-    for field in &s.fields {
-        if super::analyze::sampler_type(&field.ty.ty).is_some() {
-            continue;
-        }
-        let ty = type_specifier(&field.ty);
-        let names: Vec<String> = field
-            .identifiers
-            .iter()
-            .map(|id| {
-                let mut n = id.ident.0.to_string();
-                if let Some(a) = &id.array_spec {
-                    n.push_str(&array_spec(a));
-                }
-                n
-            })
-            .collect();
-        out.push_str(&format!("    {ty} {};\n", names.join(", ")));
-    }
-    out.push_str("};");
-    out
 }

@@ -1,0 +1,493 @@
+//! The pipeline: an effect (or one shader) in, an [`Output`] or a [`Failure`] out. Stages are
+//! loaded ([`crate::load`]), GLSL stages analyzed and planned together ([`crate::plan`]), each
+//! stage legalized and compiled by naga ([`crate::backend`]), linted and reflected on the IR, and
+//! the files and the bundle assembled.
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+use sha2::{Digest, Sha256};
+
+use crate::Stage;
+use crate::backend::CompiledStage;
+use crate::bundle::Bundle;
+use crate::diag::{self, Code, Diagnostic, Severity, Sources};
+use crate::effect::{self, Effect, Locator, StageSource};
+use crate::glsl::analyze::StageInfo;
+use crate::load::{StageInput, load_stage, read_text, stage_from_path, stage_origin};
+use crate::{
+    COMPILER_VERSION, Failure, Options, Output, backend, binding, bundle, confine, glsl, limits,
+    numeric, plan, reflect, uniformity,
+};
+
+/// A source that went into the content hash: (name relative to the effect, text, the path it
+/// was read from — none for inline code).
+type HashInput = (String, String, Option<PathBuf>);
+
+pub(crate) fn compile_effect_inner(path: &Path, options: &Options) -> Result<Output, Failure> {
+    let mut sources = Sources::new();
+    let text = match read_text(path, limits::MAX_EFFECT_BYTES) {
+        Ok(t) => t,
+        Err(d) => return Err(Failure::one(d, sources)),
+    };
+    let file = sources.add(path.display().to_string(), text.clone());
+    let effect = match effect::parse(&text, file) {
+        Ok(e) => e,
+        Err(d) => return Err(Failure::one(d, sources)),
+    };
+    let locator = Locator::new(&text, file);
+    if let Some((key, span)) = locator.duplicates().first() {
+        return Err(Failure::one(
+            Diagnostic::error(
+                Code::InvalidEffect,
+                format!("invalid effect file: `{key}` is given twice"),
+            )
+            .with_primary(Some(span.clone()), "given again here")
+            .with_secondary(locator.key(key), "first given here")
+            .with_note("RON would silently keep the last one"),
+            sources,
+        ));
+    }
+    let name = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_else(|| effect.name.clone());
+    let folder = confine::Folder::of_file(path, &options.access);
+    let dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+
+    let mut diags = Vec::new();
+    let features: BTreeSet<String> = options.features.iter().cloned().collect();
+    for f in &features {
+        if !effect.features.contains_key(f) {
+            diags.push(
+                Diagnostic::error(
+                    Code::NoSuchFeature,
+                    format!("the effect has no feature `{f}`"),
+                )
+                .with_primary(
+                    locator.first(&["features", "name"]),
+                    "features are declared here",
+                )
+                .with_note(format!(
+                    "available: {}",
+                    if effect.features.is_empty() {
+                        "none".to_string()
+                    } else {
+                        effect
+                            .features
+                            .keys()
+                            .cloned()
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    }
+                )),
+            );
+        }
+    }
+    if !diags.is_empty() {
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
+    }
+    let defines: Vec<String> = features.iter().cloned().collect();
+
+    let mut stages = Vec::new();
+    for (stage, key, src) in [
+        (Stage::Vertex, "vertex", &effect.vertex),
+        (Stage::Fragment, "fragment", &effect.fragment),
+    ] {
+        let origin = stage_origin(&locator, &text, key, src);
+        match load_stage(
+            src,
+            &folder,
+            &name,
+            stage,
+            &defines,
+            &mut sources,
+            Some(&origin),
+        ) {
+            Ok(s) => stages.push((stage, s)),
+            Err(d) => diags.push(d),
+        }
+    }
+    if !diags.is_empty() {
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
+    }
+    let mut hash_inputs: Vec<HashInput> =
+        vec![(relative(path, &dir), text.clone(), Some(path.to_path_buf()))];
+    compile_stages(
+        &name,
+        Some((&effect, &locator)),
+        stages,
+        options,
+        &features,
+        sources,
+        &mut hash_inputs,
+        &dir,
+        false,
+    )
+}
+
+pub(crate) fn compile_shader_inner(
+    path: &Path,
+    stage: Option<Stage>,
+    options: &Options,
+) -> Result<Output, Failure> {
+    let mut sources = Sources::new();
+    let name = path
+        .file_name()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_else(|| "shader".into());
+    let is_wgsl = name.ends_with(".wgsl");
+    let stage = match stage {
+        Some(s) => s,
+        None => {
+            let stem = if is_wgsl {
+                &name[..name.len() - 5]
+            } else {
+                name.as_str()
+            };
+            match stage_from_path(Path::new(stem)) {
+                Ok(s) => s,
+                Err(d) => return Err(Failure::one(d, sources)),
+            }
+        }
+    };
+    let dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+    let folder = confine::Folder::of_file(path, &options.access);
+    let source = StageSource::File(name.clone());
+    let input = match load_stage(
+        &source,
+        &folder,
+        &name,
+        stage,
+        &options.features,
+        &mut sources,
+        None,
+    ) {
+        Ok(i) => i,
+        Err(d) => return Err(Failure::one(d, sources)),
+    };
+    let features: BTreeSet<String> = options.features.iter().cloned().collect();
+    let mut hash_inputs = Vec::new();
+    compile_stages(
+        &name,
+        None,
+        vec![(stage, input)],
+        options,
+        &features,
+        sources,
+        &mut hash_inputs,
+        &dir,
+        true,
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+fn compile_stages(
+    name: &str,
+    effect: Option<(&Effect, &Locator)>,
+    stages: Vec<(Stage, StageInput)>,
+    options: &Options,
+    features: &BTreeSet<String>,
+    mut sources: Sources,
+    hash_inputs: &mut Vec<HashInput>,
+    dir: &Path,
+    single: bool,
+) -> Result<Output, Failure> {
+    let mut diags = Vec::new();
+
+    // Analyze GLSL stages, their compatibility-profile built-ins made ordinary declarations.
+    let mut stages = stages;
+    let mut infos: Vec<StageInfo> = Vec::new();
+    for (stage, input) in &mut stages {
+        match input {
+            StageInput::Glsl(parsed) => {
+                parsed.struct_pads = glsl::layout::pad_structs(parsed);
+                let implicit = match glsl::compat::lower(parsed, *stage) {
+                    Ok(i) => i,
+                    Err(mut e) => {
+                        diags.append(&mut e);
+                        continue;
+                    }
+                };
+                match glsl::analyze::analyze(parsed, *stage) {
+                    Ok(mut info) => {
+                        info.implicit = implicit;
+                        infos.push(info);
+                    }
+                    Err(mut e) => diags.append(&mut e),
+                }
+            }
+            StageInput::Wgsl { .. } => {}
+        }
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
+    }
+    let info_refs: Vec<&StageInfo> = infos.iter().collect();
+    let mut plan = plan::plan(effect, &info_refs, features, &mut diags);
+    let glsl_vertex = stages
+        .iter()
+        .any(|(s, i)| *s == Stage::Vertex && matches!(i, StageInput::Glsl(_)));
+    let clip_depth = effect
+        .and_then(|(e, _)| e.clip_depth)
+        .unwrap_or(if glsl_vertex {
+            effect::ClipDepth::Gl
+        } else {
+            effect::ClipDepth::WebGpu
+        });
+    plan.gl_clip_depth = clip_depth == effect::ClipDepth::Gl;
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
+    }
+
+    // Legalize and compile each stage.
+    let strict = options.strict_uniformity
+        || effect.is_some_and(|(e, _)| e.uniformity == effect::Uniformity::Strict);
+    let base_level_only = |g: &naga::GlobalVariable| base_level_texture(g, effect, &plan);
+    let mut compiled: Vec<CompiledStage> = Vec::new();
+    for (stage, input) in stages {
+        let policy = |locate: &dyn Fn(std::ops::Range<usize>) -> Option<diag::Span>,
+                      glsl: bool,
+                      m: &mut naga::Module| {
+            let policy = uniformity::Policy {
+                stage,
+                glsl,
+                strict,
+                base_level_only: &base_level_only,
+                locate,
+            };
+            uniformity::apply(m, &policy)
+        };
+        match input {
+            StageInput::Glsl(parsed) => {
+                for (p, t) in &parsed.inputs {
+                    hash_inputs.push((relative(p, dir), t.clone(), Some(p.clone())));
+                }
+                let Some(info) = infos.iter().find(|i| i.stage == stage) else {
+                    continue;
+                };
+                let (printed, renames) = match glsl::rewrite::rewrite(parsed, info, &plan) {
+                    Ok(r) => r,
+                    Err(mut e) => {
+                        diags.append(&mut e);
+                        continue;
+                    }
+                };
+                let file = sources.add(
+                    format!("{name} ({} stage, legalized)", stage.short()),
+                    printed.text.clone(),
+                );
+                let locate = |r: std::ops::Range<usize>| printed.origin(r.start);
+                let result = backend::parse_glsl(&printed, stage, file).and_then(|mut m| {
+                    diags.extend(policy(&locate, true, &mut m));
+                    backend::compile(m, stage, options.targets, Some(&printed), file)
+                });
+                match result {
+                    Ok(out) => compiled.push(CompiledStage {
+                        stage,
+                        out,
+                        legalized: Some(printed),
+                        file,
+                        renames: Some(renames),
+                    }),
+                    Err(mut e) => diags.append(&mut e),
+                }
+            }
+            StageInput::Wgsl { text, file, inputs } => {
+                for (p, t) in &inputs {
+                    hash_inputs.push((relative(p, dir), t.clone(), Some(p.clone())));
+                }
+                if inputs.is_empty() {
+                    hash_inputs.push((format!("inline {}", stage.short()), text.clone(), None));
+                }
+                let locate = |r: std::ops::Range<usize>| Some(diag::Span::new(file, r));
+                let result = backend::parse_wgsl(&text, file).and_then(|mut m| {
+                    diags.extend(policy(&locate, false, &mut m));
+                    backend::compile(m, stage, options.targets, None, file)
+                });
+                match result {
+                    Ok(out) => compiled.push(CompiledStage {
+                        stage,
+                        out,
+                        legalized: None,
+                        file,
+                        renames: None,
+                    }),
+                    Err(mut e) => diags.append(&mut e),
+                }
+            }
+        }
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
+    }
+
+    numeric::lint(&compiled, &mut diags);
+
+    let reflected = reflect::reflect(effect.map(|(e, _)| e), &plan, &infos, &compiled, &mut diags);
+    if options.deny_warnings {
+        for d in &mut diags {
+            if d.severity == Severity::Warning {
+                d.severity = Severity::Error;
+                d.notes.push("warnings are errors (--deny-warnings)".into());
+            }
+        }
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
+    }
+
+    // Content hash of everything that went in.
+    let mut hasher = Sha256::new();
+    hasher.update(COMPILER_VERSION.as_bytes());
+    for f in features {
+        hasher.update(b"\0feature\0");
+        hasher.update(f.as_bytes());
+    }
+    hasher.update(format!("{:?}", options.targets).as_bytes());
+    for (p, t, _) in hash_inputs.iter() {
+        hasher.update(b"\0file\0");
+        hasher.update(p.as_bytes());
+        hasher.update(b"\0");
+        hasher.update(t.as_bytes());
+    }
+    let content_hash = hex(&hasher.finalize());
+
+    let mut files = Vec::new();
+    let file_name = |stage: Stage, ext: &str| {
+        if single {
+            format!("{name}.{ext}")
+        } else {
+            format!("{name}.{}.{ext}", stage.short())
+        }
+    };
+    let mut shaders = Vec::new();
+    for CompiledStage { stage, out: c, .. } in &compiled {
+        let wgsl = file_name(*stage, "wgsl");
+        let spirv = file_name(*stage, "spv");
+        if options.targets.wgsl {
+            files.push((wgsl.clone(), c.wgsl.clone().into_bytes()));
+        }
+        if options.targets.spirv {
+            files.push((
+                spirv.clone(),
+                c.spirv.iter().flat_map(|w| w.to_le_bytes()).collect(),
+            ));
+        }
+        for (ext, text) in &c.extra {
+            files.push((file_name(*stage, ext), text.clone().into_bytes()));
+        }
+        shaders.push(bundle::Shader {
+            stage: *stage,
+            entry_point: "main".into(),
+            wgsl,
+            spirv,
+        });
+    }
+    let (e_name, description, render, view, available) = match effect {
+        Some((e, _)) => (
+            e.name.clone(),
+            e.description.clone(),
+            e.render.clone(),
+            e.view,
+            e.features.clone(),
+        ),
+        None => (
+            name.to_string(),
+            String::new(),
+            Default::default(),
+            Default::default(),
+            Default::default(),
+        ),
+    };
+    let bundle = Bundle {
+        name: e_name,
+        description,
+        compiler: COMPILER_VERSION.into(),
+        content_hash,
+        features: features.iter().cloned().collect(),
+        available_features: available,
+        shaders,
+        textures: reflected.textures,
+        uniform_block: reflected.uniform_block,
+        vertex_inputs: reflected.vertex_inputs,
+        varyings: reflected.varyings,
+        render,
+        view,
+        clip_depth,
+    };
+    if !single {
+        files.push((format!("{name}.bundle.ron"), bundle.to_ron().into_bytes()));
+    }
+    Ok(Output {
+        name: name.to_string(),
+        files,
+        bundle,
+        legalized: compiled
+            .iter()
+            .filter_map(|c| Some((c.stage, c.legalized.as_ref()?.text.clone())))
+            .collect(),
+        warnings: diags,
+        sources,
+        read: hash_inputs
+            .iter()
+            .filter_map(|(_, text, path)| path.clone().map(|p| (p, text.clone())))
+            .collect(),
+    })
+}
+
+/// The name of the effect texture bound at `g`, if its sampler reads only the base level (see
+/// [`effect::TextureDecl::reads_base_level_only`]).
+fn base_level_texture(
+    g: &naga::GlobalVariable,
+    effect: Option<(&Effect, &Locator)>,
+    plan: &plan::Plan,
+) -> Option<String> {
+    let (e, _) = effect?;
+    let b = g.binding.as_ref()?;
+    if b.group != binding::TEXTURE_GROUP {
+        return None;
+    }
+    let (name, _) = plan
+        .units
+        .iter()
+        .find(|(_, u)| binding::texture_binding(**u) == b.binding)?;
+    e.textures
+        .get(name)
+        .filter(|t| t.reads_base_level_only())
+        .map(|_| name.clone())
+}
+
+/// A source's name for the content hash: relative to the effect's folder, so the same effect
+/// hashes the same wherever the checkout lives.
+fn relative(p: &Path, dir: &Path) -> String {
+    let canonical = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
+    p.strip_prefix(&canonical)
+        .or_else(|_| p.strip_prefix(dir))
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|_| p.file_name().map(PathBuf::from).unwrap_or_default())
+        .display()
+        .to_string()
+}
+
+fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
