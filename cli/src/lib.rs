@@ -267,6 +267,7 @@ fn compile_all(
         deny_warnings: args.deny_warnings,
         access: access.clone(),
         strict_uniformity: args.strict_uniformity,
+        ..Options::default()
     };
     let mut failed = 0;
     let mut unchanged = 0;

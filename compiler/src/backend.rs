@@ -77,6 +77,8 @@ pub struct Compiled {
 /// One compiled stage: what the lints, reflection and the output files need of it.
 pub struct CompiledStage {
     pub stage: Stage,
+    /// Its entry point's name (`main` for GLSL).
+    pub entry: String,
     /// naga's module and validation info, and the target texts.
     pub out: Compiled,
     /// For a GLSL stage: the legalized GLSL 450 naga read, with its line map to the user's text.
@@ -180,6 +182,19 @@ pub fn compile(
     file: usize,
 ) -> Result<Compiled, Vec<Diagnostic>> {
     let info = validate(&module, printed, file)?;
+    emit_located(module, info, stage, targets, printed, file)
+}
+
+/// Writes the targets of a validated module, an extra target's failure placed at the call it
+/// stops on.
+pub fn emit_located(
+    module: Module,
+    info: ModuleInfo,
+    stage: Stage,
+    targets: Targets,
+    printed: Option<&Printed>,
+    file: usize,
+) -> Result<Compiled, Vec<Diagnostic>> {
     if !(targets.glsl || targets.msl || targets.hlsl) {
         return emit(module, info, stage, targets);
     }
@@ -350,9 +365,15 @@ pub fn emit(
         }
     }
 
+    // The stage's entry point (`main` for GLSL; a WGSL or SPIR-V stage keeps its own name).
+    let entry = module
+        .entry_points
+        .iter()
+        .find(|e| e.stage == stage.naga())
+        .map_or_else(|| "main".to_string(), |e| e.name.clone());
     let pipeline = naga::back::spv::PipelineOptions {
         shader_stage: stage.naga(),
-        entry_point: "main".into(),
+        entry_point: entry.clone(),
     };
     let spirv = naga::back::spv::write_vec(&module, &info, &spirv_options(), Some(&pipeline))
         .map_err(|e| internal("SPIR-V", &e))?;
@@ -376,7 +397,7 @@ pub fn emit(
             };
             let pipeline = naga::back::glsl::PipelineOptions {
                 shader_stage: stage.naga(),
-                entry_point: "main".into(),
+                entry_point: entry.clone(),
                 multiview: None,
             };
             let mut w = naga::back::glsl::Writer::new(
@@ -394,7 +415,7 @@ pub fn emit(
     }
     if targets.msl {
         let pipeline = naga::back::msl::PipelineOptions {
-            entry_point: Some((stage.naga(), "main".into())),
+            entry_point: Some((stage.naga(), entry.clone())),
             ..Default::default()
         };
         let (text, _) = naga::back::msl::write_string(
@@ -415,7 +436,7 @@ pub fn emit(
         let mut out = String::new();
         let options = naga::back::hlsl::Options::default();
         let pipeline = naga::back::hlsl::PipelineOptions {
-            entry_point: Some((stage.naga(), "main".into())),
+            entry_point: Some((stage.naga(), entry.clone())),
         };
         let mut w = naga::back::hlsl::Writer::new(&mut out, &options, &pipeline);
         w.write(&module, &info, None)

@@ -16,9 +16,25 @@ use crate::effect::{self, Effect, Locator, StageSource};
 use crate::glsl::analyze::StageInfo;
 use crate::load::{StageInput, load_stage, read_text, stage_from_path, stage_origin};
 use crate::{
-    COMPILER_VERSION, Failure, Options, Output, backend, binding, bundle, confine, glsl, limits,
-    numeric, plan, reflect, uniformity,
+    COMPILER_VERSION, Failure, Options, Output, backend, binding, bundle, confine, glsl, layer,
+    limits, numeric, plan, reflect, uniformity,
 };
+
+/// A stage described for the plan, waiting for it.
+enum Described {
+    /// A GLSL stage, parsed and analyzed; legalized once the plan is made.
+    Glsl(Stage, crate::glsl::parse::Parsed),
+    /// A stage read by naga's frontend and validated, its globals claimed for the effect.
+    Ir {
+        stage: Stage,
+        module: naga::Module,
+        info: naga::valid::ModuleInfo,
+        claimed: layer::bind::Claimed,
+        /// Its entry point's name.
+        entry: String,
+        file: diag::FileId,
+    },
+}
 
 /// A source that went into the content hash: (name relative to the effect, text, the path it
 /// was read from — none for inline code).
@@ -200,30 +216,87 @@ fn compile_stages(
     single: bool,
 ) -> Result<Output, Failure> {
     let mut diags = Vec::new();
+    let strict = options.strict_uniformity
+        || effect.is_some_and(|(e, _)| e.uniformity == effect::Uniformity::Strict);
+    let the_effect = effect.map(|(e, _)| e);
 
-    // Analyze GLSL stages, their compatibility-profile built-ins made ordinary declarations.
-    let mut stages = stages;
+    // Each stage described for the plan: a GLSL stage from its syntax (its compatibility-profile
+    // built-ins made ordinary declarations first); a WGSL stage from its validated naga module.
+    let mut described: Vec<Described> = Vec::new();
     let mut infos: Vec<StageInfo> = Vec::new();
-    for (stage, input) in &mut stages {
+    for (stage, input) in stages {
         match input {
-            StageInput::Glsl(parsed) => {
-                parsed.struct_pads = glsl::layout::pad_structs(parsed);
-                let implicit = match glsl::compat::lower(parsed, *stage) {
+            StageInput::Glsl(mut parsed) => {
+                parsed.struct_pads = glsl::layout::pad_structs(&mut parsed);
+                let implicit = match glsl::compat::lower(&mut parsed, stage) {
                     Ok(i) => i,
                     Err(mut e) => {
                         diags.append(&mut e);
                         continue;
                     }
                 };
-                match glsl::analyze::analyze(parsed, *stage) {
+                match glsl::analyze::analyze(&parsed, stage) {
                     Ok(mut info) => {
                         info.implicit = implicit;
                         infos.push(info);
+                        described.push(Described::Glsl(stage, parsed));
                     }
                     Err(mut e) => diags.append(&mut e),
                 }
             }
-            StageInput::Wgsl { .. } => {}
+            StageInput::Wgsl { text, file, inputs } => {
+                for (p, t) in &inputs {
+                    hash_inputs.push((relative(p, dir), t.clone(), Some(p.clone())));
+                }
+                if inputs.is_empty() {
+                    hash_inputs.push((format!("inline {}", stage.short()), text.clone(), None));
+                }
+                let locate = |r: std::ops::Range<usize>| Some(diag::Span::new(file, r));
+                let base_level_only =
+                    |g: &naga::GlobalVariable| base_level_texture(g, effect, None);
+                let prepared = backend::parse_wgsl(&text, file).and_then(|mut m| {
+                    let wanted = the_effect.and_then(|e| e.entry_points.of(stage));
+                    let entry = layer::entry::select(&mut m, stage, wanted, Some(file))?;
+                    let policy = uniformity::Policy {
+                        stage,
+                        glsl: false,
+                        strict,
+                        base_level_only: &base_level_only,
+                        locate: &locate,
+                    };
+                    diags.extend(uniformity::apply(&mut m, &policy));
+                    if options.affine_varyings {
+                        layer::interpolation::affine(&mut m, stage);
+                    }
+                    let info = backend::validate(&m, None, file)?;
+                    Ok((m, info, entry))
+                });
+                let (module, info, entry) = match prepared {
+                    Ok(p) => p,
+                    Err(mut e) => {
+                        diags.append(&mut e);
+                        continue;
+                    }
+                };
+                let Some(facts) = layer::facts::StageFacts::read(&module, &info, 0) else {
+                    continue;
+                };
+                let text = layer::bind::Text {
+                    file: Some(file),
+                    stage,
+                };
+                let (claimed, stage_info) =
+                    layer::bind::claim(&module, &facts, the_effect, text, &mut diags);
+                infos.push(stage_info);
+                described.push(Described::Ir {
+                    stage,
+                    module,
+                    info,
+                    claimed,
+                    entry,
+                    file,
+                });
+            }
         }
     }
     if diags.iter().any(Diagnostic::is_error) {
@@ -234,9 +307,9 @@ fn compile_stages(
     }
     let info_refs: Vec<&StageInfo> = infos.iter().collect();
     let mut plan = plan::plan(effect, &info_refs, features, &mut diags);
-    let glsl_vertex = stages
+    let glsl_vertex = described
         .iter()
-        .any(|(s, i)| *s == Stage::Vertex && matches!(i, StageInput::Glsl(_)));
+        .any(|d| matches!(d, Described::Glsl(Stage::Vertex, _)));
     let clip_depth = effect
         .and_then(|(e, _)| e.clip_depth)
         .unwrap_or(if glsl_vertex {
@@ -252,26 +325,12 @@ fn compile_stages(
         });
     }
 
-    // Legalize and compile each stage.
-    let strict = options.strict_uniformity
-        || effect.is_some_and(|(e, _)| e.uniformity == effect::Uniformity::Strict);
-    let base_level_only = |g: &naga::GlobalVariable| base_level_texture(g, effect, &plan);
+    // Legalize and compile each GLSL stage; move each other stage onto the binding model.
+    let base_level_only = |g: &naga::GlobalVariable| base_level_texture(g, effect, Some(&plan));
     let mut compiled: Vec<CompiledStage> = Vec::new();
-    for (stage, input) in stages {
-        let policy = |locate: &dyn Fn(std::ops::Range<usize>) -> Option<diag::Span>,
-                      glsl: bool,
-                      m: &mut naga::Module| {
-            let policy = uniformity::Policy {
-                stage,
-                glsl,
-                strict,
-                base_level_only: &base_level_only,
-                locate,
-            };
-            uniformity::apply(m, &policy)
-        };
-        match input {
-            StageInput::Glsl(parsed) => {
+    for d in described {
+        match d {
+            Described::Glsl(stage, parsed) => {
                 for (p, t) in &parsed.inputs {
                     hash_inputs.push((relative(p, dir), t.clone(), Some(p.clone())));
                 }
@@ -291,12 +350,23 @@ fn compile_stages(
                 );
                 let locate = |r: std::ops::Range<usize>| printed.origin(r.start);
                 let result = backend::parse_glsl(&printed, stage, file).and_then(|mut m| {
-                    diags.extend(policy(&locate, true, &mut m));
+                    let policy = uniformity::Policy {
+                        stage,
+                        glsl: true,
+                        strict,
+                        base_level_only: &base_level_only,
+                        locate: &locate,
+                    };
+                    diags.extend(uniformity::apply(&mut m, &policy));
+                    if options.affine_varyings {
+                        layer::interpolation::affine(&mut m, stage);
+                    }
                     backend::compile(m, stage, options.targets, Some(&printed), file)
                 });
                 match result {
                     Ok(out) => compiled.push(CompiledStage {
                         stage,
+                        entry: "main".into(),
                         out,
                         legalized: Some(printed),
                         file,
@@ -305,25 +375,24 @@ fn compile_stages(
                     Err(mut e) => diags.append(&mut e),
                 }
             }
-            StageInput::Wgsl { text, file, inputs } => {
-                for (p, t) in &inputs {
-                    hash_inputs.push((relative(p, dir), t.clone(), Some(p.clone())));
-                }
-                if inputs.is_empty() {
-                    hash_inputs.push((format!("inline {}", stage.short()), text.clone(), None));
-                }
-                let locate = |r: std::ops::Range<usize>| Some(diag::Span::new(file, r));
-                let result = backend::parse_wgsl(&text, file).and_then(|mut m| {
-                    diags.extend(policy(&locate, false, &mut m));
-                    backend::compile(m, stage, options.targets, None, file)
-                });
-                match result {
+            Described::Ir {
+                stage,
+                mut module,
+                info,
+                claimed,
+                entry,
+                file,
+            } => {
+                layer::bind::remap(&mut module, &claimed, &plan.units);
+                let renames = claimed.renames(&module);
+                match backend::emit_located(module, info, stage, options.targets, None, file) {
                     Ok(out) => compiled.push(CompiledStage {
                         stage,
+                        entry,
                         out,
                         legalized: None,
                         file,
-                        renames: None,
+                        renames: Some(renames),
                     }),
                     Err(mut e) => diags.append(&mut e),
                 }
@@ -380,7 +449,13 @@ fn compile_stages(
         }
     };
     let mut shaders = Vec::new();
-    for CompiledStage { stage, out: c, .. } in &compiled {
+    for CompiledStage {
+        stage,
+        out: c,
+        entry,
+        ..
+    } in &compiled
+    {
         let wgsl = file_name(*stage, "wgsl");
         let spirv = file_name(*stage, "spv");
         if options.targets.wgsl {
@@ -397,7 +472,7 @@ fn compile_stages(
         }
         shaders.push(bundle::Shader {
             stage: *stage,
-            entry_point: "main".into(),
+            entry_point: entry.clone(),
             wgsl,
             spirv,
         });
@@ -455,25 +530,32 @@ fn compile_stages(
 }
 
 /// The name of the effect texture bound at `g`, if its sampler reads only the base level (see
-/// [`effect::TextureDecl::reads_base_level_only`]).
+/// [`effect::TextureDecl::reads_base_level_only`]). With a plan, `g` is found by its binding (a
+/// legalized GLSL stage); without, by its name (a stage not yet on the binding model).
 fn base_level_texture(
     g: &naga::GlobalVariable,
     effect: Option<(&Effect, &Locator)>,
-    plan: &plan::Plan,
+    plan: Option<&plan::Plan>,
 ) -> Option<String> {
     let (e, _) = effect?;
-    let b = g.binding.as_ref()?;
-    if b.group != binding::TEXTURE_GROUP {
-        return None;
-    }
-    let (name, _) = plan
-        .units
-        .iter()
-        .find(|(_, u)| binding::texture_binding(**u) == b.binding)?;
+    let name = match plan {
+        Some(plan) => {
+            let b = g.binding.as_ref()?;
+            if b.group != binding::TEXTURE_GROUP {
+                return None;
+            }
+            let (name, _) = plan
+                .units
+                .iter()
+                .find(|(_, u)| binding::texture_binding(**u) == b.binding)?;
+            name.clone()
+        }
+        None => layer::bind::owner(g.name.as_deref()?, Some(e), false)?,
+    };
     e.textures
-        .get(name)
+        .get(&name)
         .filter(|t| t.reads_base_level_only())
-        .map(|_| name.clone())
+        .map(|_| name)
 }
 
 /// A source's name for the content hash: relative to the effect's folder, so the same effect

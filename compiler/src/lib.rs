@@ -22,6 +22,7 @@ mod driver;
 pub mod effect;
 pub mod glsl;
 mod ir;
+pub mod layer;
 pub mod limits;
 mod load;
 pub mod numeric;
@@ -53,6 +54,13 @@ impl Stage {
             Stage::Fragment => "frag",
         }
     }
+    /// The name used in messages (`the vertex stage`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Stage::Vertex => "vertex",
+            Stage::Fragment => "fragment",
+        }
+    }
     pub fn naga(self) -> naga::ShaderStage {
         match self {
             Stage::Vertex => naga::ShaderStage::Vertex,
@@ -76,6 +84,9 @@ pub struct Options {
     pub access: confine::Access,
     /// A derivative operation in non-uniform control flow is an error, whatever the effect says.
     pub strict_uniformity: bool,
+    /// Every float varying interpolated without perspective correction (`noperspective`, WGSL's
+    /// `@interpolate(linear)`): the accuracy ladder's affine rung.
+    pub affine_varyings: bool,
 }
 
 /// A successful compile: the files to write and what they describe.

@@ -354,10 +354,10 @@ fn units_from_effect(
                         format!(
                             "texture `{name}` is declared {:?} but the shader samples it as `{}`",
                             t.kind,
-                            s.ty.glsl()
+                            s.type_text()
                         ),
                     )
-                    .with_primary(s.span.clone(), format!("a `{}`", s.ty.glsl()))
+                    .with_primary(s.span.clone(), format!("a `{}`", s.type_text()))
                     .with_secondary(
                         loc.first(&[&format!("{key}/kind"), &key]),
                         format!("declared {:?}", t.kind),
@@ -462,18 +462,37 @@ fn separate_on_unit(
 }
 
 fn interface(v: &StageInfo, f: &StageInfo, diags: &mut Vec<Diagnostic>) {
+    // GLSL links varyings by name; WGSL and SPIR-V by location.
+    let by_location = v.links_by_location && f.links_by_location;
     for input in &f.inputs {
-        match v.outputs.iter().find(|o| o.name == input.name) {
+        let out = v.outputs.iter().find(|o| {
+            if by_location {
+                o.location == input.location
+            } else {
+                o.name == input.name
+            }
+        });
+        match out {
             None => diags.push(
                 Diagnostic::error(
                     Code::VaryingNotWritten,
-                    format!(
-                        "the fragment input `{}` is not written by the vertex stage",
-                        input.name
-                    ),
+                    match (by_location, input.location) {
+                        (true, Some(l)) => format!(
+                            "the fragment input `{}` (location {l}) is not written by the vertex stage",
+                            input.name
+                        ),
+                        _ => format!(
+                            "the fragment input `{}` is not written by the vertex stage",
+                            input.name
+                        ),
+                    },
                 )
                 .with_primary(input.span.clone(), "read here")
-                .with_note("varyings are matched by name"),
+                .with_note(if by_location {
+                    "varyings are matched by location"
+                } else {
+                    "varyings are matched by name"
+                }),
             ),
             Some(out) => {
                 if out.ty != input.ty || out.array != input.array {

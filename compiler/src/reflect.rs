@@ -118,12 +118,14 @@ pub fn reflect(
         });
     }
 
-    // The uniform block, as naga laid it out.
-    let mut uniform_block = None;
+    // The uniform block, as naga laid it out: one buffer every stage reads its part of.
+    let mut uniform_block: Option<UniformBlock> = None;
     for c in compiled {
         if let Some(b) = uniform_layout(&c.out.module, effect, plan, infos, &renames) {
-            uniform_block = Some(b);
-            break;
+            uniform_block = Some(match uniform_block {
+                None => b,
+                Some(shared) => merge_blocks(shared, b, c.stage, diags),
+            });
         }
     }
 
@@ -219,6 +221,61 @@ pub fn reflect(
         vertex_inputs,
         varyings,
     }
+}
+
+/// Adds a stage's view of the uniform block to the shared one. Stages written apart (WGSL,
+/// SPIR-V) must agree where they overlap: a member of one name at one offset with one type.
+fn merge_blocks(
+    mut shared: UniformBlock,
+    stage: UniformBlock,
+    which: Stage,
+    diags: &mut Vec<Diagnostic>,
+) -> UniformBlock {
+    for m in stage.members {
+        let end = m.offset + m.size;
+        if let Some(same) = shared.members.iter().find(|s| s.name == m.name) {
+            if same.offset != m.offset || same.ty != m.ty || same.array != m.array {
+                diags.push(Diagnostic::error(
+                    Code::UniformTwoTypes,
+                    format!(
+                        "the uniform `{}` is `{}` at byte {} for the {} stage but `{}` at byte {} for the other",
+                        m.name,
+                        m.ty,
+                        m.offset,
+                        which.name(),
+                        same.ty,
+                        same.offset
+                    ),
+                )
+                .with_note("the stages share one uniform buffer: declare the members in the same order with the same types"));
+            }
+            continue;
+        }
+        if let Some(other) = shared
+            .members
+            .iter()
+            .find(|s| s.offset < end && m.offset < s.offset + s.size)
+        {
+            diags.push(Diagnostic::error(
+                Code::UniformTwoTypes,
+                format!(
+                    "the uniform `{}` of the {} stage (bytes {}..{end}) overlaps `{}` (bytes {}..{}) of the other",
+                    m.name,
+                    which.name(),
+                    m.offset,
+                    other.name,
+                    other.offset,
+                    other.offset + other.size
+                ),
+            )
+            .with_note("the stages share one uniform buffer: declare the members in the same order with the same types"));
+            continue;
+        }
+        shared.members.push(m);
+    }
+    shared.members.sort_by_key(|m| m.offset);
+    shared.size = shared.size.max(stage.size);
+    shared
 }
 
 fn uniform_layout(
@@ -368,7 +425,9 @@ fn flatten(
             };
             out.push(UniformMember {
                 name,
-                ty: declared_ty.unwrap_or_else(|| type_name(&module.types[element].inner)),
+                ty: declared_ty.unwrap_or_else(|| {
+                    crate::layer::facts::glsl_type_name(&module.types[element].inner)
+                }),
                 offset,
                 size: layouter[ty].size,
                 array,
@@ -376,34 +435,6 @@ fn flatten(
                 default,
             });
         }
-    }
-}
-
-/// A GLSL name for a naga type.
-fn type_name(t: &TypeInner) -> String {
-    let prefix = |s: &naga::Scalar| match s.kind {
-        naga::ScalarKind::Sint => "i",
-        naga::ScalarKind::Uint => "u",
-        naga::ScalarKind::Bool => "b",
-        naga::ScalarKind::Float if s.width == 8 => "d",
-        _ => "",
-    };
-    match t {
-        TypeInner::Scalar(s) => match s.kind {
-            naga::ScalarKind::Sint => "int".into(),
-            naga::ScalarKind::Uint => "uint".into(),
-            naga::ScalarKind::Bool => "bool".into(),
-            _ => "float".into(),
-        },
-        TypeInner::Vector { size, scalar } => format!("{}vec{}", prefix(scalar), *size as u8),
-        TypeInner::Matrix { columns, rows, .. } => {
-            if columns == rows {
-                format!("mat{}", *columns as u8)
-            } else {
-                format!("mat{}x{}", *columns as u8, *rows as u8)
-            }
-        }
-        _ => "struct".into(),
     }
 }
 

@@ -69,6 +69,7 @@ codes! {
     UnknownStage = "E0003", Input, "a single shader's stage cannot be told from its file name";
     NoSuchStage = "E0004", Input, "a geometry, tessellation or compute shader";
     WrongStageFile = "E0005", Input, "a stage file named like the other stage";
+    NoEntryPoint = "E0006", Input, "a WGSL or SPIR-V stage with no entry point of its stage, several and none chosen (`entry_points`), or the chosen one missing";
     Syntax = "E0010", Input, "GLSL syntax or preprocessor error (unterminated `#if` too)";
     TooLarge = "E0011", Input, "a file over its size limit";
     Limit = "E0012", Input, "a limit exceeded: nesting, tokens, a macro's expansion, `#include` expansions";
@@ -92,6 +93,7 @@ codes! {
     StructTwoDefinitions = "E0142", Effect, "a struct defined differently in the two stages";
     UniformsTooLarge = "E0143", Effect, "uniforms larger than WebGPU's guaranteed 64 KiB uniform buffer";
     TooManyUniforms = "E0144", Effect, "more than 1024 loose uniforms (MAX_UNIFORMS; an array or struct counts as one)";
+    UniformBuffers = "E0145", Effect, "a WGSL or SPIR-V stage whose uniforms are not one uniform buffer of struct type (an effect's uniforms share one block)";
     UnknownFeature = "E0150", Effect, "a texture or uniform in the effect file names a feature the effect does not have";
     NoSuchFeature = "E0151", Effect, "a feature asked for on the command line that the effect does not have";
     ArraySize = "E0203", Unsupported, "an array size of a uniform or varying that is not a positive integer constant expression";

@@ -46,6 +46,32 @@ pub struct Effect {
     /// stage, WebGPU's for a WGSL one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub clip_depth: Option<ClipDepth>,
+    /// The entry point of a WGSL or SPIR-V stage whose module holds several of its stage.
+    #[serde(default, skip_serializing_if = "EntryPoints::is_empty")]
+    pub entry_points: EntryPoints,
+}
+
+/// Entry point names, by stage.
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct EntryPoints {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vertex: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fragment: Option<String>,
+}
+
+impl EntryPoints {
+    pub fn is_empty(&self) -> bool {
+        self.vertex.is_none() && self.fragment.is_none()
+    }
+
+    pub fn of(&self, stage: crate::Stage) -> Option<&str> {
+        match stage {
+            crate::Stage::Vertex => self.vertex.as_deref(),
+            crate::Stage::Fragment => self.fragment.as_deref(),
+        }
+    }
 }
 
 /// The depth range of clip space that a vertex stage writes and its projection uniforms hold.
@@ -104,6 +130,26 @@ pub struct TextureDecl {
     /// Present only in variants with this feature enabled (`"!NAME"`: disabled).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub feature: Option<String>,
+    /// The globals a WGSL or SPIR-V stage binds this texture with, when they are not called
+    /// `NAME_texture` and `NAME_sampler`.
+    #[serde(default, skip_serializing_if = "TextureNames::is_empty")]
+    pub names: TextureNames,
+}
+
+/// A texture's global variables in a WGSL or SPIR-V stage.
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TextureNames {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub texture: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sampler: Option<String>,
+}
+
+impl TextureNames {
+    pub fn is_empty(&self) -> bool {
+        self.texture.is_none() && self.sampler.is_none()
+    }
 }
 
 /// Whether an entry tagged `feature` (`"NAME"` or `"!NAME"`) is present with these features.

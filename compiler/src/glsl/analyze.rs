@@ -75,6 +75,19 @@ impl SamplerType {
             SamplerType::Sampler2DArrayShadow => K::Depth2DArray,
         }
     }
+
+    /// The combined sampler type that samples an effect kind.
+    pub fn of_kind(kind: crate::effect::TextureKind) -> SamplerType {
+        use crate::effect::TextureKind as K;
+        match kind {
+            K::Tex2D => SamplerType::Sampler2D,
+            K::Cube => SamplerType::SamplerCube,
+            K::Tex2DArray => SamplerType::Sampler2DArray,
+            K::Depth2D => SamplerType::Sampler2DShadow,
+            K::DepthCube => SamplerType::SamplerCubeShadow,
+            K::Depth2DArray => SamplerType::Sampler2DArrayShadow,
+        }
+    }
 }
 
 /// A combined sampler uniform (`uniform sampler2D diffuse;`, or `material.diffuse` in a struct).
@@ -83,7 +96,19 @@ pub struct SamplerDecl {
     /// The name as the application knows it (`glGetUniformLocation`).
     pub name: String,
     pub ty: SamplerType,
+    /// The texture's type as a WGSL or SPIR-V stage writes it (`texture_cube<f32>`), for
+    /// messages; `None` in GLSL, where `ty` is what was written.
+    pub written: Option<String>,
     pub span: Option<Span>,
+}
+
+impl SamplerDecl {
+    /// The type as the stage's language writes it.
+    pub fn type_text(&self) -> String {
+        self.written
+            .clone()
+            .unwrap_or_else(|| self.ty.glsl().to_string())
+    }
 }
 
 /// A loose (non-opaque) uniform, headed for the shared uniform block.
@@ -139,6 +164,31 @@ pub struct StageInfo {
     pub pairs: Vec<(String, String)>,
     /// Semantics the compatibility profile implies for the globals [`super::compat`] declared.
     pub implicit: BTreeMap<String, super::compat::Implicit>,
+    /// Varyings link with the other stage by location (WGSL, SPIR-V), not by name (GLSL).
+    pub links_by_location: bool,
+}
+
+impl StageInfo {
+    /// A stage with no declarations yet.
+    pub fn described(stage: Stage, version: Version) -> StageInfo {
+        StageInfo {
+            stage,
+            version,
+            samplers: Vec::new(),
+            uniforms: Vec::new(),
+            structs: BTreeMap::new(),
+            inputs: Vec::new(),
+            outputs: Vec::new(),
+            uses_frag_color: false,
+            frag_data: BTreeSet::new(),
+            functions: BTreeSet::new(),
+            struct_fields: BTreeMap::new(),
+            separate: Vec::new(),
+            pairs: Vec::new(),
+            implicit: BTreeMap::new(),
+            links_by_location: false,
+        }
+    }
 }
 
 /// A Vulkan-GLSL texture or sampler declared on its own:
@@ -355,20 +405,8 @@ pub fn array_len(
 /// buffers, matrix-typed or unsized varyings), with their spans.
 pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnostic>> {
     let mut info = StageInfo {
-        stage,
-        version: parsed.version,
-        samplers: Vec::new(),
-        uniforms: Vec::new(),
-        structs: BTreeMap::new(),
-        inputs: Vec::new(),
-        outputs: Vec::new(),
-        uses_frag_color: false,
-        frag_data: BTreeSet::new(),
-        functions: BTreeSet::new(),
-        struct_fields: BTreeMap::new(),
-        separate: Vec::new(),
         pairs: sampler_pairs(&parsed.unit),
-        implicit: BTreeMap::new(),
+        ..StageInfo::described(stage, parsed.version)
     };
     let mut errors = Vec::new();
     let shapes = struct_shapes(&parsed.unit);
@@ -524,7 +562,12 @@ fn analyze_list(
                         )
                         .with_primary(span, "an array of samplers"));
                     }
-                    info.samplers.push(SamplerDecl { name, ty: t, span });
+                    info.samplers.push(SamplerDecl {
+                        name,
+                        ty: t,
+                        written: None,
+                        span,
+                    });
                     continue;
                 }
                 let struct_name = match &**ty {
@@ -545,6 +588,7 @@ fn analyze_list(
                         info.samplers.push(SamplerDecl {
                             name: format!("{name}.{field}"),
                             ty: *t,
+                            written: None,
                             span: span.clone(),
                         });
                     }

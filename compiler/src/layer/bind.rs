@@ -1,0 +1,331 @@
+//! A WGSL or SPIR-V stage's resources matched to the effect and moved onto the binding model.
+//!
+//! A texture global belongs to the effect texture that names it (`names: (texture: "…")`) or,
+//! by the convention effectc itself writes, to `NAME` when it is called `NAME_texture`. A
+//! sampler belongs to the effect texture that names it, to `NAME` when it is called
+//! `NAME_sampler`, or else to the texture it samples. The stage's one uniform buffer is the
+//! shared block. [`claim`] reports what belongs to nothing and describes the stage to the plan
+//! in the terms every language shares; [`remap`] then moves the globals to their unit's slots,
+//! as the GLSL legalizer writes them.
+
+use std::collections::BTreeMap;
+
+use naga::{GlobalVariable, Handle, Module, ResourceBinding, TypeInner};
+
+use super::facts::{StageFacts, array_of, glsl_type_name};
+use crate::binding::{
+    TEXTURE_GROUP, UNIFORM_BINDING, UNIFORM_GROUP, sampler_binding, texture_binding,
+};
+use crate::diag::{Code, Diagnostic, FileId, Span};
+use crate::effect::{Effect, TextureKind};
+use crate::glsl::analyze::{SamplerDecl, SamplerType, StageInfo, UniformDecl, Varying};
+use crate::glsl::parse::Version;
+
+/// A stage's globals, by the effect texture they belong to.
+#[derive(Clone, Debug, Default)]
+pub struct Claimed {
+    /// Effect texture → (its texture global, its sampler global).
+    pub textures: BTreeMap<
+        String,
+        (
+            Option<Handle<GlobalVariable>>,
+            Option<Handle<GlobalVariable>>,
+        ),
+    >,
+    /// The uniform buffer that is the shared block.
+    pub uniforms: Option<Handle<GlobalVariable>>,
+}
+
+/// Where a stage's text is, for spans: a file (WGSL), or none (SPIR-V has no text).
+#[derive(Clone, Copy, Debug)]
+pub struct Text {
+    pub file: Option<FileId>,
+    /// How the stage is named in messages: `the fragment stage`.
+    pub stage: crate::Stage,
+}
+
+impl Text {
+    fn span(&self, r: &Option<std::ops::Range<usize>>) -> Option<Span> {
+        Some(Span::new(self.file?, r.clone()?))
+    }
+}
+
+/// The effect texture `var` belongs to, by name: the effect's `names`, or `NAME_texture` /
+/// `NAME_sampler` (`suffix`). Without an effect, the convention alone, or the name itself.
+pub fn owner(var: &str, effect: Option<&Effect>, sampler: bool) -> Option<String> {
+    let suffix = if sampler { "_sampler" } else { "_texture" };
+    match effect {
+        Some(e) => e
+            .textures
+            .iter()
+            .find(|(n, t)| {
+                let named = if sampler {
+                    t.names.sampler.as_deref()
+                } else {
+                    t.names.texture.as_deref()
+                };
+                match named {
+                    Some(given) => given == var,
+                    None => var.strip_suffix(suffix) == Some(n.as_str()),
+                }
+            })
+            .map(|(n, _)| n.clone()),
+        None => Some(var.strip_suffix(suffix).unwrap_or(var).to_string()),
+    }
+}
+
+/// Claims the stage's globals for the effect's textures and the shared block, and describes
+/// the stage for the plan. Errors go to `diags`.
+pub fn claim(
+    module: &Module,
+    facts: &StageFacts,
+    effect: Option<&Effect>,
+    text: Text,
+    diags: &mut Vec<Diagnostic>,
+) -> (Claimed, StageInfo) {
+    let mut claimed = Claimed::default();
+    let mut info = StageInfo::described(
+        text.stage,
+        Version {
+            number: 450,
+            es: false,
+        },
+    );
+    info.links_by_location = true;
+    let stage = text.stage.name();
+
+    for t in facts
+        .textures
+        .iter()
+        .filter(|t| facts.used.contains(&t.handle))
+    {
+        let Some(name) = owner(&t.name, effect, false) else {
+            diags.push(
+                Diagnostic::error(
+                    Code::SamplerWithoutTexture,
+                    format!(
+                        "the texture `{}` of the {stage} stage has no texture in the effect file",
+                        t.name
+                    ),
+                )
+                .with_primary(text.span(&t.span), "declared here")
+                .with_note(no_owner_note(&t.name, "_texture")),
+            );
+            continue;
+        };
+        let Some(kind) = t.kind else {
+            diags.push(
+                Diagnostic::error(
+                    Code::SamplerType,
+                    format!(
+                        "the texture `{}` of the {stage} stage is a `{}`, which no effect texture kind holds",
+                        t.name, t.written
+                    ),
+                )
+                .with_primary(text.span(&t.span), "this type")
+                .with_note("effects bind Tex2D, Cube, Tex2DArray and the depth kinds (texture_2d<f32>, texture_cube<f32>, texture_2d_array<f32>, texture_depth_*)"),
+            );
+            continue;
+        };
+        claimed.textures.entry(name.clone()).or_default().0 = Some(t.handle);
+        info.samplers.push(SamplerDecl {
+            name,
+            ty: SamplerType::of_kind(kind),
+            written: Some(t.written.clone()),
+            span: text.span(&t.span),
+        });
+    }
+
+    for s in facts
+        .samplers
+        .iter()
+        .filter(|s| facts.used.contains(&s.handle))
+    {
+        // By name, else by the textures it samples.
+        let by_name = owner(&s.name, effect, true)
+            .filter(|n| effect.is_some() || claimed.textures.contains_key(n));
+        let owners: Vec<String> = match by_name {
+            Some(n) => vec![n],
+            None => {
+                let mut v: Vec<String> = facts
+                    .sampled
+                    .iter()
+                    .filter(|(_, smp)| *smp == s.handle)
+                    .filter_map(|(tex, _)| {
+                        claimed
+                            .textures
+                            .iter()
+                            .find(|(_, (t, _))| *t == Some(*tex))
+                            .map(|(n, _)| n.clone())
+                    })
+                    .collect();
+                v.dedup();
+                v
+            }
+        };
+        match owners.as_slice() {
+            [] => diags.push(
+                Diagnostic::error(
+                    Code::SamplerWithoutTexture,
+                    format!(
+                        "the sampler `{}` of the {stage} stage has no texture in the effect file",
+                        s.name
+                    ),
+                )
+                .with_primary(text.span(&s.span), "declared here")
+                .with_note(no_owner_note(&s.name, "_sampler")),
+            ),
+            [one] => {
+                let entry = claimed.textures.entry(one.clone()).or_default();
+                entry.1 = Some(s.handle);
+                let kind = info
+                    .samplers
+                    .iter()
+                    .find(|d| &d.name == one)
+                    .map(|d| d.ty.kind());
+                if let Some(kind) = kind
+                    && kind.is_depth() != s.comparison
+                {
+                    diags.push(
+                        Diagnostic::error(
+                            Code::KindMismatch,
+                            if s.comparison {
+                                format!("texture `{one}` is a {kind:?} texture but the {stage} stage samples it with the comparison sampler `{}`", s.name)
+                            } else {
+                                format!("texture `{one}` is a depth texture but the {stage} stage samples it with `{}`, which is no `sampler_comparison`", s.name)
+                            },
+                        )
+                        .with_primary(text.span(&s.span), "this sampler")
+                        .with_note("depth kinds are sampled with a comparison (sampler_comparison, textureSampleCompare); the others with a plain sampler"),
+                    );
+                }
+            }
+            _ => diags.push(
+                Diagnostic::error(
+                    Code::SamplerOnTwoUnits,
+                    format!(
+                        "the sampler `{}` of the {stage} stage samples the textures {}",
+                        s.name,
+                        owners
+                            .iter()
+                            .map(|n| format!("`{n}`"))
+                            .collect::<Vec<_>>()
+                            .join(" and ")
+                    ),
+                )
+                .with_primary(text.span(&s.span), "this sampler")
+                .with_note(
+                    "each texture unit has its own sampler state: declare one sampler per texture",
+                ),
+            ),
+        }
+    }
+
+    // The uniforms: one buffer of struct type, the shared block.
+    let used: Vec<_> = facts
+        .uniforms
+        .iter()
+        .filter(|u| facts.used.contains(&u.handle))
+        .collect();
+    if let [u] = used.as_slice()
+        && let TypeInner::Struct { members, .. } =
+            &module.types[module.global_variables[u.handle].ty].inner
+    {
+        claimed.uniforms = Some(u.handle);
+        for m in members {
+            let (element, array) = match array_of(&module.types[m.ty].inner) {
+                Some((base, n)) => (base, Some(n)),
+                None => (m.ty, None),
+            };
+            info.uniforms.push(UniformDecl {
+                name: m.name.clone().unwrap_or_default(),
+                ty: glsl_type_name(&module.types[element].inner),
+                array,
+                struct_name: None,
+                default: None,
+                span: text.span(&u.span),
+            });
+        }
+    } else if let Some(u) = used.first() {
+        diags.push(
+            Diagnostic::error(
+                Code::UniformBuffers,
+                format!(
+                    "the {stage} stage has {} uniform buffer{}; an effect's uniforms are one buffer of struct type",
+                    used.len(),
+                    if used.len() == 1 { " that is not a struct" } else { "s" }
+                ),
+            )
+            .with_primary(text.span(&u.span), "a uniform buffer")
+            .with_note("declare one `var<uniform>` of a struct holding every uniform; the effect names its members"),
+        );
+    }
+
+    let varying = |v: &super::facts::IoVar| Varying {
+        name: v.name.clone(),
+        ty: v.ty.clone(),
+        array: None,
+        interpolation: v.interpolation.clone(),
+        location: Some(v.location),
+        span: None,
+    };
+    info.inputs = facts.inputs.iter().map(varying).collect();
+    info.outputs = facts.outputs.iter().map(varying).collect();
+    (claimed, info)
+}
+
+impl Claimed {
+    /// The claimed globals' names, as the GLSL legalizer reports its renames (reflection reads
+    /// which stages sample each texture from them).
+    pub fn renames(&self, module: &Module) -> crate::glsl::rewrite::Renames {
+        let name = |h: &Option<Handle<GlobalVariable>>| {
+            h.and_then(|h| module.global_variables[h].name.clone())
+                .unwrap_or_default()
+        };
+        crate::glsl::rewrite::Renames {
+            samplers: self
+                .textures
+                .iter()
+                .map(|(n, (t, s))| (n.clone(), (name(t), name(s))))
+                .collect(),
+            ..Default::default()
+        }
+    }
+}
+
+fn no_owner_note(var: &str, suffix: &str) -> String {
+    let base = var.strip_suffix(suffix).unwrap_or(var);
+    format!(
+        "name it `{base}{suffix}` for the effect texture `{base}`, or give that texture `names: (texture: \"…\", sampler: \"…\")`"
+    )
+}
+
+/// Moves the claimed globals to the binding model: each texture and sampler to its unit's slots
+/// (`units`: effect texture → unit), the uniform buffer to the shared block's.
+pub fn remap(module: &mut Module, claimed: &Claimed, units: &BTreeMap<String, u32>) {
+    let mut set = |h: Handle<GlobalVariable>, group: u32, binding: u32| {
+        module.global_variables[h].binding = Some(ResourceBinding { group, binding });
+    };
+    for (name, (tex, smp)) in &claimed.textures {
+        let Some(unit) = units.get(name) else {
+            continue;
+        };
+        if let Some(t) = tex {
+            set(*t, TEXTURE_GROUP, texture_binding(*unit));
+        }
+        if let Some(s) = smp {
+            set(*s, TEXTURE_GROUP, sampler_binding(*unit));
+        }
+    }
+    if let Some(u) = claimed.uniforms {
+        set(u, UNIFORM_GROUP, UNIFORM_BINDING);
+    }
+}
+
+/// The kind of a texture global claimed for `name`.
+pub fn kind_of(info: &StageInfo, name: &str) -> Option<TextureKind> {
+    info.samplers
+        .iter()
+        .find(|d| d.name == name)
+        .map(|d| d.ty.kind())
+}

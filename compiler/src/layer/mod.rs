@@ -1,0 +1,15 @@
+//! The effect layer on naga's IR: what every stage is read for and changed in after its
+//! frontend, whatever its language (GLSL legalized, WGSL, SPIR-V).
+//!
+//! - [`entry`]: the stage's entry point chosen in a module that holds several;
+//! - [`facts`]: a stage's textures, samplers, uniform buffers and entry-point inputs and outputs,
+//!   read from the module and its validation info;
+//! - [`bind`]: a non-GLSL stage's textures and samplers matched to the effect's units (by the
+//!   names the effect gives, or `NAME_texture`/`NAME_sampler`) and moved onto the binding model;
+//! - [`interpolation`]: varyings interpolated without perspective correction (the accuracy
+//!   ladder's affine rung), on the IR.
+
+pub mod bind;
+pub mod entry;
+pub mod facts;
+pub mod interpolation;
