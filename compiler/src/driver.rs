@@ -25,15 +25,18 @@ enum Described {
     /// A GLSL stage, parsed and analyzed; legalized once the plan is made.
     Glsl(Stage, crate::glsl::parse::Parsed),
     /// A stage read by naga's frontend and validated, its globals claimed for the effect.
-    Ir {
-        stage: Stage,
-        module: naga::Module,
-        info: naga::valid::ModuleInfo,
-        claimed: layer::bind::Claimed,
-        /// Its entry point's name.
-        entry: String,
-        file: diag::FileId,
-    },
+    Ir(Box<IrStage>),
+}
+
+/// A stage read by naga's frontend and validated, its globals claimed for the effect.
+struct IrStage {
+    stage: Stage,
+    module: naga::Module,
+    info: naga::valid::ModuleInfo,
+    claimed: layer::bind::Claimed,
+    /// Its entry point's name.
+    entry: String,
+    file: diag::FileId,
 }
 
 /// A source that went into the content hash: (name relative to the effect, text, the path it
@@ -219,6 +222,7 @@ fn compile_stages(
     let strict = options.strict_uniformity
         || effect.is_some_and(|(e, _)| e.uniformity == effect::Uniformity::Strict);
     let the_effect = effect.map(|(e, _)| e);
+    let no_features = std::collections::BTreeMap::new();
 
     // Each stage described for the plan: a GLSL stage from its syntax (its compatibility-profile
     // built-ins made ordinary declarations first); a WGSL stage from its validated naga module.
@@ -269,6 +273,14 @@ fn compile_stages(
                         layer::interpolation::affine(&mut m, stage);
                     }
                     let info = backend::validate(&m, None, file)?;
+                    let (m, info) = layer::features::specialize(
+                        m,
+                        info,
+                        the_effect.map_or(&no_features, |e| &e.features),
+                        features,
+                        Some(file),
+                        |m| backend::validate(m, None, file),
+                    )?;
                     Ok((m, info, entry))
                 });
                 let (module, info, entry) = match prepared {
@@ -288,14 +300,14 @@ fn compile_stages(
                 let (claimed, stage_info) =
                     layer::bind::claim(&module, &facts, the_effect, text, &mut diags);
                 infos.push(stage_info);
-                described.push(Described::Ir {
+                described.push(Described::Ir(Box::new(IrStage {
                     stage,
                     module,
                     info,
                     claimed,
                     entry,
                     file,
-                });
+                })));
             }
         }
     }
@@ -375,14 +387,15 @@ fn compile_stages(
                     Err(mut e) => diags.append(&mut e),
                 }
             }
-            Described::Ir {
-                stage,
-                mut module,
-                info,
-                claimed,
-                entry,
-                file,
-            } => {
+            Described::Ir(ir) => {
+                let IrStage {
+                    stage,
+                    mut module,
+                    info,
+                    claimed,
+                    entry,
+                    file,
+                } = *ir;
                 layer::bind::remap(&mut module, &claimed, &plan.units);
                 let renames = claimed.renames(&module);
                 match backend::emit_located(module, info, stage, options.targets, None, file) {

@@ -19,4 +19,5 @@ mod property;
 mod render;
 mod runtime;
 mod stability;
+mod twins;
 mod uniformity;

@@ -96,6 +96,7 @@ codes! {
     UniformBuffers = "E0145", Effect, "a WGSL or SPIR-V stage whose uniforms are not one uniform buffer of struct type (an effect's uniforms share one block)";
     UnknownFeature = "E0150", Effect, "a texture or uniform in the effect file names a feature the effect does not have";
     NoSuchFeature = "E0151", Effect, "a feature asked for on the command line that the effect does not have";
+    UnsetOverride = "E0152", Effect, "a WGSL or SPIR-V `override` with no default that is no feature of the effect (effectc sets overrides only for features)";
     ArraySize = "E0203", Unsupported, "an array size of a uniform or varying that is not a positive integer constant expression";
     DynamicFragData = "E0204", Unsupported, "`gl_FragData` indexed by a value that is not a constant";
     StorageBuffer = "E0205", Unsupported, "storage buffers and shared memory";

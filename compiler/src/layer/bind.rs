@@ -21,17 +21,17 @@ use crate::effect::{Effect, TextureKind};
 use crate::glsl::analyze::{SamplerDecl, SamplerType, StageInfo, UniformDecl, Varying};
 use crate::glsl::parse::Version;
 
+/// A texture's globals in a stage: (its texture, its sampler).
+pub type Pair = (
+    Option<Handle<GlobalVariable>>,
+    Option<Handle<GlobalVariable>>,
+);
+
 /// A stage's globals, by the effect texture they belong to.
 #[derive(Clone, Debug, Default)]
 pub struct Claimed {
-    /// Effect texture → (its texture global, its sampler global).
-    pub textures: BTreeMap<
-        String,
-        (
-            Option<Handle<GlobalVariable>>,
-            Option<Handle<GlobalVariable>>,
-        ),
-    >,
+    /// Effect texture → its globals.
+    pub textures: BTreeMap<String, Pair>,
     /// The uniform buffer that is the shared block.
     pub uniforms: Option<Handle<GlobalVariable>>,
 }

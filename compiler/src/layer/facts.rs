@@ -110,7 +110,7 @@ impl StageFacts {
             }
             let name = g.name.clone().unwrap_or_default();
             let span = module.global_variables.get_span(h).to_range();
-            let binding = g.binding.clone();
+            let binding = g.binding;
             match &module.types[g.ty].inner {
                 TypeInner::Image {
                     dim,

@@ -6,10 +6,13 @@
 //!   read from the module and its validation info;
 //! - [`bind`]: a non-GLSL stage's textures and samplers matched to the effect's units (by the
 //!   names the effect gives, or `NAME_texture`/`NAME_sampler`) and moved onto the binding model;
+//! - [`features`]: the effect's features as the stage's `override` constants, the branches they
+//!   turn off dropped;
 //! - [`interpolation`]: varyings interpolated without perspective correction (the accuracy
 //!   ladder's affine rung), on the IR.
 
 pub mod bind;
 pub mod entry;
 pub mod facts;
+pub mod features;
 pub mod interpolation;
