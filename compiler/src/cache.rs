@@ -97,7 +97,7 @@ pub fn manifest(source: &Path, options: &Options, out: &Output) -> (String, Vec<
             .iter()
             .map(|(p, text)| {
                 let p = std::fs::canonicalize(p).unwrap_or_else(|_| p.clone());
-                (p, sha256(text.as_bytes()))
+                (p, sha256(text))
             })
             .collect(),
         outputs: out

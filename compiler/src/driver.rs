@@ -3,7 +3,7 @@
 //! stage legalized and compiled by naga ([`crate::backend`]), linted and reflected on the IR, and
 //! the files and the bundle assembled.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 use sha2::{Digest, Sha256};
@@ -39,9 +39,84 @@ struct IrStage {
     file: diag::FileId,
 }
 
+/// A stage's inputs and outputs named by location: (is an output, location) → name.
+type IoNames = BTreeMap<(bool, u32), String>;
+
+/// What describing a WGSL or SPIR-V stage needs of the compile.
+struct IrContext<'a> {
+    effect: Option<(&'a Effect, &'a Locator)>,
+    options: &'a Options,
+    features: &'a BTreeSet<String>,
+    strict: bool,
+}
+
+/// A stage naga has read (WGSL, SPIR-V): its entry point chosen, the uniformity policy and the
+/// options applied, validated, specialized for the features, and its globals claimed for the
+/// effect; with its description for the plan.
+fn describe_ir(
+    mut m: naga::Module,
+    stage: Stage,
+    file: diag::FileId,
+    has_text: bool,
+    io_names: &IoNames,
+    cx: &IrContext,
+    diags: &mut Vec<Diagnostic>,
+) -> Result<(IrStage, StageInfo), Vec<Diagnostic>> {
+    let the_effect = cx.effect.map(|(e, _)| e);
+    let text_file = has_text.then_some(file);
+    let wanted = the_effect.and_then(|e| e.entry_points.of(stage));
+    let entry = layer::entry::select(&mut m, stage, wanted, text_file)?;
+    let locate = |r: std::ops::Range<usize>| text_file.map(|f| diag::Span::new(f, r));
+    let base_level_only = |g: &naga::GlobalVariable| base_level_texture(g, cx.effect, None);
+    let policy = uniformity::Policy {
+        stage,
+        glsl: false,
+        strict: cx.strict,
+        base_level_only: &base_level_only,
+        locate: &locate,
+    };
+    diags.extend(uniformity::apply(&mut m, &policy));
+    if cx.options.affine_varyings {
+        layer::interpolation::affine(&mut m, stage);
+    }
+    let info = backend::validate(&m, None, file)?;
+    let no_features = BTreeMap::new();
+    let (module, info) = layer::features::specialize(
+        m,
+        info,
+        the_effect.map_or(&no_features, |e| &e.features),
+        cx.features,
+        text_file,
+        |m| backend::validate(m, None, file),
+    )?;
+    let Some(mut facts) = layer::facts::StageFacts::read(&module, &info, 0) else {
+        return Err(vec![Diagnostic::error(
+            Code::Internal,
+            format!("internal error: the {} stage lost its entry point", stage.name()),
+        )]);
+    };
+    facts.name_io(io_names);
+    let text = layer::bind::Text {
+        file: text_file,
+        stage,
+    };
+    let (claimed, stage_info) = layer::bind::claim(&module, &facts, the_effect, text, diags);
+    Ok((
+        IrStage {
+            stage,
+            module,
+            info,
+            claimed,
+            entry,
+            file,
+        },
+        stage_info,
+    ))
+}
+
 /// A source that went into the content hash: (name relative to the effect, text, the path it
 /// was read from — none for inline code).
-type HashInput = (String, String, Option<PathBuf>);
+type HashInput = (String, Vec<u8>, Option<PathBuf>);
 
 pub(crate) fn compile_effect_inner(path: &Path, options: &Options) -> Result<Output, Failure> {
     let mut sources = Sources::new();
@@ -137,7 +212,7 @@ pub(crate) fn compile_effect_inner(path: &Path, options: &Options) -> Result<Out
         });
     }
     let mut hash_inputs: Vec<HashInput> =
-        vec![(relative(path, &dir), text.clone(), Some(path.to_path_buf()))];
+        vec![(relative(path, &dir), text.clone().into_bytes(), Some(path.to_path_buf()))];
     compile_stages(
         &name,
         Some((&effect, &locator)),
@@ -161,15 +236,14 @@ pub(crate) fn compile_shader_inner(
         .file_name()
         .map(|s| s.to_string_lossy().to_string())
         .unwrap_or_else(|| "shader".into());
-    let is_wgsl = name.ends_with(".wgsl");
     let stage = match stage {
         Some(s) => s,
         None => {
-            let stem = if is_wgsl {
-                &name[..name.len() - 5]
-            } else {
-                name.as_str()
-            };
+            // `x.frag.wgsl`, `x.vert.spv`: the stage is named before the language.
+            let stem = name
+                .strip_suffix(".wgsl")
+                .or_else(|| name.strip_suffix(".spv"))
+                .unwrap_or(&name);
             match stage_from_path(Path::new(stem)) {
                 Ok(s) => s,
                 Err(d) => return Err(Failure::one(d, sources)),
@@ -221,13 +295,15 @@ fn compile_stages(
     let mut diags = Vec::new();
     let strict = options.strict_uniformity
         || effect.is_some_and(|(e, _)| e.uniformity == effect::Uniformity::Strict);
-    let the_effect = effect.map(|(e, _)| e);
-    let no_features = std::collections::BTreeMap::new();
 
     // Each stage described for the plan: a GLSL stage from its syntax (its compatibility-profile
     // built-ins made ordinary declarations first); a WGSL stage from its validated naga module.
     let mut described: Vec<Described> = Vec::new();
     let mut infos: Vec<StageInfo> = Vec::new();
+    // Stages naga reads itself (WGSL, SPIR-V): (stage, file, has text, the module and the
+    // names of its inputs and outputs by location).
+    type IrRead = Result<(naga::Module, IoNames), Vec<Diagnostic>>;
+    let mut ir_stages: Vec<(Stage, diag::FileId, bool, IrRead)> = Vec::new();
     for (stage, input) in stages {
         match input {
             StageInput::Glsl(mut parsed) => {
@@ -250,67 +326,43 @@ fn compile_stages(
             }
             StageInput::Wgsl { text, file, inputs } => {
                 for (p, t) in &inputs {
-                    hash_inputs.push((relative(p, dir), t.clone(), Some(p.clone())));
+                    hash_inputs.push((relative(p, dir), t.clone().into_bytes(), Some(p.clone())));
                 }
                 if inputs.is_empty() {
-                    hash_inputs.push((format!("inline {}", stage.short()), text.clone(), None));
+                    hash_inputs.push((
+                        format!("inline {}", stage.short()),
+                        text.clone().into_bytes(),
+                        None,
+                    ));
                 }
-                let locate = |r: std::ops::Range<usize>| Some(diag::Span::new(file, r));
-                let base_level_only =
-                    |g: &naga::GlobalVariable| base_level_texture(g, effect, None);
-                let prepared = backend::parse_wgsl(&text, file).and_then(|mut m| {
-                    let wanted = the_effect.and_then(|e| e.entry_points.of(stage));
-                    let entry = layer::entry::select(&mut m, stage, wanted, Some(file))?;
-                    let policy = uniformity::Policy {
-                        stage,
-                        glsl: false,
-                        strict,
-                        base_level_only: &base_level_only,
-                        locate: &locate,
-                    };
-                    diags.extend(uniformity::apply(&mut m, &policy));
-                    if options.affine_varyings {
-                        layer::interpolation::affine(&mut m, stage);
-                    }
-                    let info = backend::validate(&m, None, file)?;
-                    let (m, info) = layer::features::specialize(
-                        m,
-                        info,
-                        the_effect.map_or(&no_features, |e| &e.features),
-                        features,
-                        Some(file),
-                        |m| backend::validate(m, None, file),
-                    )?;
-                    Ok((m, info, entry))
-                });
-                let (module, info, entry) = match prepared {
-                    Ok(p) => p,
-                    Err(mut e) => {
-                        diags.append(&mut e);
-                        continue;
-                    }
-                };
-                let Some(facts) = layer::facts::StageFacts::read(&module, &info, 0) else {
-                    continue;
-                };
-                let text = layer::bind::Text {
-                    file: Some(file),
-                    stage,
-                };
-                let (claimed, stage_info) =
-                    layer::bind::claim(&module, &facts, the_effect, text, &mut diags);
-                infos.push(stage_info);
-                described.push(Described::Ir(Box::new(IrStage {
-                    stage,
-                    module,
-                    info,
-                    claimed,
-                    entry,
-                    file,
-                })));
+                let read = backend::parse_wgsl(&text, file);
+                ir_stages.push((stage, file, true, read.map(|m| (m, BTreeMap::new()))));
+            }
+            StageInput::Spirv { bytes, file, path } => {
+                let read = crate::spirv::read(&bytes, &format!("the {} stage", stage.name()))
+                    .map(|r| (r.module, r.io_names));
+                hash_inputs.push((relative(&path, dir), bytes, Some(path)));
+                ir_stages.push((stage, file, false, read));
             }
         }
     }
+    for (stage, file, has_text, read) in ir_stages {
+        let context = IrContext {
+            effect,
+            options,
+            features,
+            strict,
+        };
+        match read.and_then(|(m, names)| describe_ir(m, stage, file, has_text, &names, &context, &mut diags)) {
+            Ok((ir, info)) => {
+                infos.push(info);
+                described.push(Described::Ir(Box::new(ir)));
+            }
+            Err(mut e) => diags.append(&mut e),
+        }
+    }
+    // The plan reads the stages in pipeline order.
+    infos.sort_by_key(|i| i.stage);
     if diags.iter().any(Diagnostic::is_error) {
         return Err(Failure {
             diagnostics: diags,
@@ -344,7 +396,7 @@ fn compile_stages(
         match d {
             Described::Glsl(stage, parsed) => {
                 for (p, t) in &parsed.inputs {
-                    hash_inputs.push((relative(p, dir), t.clone(), Some(p.clone())));
+                    hash_inputs.push((relative(p, dir), t.clone().into_bytes(), Some(p.clone())));
                 }
                 let Some(info) = infos.iter().find(|i| i.stage == stage) else {
                     continue;
@@ -449,7 +501,7 @@ fn compile_stages(
         hasher.update(b"\0file\0");
         hasher.update(p.as_bytes());
         hasher.update(b"\0");
-        hasher.update(t.as_bytes());
+        hasher.update(t);
     }
     let content_hash = hex(&hasher.finalize());
 

@@ -28,6 +28,7 @@ mod load;
 pub mod numeric;
 pub mod plan;
 mod reflect;
+pub mod spirv;
 pub mod uniformity;
 
 use crate::diag::Code;
@@ -101,8 +102,8 @@ pub struct Output {
     pub legalized: Vec<(Stage, String)>,
     pub warnings: Vec<Diagnostic>,
     pub sources: Sources,
-    /// Every file read (the effect, its stages, their includes) with the text read.
-    pub read: Vec<(PathBuf, String)>,
+    /// Every file read (the effect, its stages, their includes) with the bytes read.
+    pub read: Vec<(PathBuf, Vec<u8>)>,
 }
 
 /// A failed compile: nothing is to be written.

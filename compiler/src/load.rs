@@ -100,6 +100,12 @@ pub(crate) enum StageInput {
         file: usize,
         inputs: Vec<(PathBuf, String)>,
     },
+    /// A SPIR-V module's bytes; `file` is an entry without text in the sources, naming it.
+    Spirv {
+        bytes: Vec<u8>,
+        file: usize,
+        path: PathBuf,
+    },
 }
 
 /// Where a stage is declared in the effect file: the span of its entry, and the file and offset
@@ -136,7 +142,7 @@ pub(crate) fn load_stage(
     origin: Option<&StageOrigin>,
 ) -> Result<StageInput, Diagnostic> {
     let (lang, path) = match source {
-        StageSource::File(rel) => {
+        StageSource::File(rel) | StageSource::Spirv(rel) => {
             if let Some(o) = origin {
                 match stage_from_path(Path::new(rel)) {
                     Err(d) if d.code == Code::NoSuchStage => {
@@ -162,7 +168,9 @@ pub(crate) fn load_stage(
             let p = folder.resolve(rel).map_err(|v| {
                 outside(&v).with_primary(origin.and_then(|o| o.entry.clone()), "named here")
             })?;
-            let lang = if rel.ends_with(".wgsl") {
+            let lang = if matches!(source, StageSource::Spirv(_)) || rel.ends_with(".spv") {
+                Language::Spirv
+            } else if rel.ends_with(".wgsl") {
                 Language::Wgsl
             } else {
                 Language::Glsl
@@ -199,6 +207,31 @@ pub(crate) fn load_stage(
                 file,
             })
         }
+        (Language::Spirv, Some(p), _) => {
+            let meta = std::fs::metadata(p).map_err(|e| {
+                Diagnostic::error(Code::Unreadable, format!("cannot read `{}`: {e}", p.display()))
+            })?;
+            if meta.len() > limits::MAX_SOURCE_BYTES as u64 {
+                return Err(Diagnostic::error(
+                    Code::TooLarge,
+                    format!(
+                        "`{}` is {} bytes; the limit is {} bytes",
+                        p.display(),
+                        meta.len(),
+                        limits::MAX_SOURCE_BYTES
+                    ),
+                ));
+            }
+            let bytes = confine::read_file(p, limits::MAX_SOURCE_BYTES as u64).map_err(|e| {
+                Diagnostic::error(Code::Unreadable, format!("cannot read `{}`: {e}", p.display()))
+            })?;
+            let file = sources.add(p.display().to_string(), String::new());
+            Ok(StageInput::Spirv {
+                bytes,
+                file,
+                path: p.clone(),
+            })
+        }
         (_, _, StageSource::Wgsl(text)) | (_, _, StageSource::Glsl(text)) => {
             let file = sources.add(inline_name, text.clone());
             Ok(StageInput::Wgsl {
@@ -207,7 +240,7 @@ pub(crate) fn load_stage(
                 inputs: Vec::new(),
             })
         }
-        (_, _, StageSource::File(_)) => Err(Diagnostic::error(
+        (_, _, StageSource::File(_) | StageSource::Spirv(_)) => Err(Diagnostic::error(
             Code::Internal,
             "internal error: unreachable stage source",
         )),

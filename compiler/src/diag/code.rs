@@ -73,6 +73,7 @@ codes! {
     Syntax = "E0010", Input, "GLSL syntax or preprocessor error (unterminated `#if` too)";
     TooLarge = "E0011", Input, "a file over its size limit";
     Limit = "E0012", Input, "a limit exceeded: nesting, tokens, a macro's expansion, `#include` expansions";
+    InvalidSpirv = "E0013", Input, "a SPIR-V stage that is no SPIR-V module (truncated, a wrong magic number), or a combined image-sampler used in a way effectc cannot split";
     Outside = "E0030", Input, "a path outside the input's root folder (absolute, `..` above the root, a symlink leading out); nothing is opened";
     SamplerWithoutTexture = "E0101", Effect, "a sampler uniform with no texture in the effect file";
     TextureNotSampled = "E0102", Effect, "a texture declared in the effect that no stage samples";

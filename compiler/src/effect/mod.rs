@@ -100,12 +100,15 @@ pub enum Uniformity {
 /// Where a stage's source comes from.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 pub enum StageSource {
-    /// A file relative to the effect file; `.wgsl` files are WGSL, anything else GLSL.
+    /// A file relative to the effect file; `.wgsl` files are WGSL, `.spv` files SPIR-V, anything
+    /// else GLSL.
     File(String),
     /// Inline GLSL.
     Glsl(String),
     /// Inline WGSL.
     Wgsl(String),
+    /// A SPIR-V file relative to the effect file (whatever its extension).
+    Spirv(String),
 }
 
 /// The shading language of a stage.
@@ -113,6 +116,7 @@ pub enum StageSource {
 pub enum Language {
     Glsl,
     Wgsl,
+    Spirv,
 }
 
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]

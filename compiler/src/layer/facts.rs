@@ -159,6 +159,26 @@ impl StageFacts {
     }
 }
 
+impl StageFacts {
+    /// Names the inputs and outputs naga left unnamed from `names` ((is an output, location) →
+    /// name; a SPIR-V module's debug names), and reduces the names a compiler mangled
+    /// (`i.position`, `@entryPointOutput.uv`) to their last part.
+    pub fn name_io(&mut self, names: &std::collections::BTreeMap<(bool, u32), String>) {
+        for (output, list) in [(false, &mut self.inputs), (true, &mut self.outputs)] {
+            for v in list.iter_mut() {
+                if v.name.is_empty()
+                    && let Some(n) = names.get(&(output, v.location))
+                {
+                    v.name = n.clone();
+                }
+                if let Some((_, last)) = v.name.rsplit_once('.') {
+                    v.name = last.to_string();
+                }
+            }
+        }
+    }
+}
+
 /// Adds an argument or result (or, for a struct, each of its members) bound to a location.
 fn io(
     module: &Module,
