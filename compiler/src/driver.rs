@@ -92,7 +92,10 @@ fn describe_ir(
     let Some(mut facts) = layer::facts::StageFacts::read(&module, &info, 0) else {
         return Err(vec![Diagnostic::error(
             Code::Internal,
-            format!("internal error: the {} stage lost its entry point", stage.name()),
+            format!(
+                "internal error: the {} stage lost its entry point",
+                stage.name()
+            ),
         )]);
     };
     facts.name_io(io_names);
@@ -211,8 +214,11 @@ pub(crate) fn compile_effect_inner(path: &Path, options: &Options) -> Result<Out
             sources,
         });
     }
-    let mut hash_inputs: Vec<HashInput> =
-        vec![(relative(path, &dir), text.clone().into_bytes(), Some(path.to_path_buf()))];
+    let mut hash_inputs: Vec<HashInput> = vec![(
+        relative(path, &dir),
+        text.clone().into_bytes(),
+        Some(path.to_path_buf()),
+    )];
     compile_stages(
         &name,
         Some((&effect, &locator)),
@@ -353,7 +359,9 @@ fn compile_stages(
             features,
             strict,
         };
-        match read.and_then(|(m, names)| describe_ir(m, stage, file, has_text, &names, &context, &mut diags)) {
+        match read.and_then(|(m, names)| {
+            describe_ir(m, stage, file, has_text, &names, &context, &mut diags)
+        }) {
             Ok((ir, info)) => {
                 infos.push(info);
                 described.push(Described::Ir(Box::new(ir)));

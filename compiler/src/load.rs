@@ -209,7 +209,10 @@ pub(crate) fn load_stage(
         }
         (Language::Spirv, Some(p), _) => {
             let meta = std::fs::metadata(p).map_err(|e| {
-                Diagnostic::error(Code::Unreadable, format!("cannot read `{}`: {e}", p.display()))
+                Diagnostic::error(
+                    Code::Unreadable,
+                    format!("cannot read `{}`: {e}", p.display()),
+                )
             })?;
             if meta.len() > limits::MAX_SOURCE_BYTES as u64 {
                 return Err(Diagnostic::error(
@@ -223,7 +226,10 @@ pub(crate) fn load_stage(
                 ));
             }
             let bytes = confine::read_file(p, limits::MAX_SOURCE_BYTES as u64).map_err(|e| {
-                Diagnostic::error(Code::Unreadable, format!("cannot read `{}`: {e}", p.display()))
+                Diagnostic::error(
+                    Code::Unreadable,
+                    format!("cannot read `{}`: {e}", p.display()),
+                )
             })?;
             let file = sources.add(p.display().to_string(), String::new());
             Ok(StageInput::Spirv {

@@ -113,14 +113,16 @@ fn io_names(m: &Module) -> BTreeMap<(bool, u32), String> {
         .annotations
         .iter()
         .filter(|i| i.class.opcode == Op::Decorate)
-        .filter_map(|i| match (id(i.operands.first()), i.operands.get(1), i.operands.get(2)) {
-            (
-                Some(t),
-                Some(Operand::Decoration(Decoration::Location)),
-                Some(Operand::LiteralBit32(l)),
-            ) => Some((t, *l)),
-            _ => None,
-        })
+        .filter_map(
+            |i| match (id(i.operands.first()), i.operands.get(1), i.operands.get(2)) {
+                (
+                    Some(t),
+                    Some(Operand::Decoration(Decoration::Location)),
+                    Some(Operand::LiteralBit32(l)),
+                ) => Some((t, *l)),
+                _ => None,
+            },
+        )
         .collect();
     let mut out = BTreeMap::new();
     for v in &m.types_global_values {
@@ -185,7 +187,9 @@ fn split_combined(m: &mut Module) -> Result<(), String> {
                 if let (Some(r), Some(Operand::StorageClass(sc)), Some(p)) =
                     (i.result_id, i.operands.first(), id(i.operands.get(1)))
                 {
-                    pointers.entry((p, *sc == StorageClass::UniformConstant)).or_insert(r);
+                    pointers
+                        .entry((p, *sc == StorageClass::UniformConstant))
+                        .or_insert(r);
                 }
             }
             _ => {}
@@ -207,7 +211,10 @@ fn split_combined(m: &mut Module) -> Result<(), String> {
         None => {
             let s = ids.fresh();
             let first = *combined_ptrs.keys().next().unwrap_or(&0);
-            new_types.push((first, Instruction::new(Op::TypeSampler, None, Some(s), vec![])));
+            new_types.push((
+                first,
+                Instruction::new(Op::TypeSampler, None, Some(s), vec![]),
+            ));
             s
         }
     };
@@ -302,7 +309,11 @@ fn split_combined(m: &mut Module) -> Result<(), String> {
             let ty = ids.fresh();
             let ret = def.result_type.unwrap_or_default();
             let mut operands = vec![Operand::IdRef(ret)];
-            operands.extend(params.iter().filter_map(|p| p.result_type.map(Operand::IdRef)));
+            operands.extend(
+                params
+                    .iter()
+                    .filter_map(|p| p.result_type.map(Operand::IdRef)),
+            );
             new_function_types.push(Instruction::new(Op::TypeFunction, None, Some(ty), operands));
             if let Some(op) = def.operands.get_mut(1) {
                 *op = Operand::IdRef(ty);
@@ -321,9 +332,11 @@ fn split_combined(m: &mut Module) -> Result<(), String> {
                 match i.class.opcode {
                     Op::Load => {
                         let from = id(i.operands.first());
-                        if let (Some((k, s)), Some(from), Some(r)) =
-                            (from.and_then(|p| halves.get(&p).copied()), from, i.result_id)
-                        {
+                        if let (Some((k, s)), Some(from), Some(r)) = (
+                            from.and_then(|p| halves.get(&p).copied()),
+                            from,
+                            i.result_id,
+                        ) {
                             let (ti, si) = (ids.fresh(), ids.fresh());
                             out.push(Instruction::new(
                                 Op::Load,
@@ -405,14 +418,21 @@ fn name_and_bind_halves(m: &mut Module, halves: &BTreeMap<Word, (Combined, Word)
         if i.class.opcode != Op::Name {
             continue;
         }
-        let Some(var) = id(i.operands.first()) else { continue };
-        let Some((_, s)) = halves.get(&var) else { continue };
+        let Some(var) = id(i.operands.first()) else {
+            continue;
+        };
+        let Some((_, s)) = halves.get(&var) else {
+            continue;
+        };
         if let Some(Operand::LiteralString(n)) = i.operands.get_mut(1) {
             names.push(Instruction::new(
                 Op::Name,
                 None,
                 None,
-                vec![Operand::IdRef(*s), Operand::LiteralString(format!("{n}_sampler"))],
+                vec![
+                    Operand::IdRef(*s),
+                    Operand::LiteralString(format!("{n}_sampler")),
+                ],
             ));
             n.push_str("_texture");
         }
@@ -423,8 +443,12 @@ fn name_and_bind_halves(m: &mut Module, halves: &BTreeMap<Word, (Combined, Word)
         if i.class.opcode != Op::Decorate {
             continue;
         }
-        let Some(var) = id(i.operands.first()) else { continue };
-        let Some((_, s)) = halves.get(&var) else { continue };
+        let Some(var) = id(i.operands.first()) else {
+            continue;
+        };
+        let Some((_, s)) = halves.get(&var) else {
+            continue;
+        };
         match (i.operands.get(1), i.operands.get(2)) {
             (Some(Operand::Decoration(Decoration::DescriptorSet)), Some(v)) => {
                 decorations.push(Instruction::new(

@@ -1,7 +1,8 @@
 //! Every library effect in another language gives what its GLSL original gives: the WGSL twins
-//! in `effects/wgsl/` (written by hand) compile to the same bundle, modulo the sources' hash,
-//! the entry points' names and the clip-space depth convention, and render the same frames in
-//! every demo scene that uses them.
+//! in `effects/wgsl/` (written by hand) and the SPIR-V twins (compiled here from the GLSL by
+//! glslangValidator) compile to the same bundle, modulo the sources' hash, the entry points'
+//! names and the clip-space depth convention, and render the same frames in every demo scene
+//! that uses them.
 
 use std::path::{Path, PathBuf};
 
@@ -135,8 +136,12 @@ fn first_difference(a: &str, b: &str) -> String {
     )
 }
 
-/// A demo scene with each effect that has a twin replaced by it.
-fn with_twins(scene: &Path, twins: &[String]) -> Option<scene::SceneFile> {
+/// A demo scene with each effect that has a twin replaced by it (`twin`: effect name → path).
+fn with_twins(
+    scene: &Path,
+    twins: &[String],
+    twin: impl Fn(&str) -> String,
+) -> Option<scene::SceneFile> {
     let mut file = scene::SceneFile::read(scene).expect("scene");
     let mut replaced = false;
     let mut swap = |effect: &mut String| {
@@ -145,7 +150,7 @@ fn with_twins(scene: &Path, twins: &[String]) -> Option<scene::SceneFile> {
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_default();
         if effect.starts_with("../") && twins.contains(&name) {
-            *effect = format!("../wgsl/{name}.ron");
+            *effect = twin(&name);
             replaced = true;
         }
     };
@@ -161,17 +166,11 @@ fn with_twins(scene: &Path, twins: &[String]) -> Option<scene::SceneFile> {
 #[test]
 fn wgsl_twins_render_the_glsl_frames() {
     let Some(gpu) = gpu() else { return };
-    let root = at_root();
+    at_root();
     let twins = wgsl_twins();
-    let mut scenes: Vec<PathBuf> = std::fs::read_dir(root.join("effects/scenes"))
-        .expect("scenes")
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|e| e == "ron"))
-        .collect();
-    scenes.sort();
     let mut compared = 0;
-    for path in scenes {
-        let Some(twinned) = with_twins(&path, &twins) else {
+    for path in demo_scenes() {
+        let Some(twinned) = with_twins(&path, &twins, |n| format!("../wgsl/{n}.ron")) else {
             continue;
         };
         let options = scene::Options::default();
@@ -197,3 +196,137 @@ fn wgsl_twins_render_the_glsl_frames() {
 /// FLIP bounds between a GLSL effect's frame and its twin's.
 const TWIN_FLIP_MEAN: f32 = 0.002;
 const TWIN_FLIP_P99: f32 = 0.05;
+
+/// Compiles the GLSL stages of library effect `name` to SPIR-V with glslangValidator, linked as
+/// one program (`-l`: the loose uniforms of both stages form one default uniform block, laid
+/// out alike in both, as a GL program has them; `-R` lets them into it; `--amb`/`--aml` number
+/// bindings and locations), and writes `dir/NAME.ron`, the effect with those SPIR-V stages.
+/// Returns the effect's path.
+fn spirv_twin(dir: &Path, name: &str, features: &[&str]) -> PathBuf {
+    let root = at_root();
+    let mut cmd = std::process::Command::new("glslangValidator");
+    cmd.current_dir(dir)
+        .args(["-V", "-R", "--amb", "--aml", "-l"]);
+    for f in features {
+        cmd.arg(format!("-D{f}=1"));
+    }
+    for stage in ["vert", "frag"] {
+        cmd.arg(root.join(format!("effects/{name}.{stage}")));
+    }
+    let run = cmd
+        .output()
+        .expect("glslangValidator runs (apt-get install glslang-tools)");
+    assert!(
+        run.status.success(),
+        "glslangValidator {name}: {}",
+        String::from_utf8_lossy(&run.stdout)
+    );
+    // With -l, glslangValidator writes vert.spv and frag.spv.
+    for stage in ["vert", "frag"] {
+        std::fs::rename(
+            dir.join(format!("{stage}.spv")),
+            dir.join(format!("{name}.{stage}.spv")),
+        )
+        .expect("glslangValidator wrote the stage");
+    }
+    let effect = std::fs::read_to_string(root.join(format!("effects/{name}.ron")))
+        .expect("effect")
+        .replace(
+            &format!("File(\"{name}.vert\")"),
+            &format!("Spirv(\"{name}.vert.spv\")"),
+        )
+        .replace(
+            &format!("File(\"{name}.frag\")"),
+            &format!("Spirv(\"{name}.frag.spv\")"),
+        );
+    let path = dir.join(format!("{name}.ron"));
+    std::fs::write(&path, effect).expect("write the twin");
+    path
+}
+
+#[test]
+fn spirv_twins_give_the_glsl_bundles() {
+    let root = at_root();
+    let scratch = tempfile::tempdir().expect("scratch");
+    let twins = wgsl_twins();
+    for name in &twins {
+        let glsl_path = root.join(format!("effects/{name}.ron"));
+        let effect = effectc_compiler::effect::parse(
+            &std::fs::read_to_string(&glsl_path).expect("effect"),
+            0,
+        )
+        .expect("the GLSL effect parses");
+        let mut variants: Vec<Vec<&str>> = vec![Vec::new()];
+        variants.extend(effect.features.keys().map(|f| vec![f.as_str()]));
+        for features in variants {
+            // A SPIR-V module is one variant: each is compiled from the GLSL with its defines.
+            let dir = scratch
+                .path()
+                .join(format!("{name}-{}", features.join("-")));
+            std::fs::create_dir_all(&dir).expect("dir");
+            let spirv_path = spirv_twin(&dir, name, &features);
+            let g = bundle(&glsl_path, &features);
+            let s = bundle(&spirv_path, &features);
+            let (gt, st) = (comparable(g.clone(), &g), comparable(s, &g));
+            assert!(
+                gt == st,
+                "{name} {features:?}: the SPIR-V twin's bundle differs:\n{}",
+                first_difference(&gt, &st)
+            );
+        }
+    }
+}
+
+#[test]
+fn spirv_twins_render_the_glsl_frames() {
+    let Some(gpu) = gpu() else { return };
+    at_root();
+    let scratch = tempfile::tempdir().expect("scratch");
+    // The default variant of each effect; a scene that selects a feature's variant (the gloss
+    // map scene) would need another module, and is left to the WGSL twins.
+    let twins: Vec<String> = wgsl_twins()
+        .into_iter()
+        .filter(|n| n != "gloss_map")
+        .collect();
+    for name in &twins {
+        spirv_twin(scratch.path(), name, &[]);
+    }
+    let mut compared = 0;
+    for path in demo_scenes() {
+        let dir = scratch.path().to_path_buf();
+        let Some(twinned) = with_twins(&path, &twins, |n| {
+            dir.join(format!("{n}.ron")).display().to_string()
+        }) else {
+            continue;
+        };
+        let options = scene::Options {
+            allow_outside: true,
+            ..Default::default()
+        };
+        let glsl = Scene::load(gpu, &path, &options)
+            .and_then(|mut s| s.render(gpu))
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let spirv = Scene::from_file(gpu, twinned, &path, &options)
+            .and_then(|mut s| s.render(gpu))
+            .unwrap_or_else(|e| panic!("{} with SPIR-V twins: {e}", path.display()));
+        let (mean, p99) = flip_frames(&glsl, &spirv);
+        assert!(
+            mean <= TWIN_FLIP_MEAN && p99 <= TWIN_FLIP_P99,
+            "{}: the SPIR-V twins' frame differs from the GLSL one: FLIP mean {mean}, p99 {p99}",
+            path.display()
+        );
+        compared += 1;
+    }
+    assert!(compared >= 10, "scenes compared: {compared}");
+}
+
+/// Every demo scene file.
+fn demo_scenes() -> Vec<PathBuf> {
+    let mut scenes: Vec<PathBuf> = std::fs::read_dir(at_root().join("effects/scenes"))
+        .expect("scenes")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "ron"))
+        .collect();
+    scenes.sort();
+    scenes
+}

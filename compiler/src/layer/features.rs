@@ -1,6 +1,7 @@
 //! An effect's features in a WGSL or SPIR-V stage, which have no preprocessor: a feature is the
-//! stage's `override` constant of the same name (`override GLOSS: bool = false;`), true in the
-//! variants that enable it. The overrides are replaced by their values, the branches a constant
+//! stage's `override` constant of the same name (`override GLOSS: bool = false;`; in SPIR-V a
+//! specialization constant named so, `layout(constant_id = 0) const bool GLOSS = false;`),
+//! true in the variants that enable it. The overrides are replaced by their values, the branches a constant
 //! condition turns off are dropped, and what only they used is compacted away, so a texture
 //! only a feature samples is bound only in that feature's variants — as `#ifdef` does in GLSL.
 
@@ -32,7 +33,9 @@ pub fn specialize(
         let Some(name) = &o.name else { continue };
         if features.contains_key(name) {
             let on = if enabled.contains(name) { 1.0 } else { 0.0 };
-            constants.insert(name.clone(), on);
+            // naga keys an override with an id (a SPIR-V specialization constant) by the id.
+            let key = o.id.map_or_else(|| name.clone(), |id| id.to_string());
+            constants.insert(key, on);
         } else if o.init.is_none() {
             let span = module.overrides.get_span(h).to_range();
             return Err(vec![
