@@ -57,15 +57,16 @@ fn describe_ir(
     mut m: naga::Module,
     stage: Stage,
     file: diag::FileId,
-    has_text: bool,
+    source: Option<&str>,
     io_names: &IoNames,
     cx: &IrContext,
     diags: &mut Vec<Diagnostic>,
 ) -> Result<(IrStage, StageInfo), Vec<Diagnostic>> {
     let the_effect = cx.effect.map(|(e, _)| e);
-    let text_file = has_text.then_some(file);
+    // A stage with text (WGSL) has spans into it; one without (SPIR-V) is shown at its entry.
+    let text_file = source.map(|_| file);
     let wanted = the_effect.and_then(|e| e.entry_points.of(stage));
-    let entry = layer::entry::select(&mut m, stage, wanted, text_file)?;
+    let entry = layer::entry::select(&mut m, stage, wanted, text_file, source)?;
     let locate = |r: std::ops::Range<usize>| text_file.map(|f| diag::Span::new(f, r));
     let base_level_only = |g: &naga::GlobalVariable| base_level_texture(g, cx.effect, None);
     let policy = uniformity::Policy {
@@ -101,7 +102,9 @@ fn describe_ir(
     facts.name_io(io_names);
     let text = layer::bind::Text {
         file: text_file,
+        source,
         stage,
+        entry: entry_span(cx.effect, stage),
     };
     let (claimed, stage_info) = layer::bind::claim(&module, &facts, the_effect, text, diags);
     Ok((
@@ -359,14 +362,42 @@ fn compile_stages(
             features,
             strict,
         };
-        match read.and_then(|(m, names)| {
-            describe_ir(m, stage, file, has_text, &names, &context, &mut diags)
-        }) {
+        let at_entry = |mut e: Vec<Diagnostic>| {
+            // A stage without text (SPIR-V) is shown where the effect names it.
+            for d in &mut e {
+                if !has_text && !d.labels.iter().any(|l| l.primary) {
+                    let span = entry_span(effect, stage);
+                    *d = d
+                        .clone()
+                        .with_primary(span, format!("the {} stage", stage.name()));
+                }
+            }
+            e
+        };
+        let described_ir = read.and_then(|(m, names)| {
+            describe_ir(
+                m,
+                stage,
+                file,
+                has_text.then(|| sources.text(file)),
+                &names,
+                &context,
+                &mut diags,
+            )
+        });
+        match described_ir.map_err(at_entry) {
             Ok((ir, info)) => {
                 infos.push(info);
                 described.push(Described::Ir(Box::new(ir)));
             }
-            Err(mut e) => diags.append(&mut e),
+            // A file both stages read reports its errors once.
+            Err(e) => {
+                for d in e {
+                    if !diags.iter().any(|x| same(x, &d)) {
+                        diags.push(d);
+                    }
+                }
+            }
         }
     }
     // The plan reads the stages in pipeline order.
@@ -629,6 +660,22 @@ fn base_level_texture(
         .get(&name)
         .filter(|t| t.reads_base_level_only())
         .map(|_| name)
+}
+
+/// The span of a stage's entry (`fragment: Spirv("x.spv")`) in the effect file.
+fn entry_span(effect: Option<(&Effect, &Locator)>, stage: Stage) -> Option<diag::Span> {
+    effect.and_then(|(_, loc)| loc.value(stage.name()))
+}
+
+/// Whether two diagnostics say the same thing at the same places.
+fn same(a: &Diagnostic, b: &Diagnostic) -> bool {
+    a.code == b.code
+        && a.message == b.message
+        && a.labels.len() == b.labels.len()
+        && a.labels
+            .iter()
+            .zip(&b.labels)
+            .all(|(x, y)| x.span == y.span)
 }
 
 /// A source's name for the content hash: relative to the effect's folder, so the same effect

@@ -340,10 +340,17 @@ fn units_from_effect(
                     format!("texture `{name}` is declared but no stage samples it"),
                 )
                 .with_primary(at.clone(), "declared here")
-                .with_note(format!(
-                    "no stage declares `uniform {} {name};`",
-                    t.kind.glsl_sampler()
-                )),
+                .with_note(if stages.iter().any(|s| s.links_by_location) {
+                    format!(
+                        "no GLSL stage declares `uniform {} {name};`, and no WGSL or SPIR-V stage samples a texture `{name}_texture` (or the one `names` gives)",
+                        t.kind.glsl_sampler()
+                    )
+                } else {
+                    format!(
+                        "no stage declares `uniform {} {name};`",
+                        t.kind.glsl_sampler()
+                    )
+                }),
             );
         }
         for s in declared {

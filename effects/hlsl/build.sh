@@ -35,14 +35,21 @@ for hlsl in "${files[@]}"; do
         stage="${pair%%:*}"
         entry="${pair##*:}"
         spv="$out/$name.$stage.spv"
-        # glslang prints the input file name on stdout; keep only its diagnostics.
-        glslangValidator -D -V -S "$stage" -e "$entry" --shift-sampler-binding 4 \
-            "$hlsl" -o "$spv" >/dev/null || {
-            echo "build.sh: glslangValidator failed on $hlsl ($stage, $entry):" >&2
-            glslangValidator -D -V -S "$stage" -e "$entry" --shift-sampler-binding 4 \
-                "$hlsl" -o "$spv" >&2 || true
+        # glslang prints the input file name on stdout, then its messages; show only the
+        # messages.  Any message fails the build: glslang 12 exits 0 after some of them
+        # ("Missing functionality: matrix swizzle") and writes invalid SPIR-V.
+        if ! log="$(glslangValidator -D -V -S "$stage" -e "$entry" --shift-sampler-binding 4 \
+                "$hlsl" -o "$spv" 2>&1)"; then
+            printf 'build.sh: glslangValidator failed on %s (%s, %s):\n%s\n' \
+                "$hlsl" "$stage" "$entry" "$log" >&2
             exit 1
-        }
+        fi
+        log="$(printf '%s\n' "$log" | grep -vxF "$hlsl" || true)"
+        if [ -n "$log" ]; then
+            printf 'build.sh: glslangValidator on %s (%s, %s):\n%s\n' \
+                "$hlsl" "$stage" "$entry" "$log" >&2
+            exit 1
+        fi
         if command -v spirv-val >/dev/null 2>&1; then
             spirv-val "$spv"
         fi

@@ -15,7 +15,9 @@
 // Matrices: `column_major` (HLSL's default) stores each column of the HLSL matrix contiguously,
 // which is how the runtime uploads the GL matrices, so the HLSL matrix is the GL matrix and
 // mul(M, v) is GLSL's M * v.  HLSL indexes m[row][column] where GLSL indexes m[column][row]:
-// GLSL's worldToView[3].xyz (the translation column) is worldToView._m03_m13_m23 here.
+// GLSL's worldToView[3].xyz (the translation column) is the elements [0][3], [1][3], [2][3]
+// here.  (Not the matrix swizzle worldToView._m03_m13_m23: glslang 12 prints "Missing
+// functionality: matrix swizzle", exits 0 and writes invalid SPIR-V.)
 // Do not compile with --iy/--invert-y: the runtime's projection is already WebGPU's (y up,
 // depth 0..1).
 
@@ -68,7 +70,8 @@ VSOutput vsMain(VSInput i) {
     // uniform: the camera is the point worldToView maps to the origin).  (float3x3)M is GLSL's
     // mat3(M), the upper-left 3x3 part.
     float3x3 viewToWorldDir = inverse3x3((float3x3)worldToView);
-    float3 cameraWorld = -mul(viewToWorldDir, worldToView._m03_m13_m23);
+    float3 translation = float3(worldToView[0][3], worldToView[1][3], worldToView[2][3]);
+    float3 cameraWorld = -mul(viewToWorldDir, translation);
 
     float3x3 normalMatrix = transpose(inverse3x3((float3x3)modelToWorld));
     float3 N = normalize(mul(normalMatrix, i.normal));

@@ -330,3 +330,80 @@ fn demo_scenes() -> Vec<PathBuf> {
     scenes.sort();
     scenes
 }
+
+/// The HLSL versions of the skybox, texture and cube-map effects (`effects/hlsl/`), compiled to
+/// SPIR-V by glslangValidator's HLSL frontend with `effects/hlsl/build.sh`, give the GLSL
+/// effects' bundles and frames.
+#[test]
+fn hlsl_effects_give_the_glsl_bundles_and_frames() {
+    let root = at_root();
+    let scratch = tempfile::tempdir().expect("scratch");
+    let run = std::process::Command::new("bash")
+        .arg(root.join("effects/hlsl/build.sh"))
+        .env("OUT", scratch.path())
+        .output()
+        .expect("bash runs");
+    assert!(
+        run.status.success(),
+        "effects/hlsl/build.sh: {}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let mut hlsl: Vec<String> = Vec::new();
+    for entry in std::fs::read_dir(root.join("effects/hlsl")).expect("effects/hlsl") {
+        let path = entry.expect("entry").path();
+        let Some(name) = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .and_then(|n| n.strip_suffix(".ron"))
+        else {
+            continue;
+        };
+        std::fs::copy(&path, scratch.path().join(format!("{name}.ron"))).expect("copy");
+        hlsl.push(name.to_string());
+    }
+    hlsl.sort();
+    assert!(
+        ["cube_envmap", "skybox", "texture"]
+            .iter()
+            .all(|n| hlsl.contains(&n.to_string())),
+        "the HLSL effects: {hlsl:?}"
+    );
+    for name in &hlsl {
+        let g = bundle(&root.join(format!("effects/{name}.ron")), &[]);
+        let h = bundle(&scratch.path().join(format!("{name}.ron")), &[]);
+        let (gt, ht) = (comparable(g.clone(), &g), comparable(h, &g));
+        assert!(
+            gt == ht,
+            "{name}: the HLSL effect's bundle differs:\n{}",
+            first_difference(&gt, &ht)
+        );
+    }
+    let Some(gpu) = gpu() else { return };
+    let mut compared = 0;
+    for path in demo_scenes() {
+        let dir = scratch.path().to_path_buf();
+        let Some(twinned) = with_twins(&path, &hlsl, |n| {
+            dir.join(format!("{n}.ron")).display().to_string()
+        }) else {
+            continue;
+        };
+        let options = scene::Options {
+            allow_outside: true,
+            ..Default::default()
+        };
+        let glsl = Scene::load(gpu, &path, &options)
+            .and_then(|mut s| s.render(gpu))
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let frame = Scene::from_file(gpu, twinned, &path, &options)
+            .and_then(|mut s| s.render(gpu))
+            .unwrap_or_else(|e| panic!("{} with the HLSL effects: {e}", path.display()));
+        let (mean, p99) = flip_frames(&glsl, &frame);
+        assert!(
+            mean <= TWIN_FLIP_MEAN && p99 <= TWIN_FLIP_P99,
+            "{}: the HLSL effects' frame differs from the GLSL one: FLIP mean {mean}, p99 {p99}",
+            path.display()
+        );
+        compared += 1;
+    }
+    assert!(compared >= 3, "scenes compared: {compared}");
+}

@@ -37,16 +37,62 @@ pub struct Claimed {
 }
 
 /// Where a stage's text is, for spans: a file (WGSL), or none (SPIR-V has no text).
-#[derive(Clone, Copy, Debug)]
-pub struct Text {
+#[derive(Clone, Debug)]
+pub struct Text<'a> {
     pub file: Option<FileId>,
+    /// The text naga read, to place what naga keeps no span for (entry-point inputs and outputs).
+    pub source: Option<&'a str>,
     /// How the stage is named in messages: `the fragment stage`.
     pub stage: crate::Stage,
+    /// Where a stage without text (SPIR-V) is named in the effect file: its entry.
+    pub entry: Option<Span>,
 }
 
-impl Text {
+impl Text<'_> {
     fn span(&self, r: &Option<std::ops::Range<usize>>) -> Option<Span> {
-        Some(Span::new(self.file?, r.clone()?))
+        match self.file {
+            Some(f) => Some(Span::new(f, r.clone()?)),
+            None => self.entry.clone(),
+        }
+    }
+
+    /// The declaration `@location(N) … name` of an input or output, by its text: searched from
+    /// `start` (the entry point, for its parameters), else from the top (a struct's members).
+    fn io_span(&self, location: u32, name: &str, start: Option<usize>) -> Option<Span> {
+        start
+            .and_then(|s| self.io_span_from(location, name, s))
+            .or_else(|| self.io_span_from(location, name, 0))
+            .or_else(|| self.file.is_none().then(|| self.entry.clone()).flatten())
+    }
+
+    fn io_span_from(&self, location: u32, name: &str, start: usize) -> Option<Span> {
+        let text = self.source?;
+        let mut from = start;
+        while let Some(at) = text.get(from..)?.find("@location(") {
+            let start = from + at;
+            from = start + 1;
+            let rest = text.get(start + "@location(".len()..)?;
+            let Some(close) = rest.find(')') else { break };
+            if rest[..close].trim() != location.to_string() {
+                continue;
+            }
+            // The declared name is the last identifier before the `:` that follows.
+            let after = &rest[close + 1..];
+            let Some(colon) = after.find(':') else {
+                continue;
+            };
+            let decl = &after[..colon];
+            let word_start = decl
+                .trim_end()
+                .rfind(|c: char| !(c.is_alphanumeric() || c == '_'))
+                .map_or(0, |i| i + 1);
+            let word = decl.trim_end()[word_start..].trim();
+            if word == name {
+                let abs = start + "@location(".len() + close + 1 + word_start;
+                return Some(Span::new(self.file?, abs..abs + word.len()));
+            }
+        }
+        None
     }
 }
 
@@ -163,7 +209,12 @@ pub fn claim(
                 v
             }
         };
+        // A sampler of a texture already reported as belonging to nothing is not reported again.
+        let of_unclaimed = facts.sampled.iter().any(|(tex, smp)| {
+            *smp == s.handle && !claimed.textures.values().any(|(t, _)| *t == Some(*tex))
+        });
         match owners.as_slice() {
+            [] if of_unclaimed => {}
             [] => diags.push(
                 Diagnostic::error(
                     Code::SamplerWithoutTexture,
@@ -261,16 +312,20 @@ pub fn claim(
         );
     }
 
-    let varying = |v: &super::facts::IoVar| Varying {
+    // An input is declared among the entry point's parameters, or in a struct they take.
+    let entry_at = text
+        .source
+        .and_then(|t| t.find(&format!("fn {}(", facts.entry)));
+    let varying = |v: &super::facts::IoVar, start: Option<usize>| Varying {
         name: v.name.clone(),
         ty: v.ty.clone(),
         array: None,
         interpolation: v.interpolation.clone(),
         location: Some(v.location),
-        span: None,
+        span: text.io_span(v.location, &v.name, start),
     };
-    info.inputs = facts.inputs.iter().map(varying).collect();
-    info.outputs = facts.outputs.iter().map(varying).collect();
+    info.inputs = facts.inputs.iter().map(|v| varying(v, entry_at)).collect();
+    info.outputs = facts.outputs.iter().map(|v| varying(v, None)).collect();
     (claimed, info)
 }
 
@@ -294,10 +349,14 @@ impl Claimed {
 }
 
 fn no_owner_note(var: &str, suffix: &str) -> String {
-    let base = var.strip_suffix(suffix).unwrap_or(var);
-    format!(
-        "name it `{base}{suffix}` for the effect texture `{base}`, or give that texture `names: (texture: \"…\", sampler: \"…\")`"
-    )
+    match var.strip_suffix(suffix) {
+        Some(base) => format!(
+            "the effect has no texture `{base}`: add `\"{base}\": (unit: N, kind: …)` to `textures`, or name the variable after one (`NAME{suffix}`)"
+        ),
+        None => format!(
+            "name it `NAME{suffix}` after the effect texture `NAME`, or give that texture `names: (texture: \"…\", sampler: \"…\")`"
+        ),
+    }
 }
 
 /// Moves the claimed globals to the binding model: each texture and sampler to its unit's slots

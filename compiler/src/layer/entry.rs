@@ -14,6 +14,7 @@ pub fn select(
     stage: Stage,
     wanted: Option<&str>,
     file: Option<FileId>,
+    source: Option<&str>,
 ) -> Result<String, Vec<Diagnostic>> {
     let of_stage: Vec<&str> = module
         .entry_points
@@ -57,7 +58,24 @@ pub fn select(
                 stage.name(),
                 stage.name()
             ));
-            if let Some(f) = file {
+            // Each entry point of the stage where the text declares it (naga keeps no span).
+            let at = |n: &str| -> Option<Span> {
+                let decl = format!("fn {n}(");
+                let start = source?.find(&decl)? + 3;
+                Some(Span::new(file?, start..start + n.len()))
+            };
+            let mut labelled = false;
+            for n in names {
+                if let Some(span) = at(n) {
+                    d = if labelled {
+                        d.with_secondary(Some(span), "and this")
+                    } else {
+                        d.with_primary(Some(span), "a candidate")
+                    };
+                    labelled = true;
+                }
+            }
+            if !labelled && let Some(f) = file {
                 d = d.with_primary(Some(Span::new(f, 0..0)), "in this file");
             }
             return Err(vec![d]);
