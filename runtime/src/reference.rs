@@ -3,7 +3,8 @@
 //! Consumes a scene file; produces a linear RGBA32F [`Frame`] of the same size, made by ray
 //! casting the scene's analytic shapes in f64 (sphere, cube, plane, cylinder, the six-sided
 //! barrel, and the torus by sphere tracing its distance function) and evaluating each
-//! supported effect's mathematics exactly: texture coordinates, texgen, reflection vectors,
+//! supported effect's mathematics exactly: texture coordinates, texgen (the mesh layer's
+//! [`texgen_uv`], the one definition the GPU's meshes are made with too), reflection vectors,
 //! sphere-map coordinates, cube-face selection. Textures are filtered by area-weighted
 //! supersampling of the pixel footprint: N × N stratified samples per pixel, each a bilinear
 //! lookup in the base level, so minification is integrated rather than approximated by mip
@@ -24,7 +25,7 @@ use rayon::prelude::*;
 use crate::cube;
 use crate::error::{Error, Result};
 use crate::frame::{Frame, Pixels};
-use crate::mesh::{MeshSource, TexGen};
+use crate::mesh::{MeshSource, TexGen, texgen_uv};
 use crate::scene::{Object, SceneFile, TextureSource};
 use crate::texture::{self, Texels};
 
@@ -443,38 +444,6 @@ pub fn sphere_map_uv(r: DVec3) -> DVec2 {
         return DVec2::new(0.5, 1.0);
     }
     DVec2::new(r.x / m + 0.5, r.y / m + 0.5)
-}
-
-/// The texgen mappings in f64, as the runtime's CPU texgen and the texgen effects compute them
-/// (the asin argument clamped; atan(0, 0) = 0).
-pub fn texgen_uv(g: TexGen, p: DVec3) -> DVec2 {
-    use std::f64::consts::{PI, TAU};
-    match g {
-        TexGen::Planar { s, t } => {
-            let p4 = p.extend(1.0);
-            let v = |x: (f32, f32, f32, f32)| {
-                DVec4::new(
-                    f64::from(x.0),
-                    f64::from(x.1),
-                    f64::from(x.2),
-                    f64::from(x.3),
-                )
-            };
-            DVec2::new(p4.dot(v(s)), p4.dot(v(t)))
-        }
-        TexGen::Cylindrical { height } => {
-            DVec2::new(p.y.atan2(p.x) / TAU + 0.5, p.z / f64::from(height) + 0.5)
-        }
-        TexGen::Spherical => {
-            let r = p.length();
-            let z = if r > 0.0 {
-                (p.z / r).clamp(-1.0, 1.0)
-            } else {
-                0.0
-            };
-            DVec2::new(p.y.atan2(p.x) / TAU + 0.5, z.asin() / PI + 0.5)
-        }
-    }
 }
 
 /// The nearest hit of a ray (model space, `d` not necessarily unit) with a built-in shape.

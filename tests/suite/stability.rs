@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use effectc_runtime::mesh::{Mesh, MeshSource, TexGen};
+use effectc_runtime::mesh::{Mesh, MeshSource, TexGen, texgen_uv};
 use effectc_runtime::scene::{Camera, SceneFile};
 use effectc_runtime::{Frame, Scene, cube, reference, scene};
 use glam::{DVec3, Vec3};
@@ -507,7 +507,7 @@ proptest! {
     fn texgen_stability_mappings_stay_in_range(x in -1e3f64..1e3, y in -1e3f64..1e3, z in -1e3f64..1e3) {
         let p = DVec3::new(x, y, z);
         prop_assume!(p.length() > 1e-6);
-        let uv = reference::texgen_uv(TexGen::Spherical, p);
+        let uv = texgen_uv(TexGen::Spherical, p);
         prop_assert!((0.0..=1.0).contains(&uv.x) && (0.0..=1.0).contains(&uv.y));
         // The f32 CPU texgen agrees with the f64 mapping (away from the seam, where u is 0 or 1).
         let mut m = Mesh { positions: vec![p.as_vec3(); 3], indices: vec![0, 1, 2], ..Default::default() };

@@ -1,11 +1,13 @@
 //! Meshes: built-in shapes, OBJ files, and what a mesh lacks computed on the CPU — texture
-//! coordinates by planar, cylindrical or spherical generation (with the seam fix), normals and
-//! tangents.
+//! coordinates by planar, cylindrical or spherical generation with the seam fix ([`texgen`]),
+//! normals and tangents.
 //!
-//! Consumes a [`Shape`] or an OBJ file; produces a [`Mesh`] of indexed triangles. Conventions
-//! are OpenGL's: counter-clockwise front faces, v = 0 at the bottom of the texture. The round
-//! shapes have their axis (and the sphere its poles) along z, which is the axis the texgen
-//! effects of the library use; a scene turns them upright with its transform.
+//! Consumes a [`MeshSource`] (a shape or an OBJ file); produces a [`Mesh`] of indexed triangles.
+//! Conventions are OpenGL's: counter-clockwise front faces, v = 0 at the bottom of the texture.
+//! The round shapes have their axis (and the sphere its poles) along z, which is the axis the
+//! texgen effects of the library use; a scene turns them upright with its transform.
+
+mod texgen;
 
 use std::f32::consts::{PI, TAU};
 use std::path::Path;
@@ -14,6 +16,8 @@ use glam::{Vec2, Vec3, Vec4};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+
+pub use texgen::{TexGen, texgen_uv};
 
 /// Largest vertex (and index) count of one mesh.
 pub const MAX_MESH_VERTICES: usize = 1 << 22;
@@ -69,21 +73,6 @@ pub enum MeshSource {
     },
     /// A six-sided barrel: a hexagonal prism around z with flat sides and caps.
     Barrel { radius: f32, height: f32 },
-}
-
-/// Texture-coordinate generation on the CPU.
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub enum TexGen {
-    /// `u = dot(s, (p, 1))`, `v = dot(t, (p, 1))` (GL_OBJECT_LINEAR).
-    Planar {
-        s: (f32, f32, f32, f32),
-        t: (f32, f32, f32, f32),
-    },
-    /// `u = atan(y, x) / 2π + 0.5`, `v = z / height + 0.5`.
-    Cylindrical { height: f32 },
-    /// `u = atan(y, x) / 2π + 0.5`, `v = asin(z / |p|) / π + 0.5`.
-    Spherical,
 }
 
 impl MeshSource {
@@ -470,81 +459,6 @@ impl Mesh {
             })
             .collect();
         self.tangents = Some(tangents);
-    }
-
-    /// Replaces the texture coordinates by generated ones. With `seam_fix`, a triangle that
-    /// straddles the wrap of `atan` (its u values spanning more than half a turn) gets copies
-    /// of its low-u vertices with u + 1, and a vertex on the axis (where atan(0, 0) gives no
-    /// meaningful u) gets a copy per triangle with the mean u of the triangle's other corners.
-    /// Without it, those triangles sweep the whole texture backwards: the visible seam.
-    pub fn generate_texcoords(&mut self, texgen: TexGen, seam_fix: bool) {
-        let around_axis = !matches!(texgen, TexGen::Planar { .. });
-        // One definition of the mappings, the reference renderer's, evaluated in f64.
-        let uv_of = |p: Vec3| crate::reference::texgen_uv(texgen, p.as_dvec3()).as_vec2();
-        let mut uvs: Vec<Vec2> = self.positions.iter().map(|&p| uv_of(p)).collect();
-        if around_axis && seam_fix {
-            let on_axis = |p: Vec3| {
-                let scale = p.abs().max_element().max(f32::MIN_POSITIVE);
-                p.x.hypot(p.y) <= scale * 1e-5
-            };
-            let mut shifted: std::collections::HashMap<u32, u32> = Default::default();
-            let mut indices = std::mem::take(&mut self.indices);
-            for t in indices.chunks_exact_mut(3) {
-                let axis: Vec<bool> = t
-                    .iter()
-                    .map(|&i| on_axis(self.positions[i as usize]))
-                    .collect();
-                let us: Vec<f32> = t
-                    .iter()
-                    .zip(&axis)
-                    .filter(|(_, a)| !**a)
-                    .map(|(&i, _)| uvs[i as usize].x)
-                    .collect();
-                let (lo, hi) = us
-                    .iter()
-                    .fold((f32::MAX, f32::MIN), |(l, h), &u| (l.min(u), h.max(u)));
-                let wraps = hi - lo > 0.5;
-                let mut corner_u = [0f32; 3];
-                for k in 0..3 {
-                    let i = t[k];
-                    let u = uvs[i as usize].x;
-                    if axis[k] {
-                        continue;
-                    }
-                    if wraps && u < 0.5 {
-                        let v = uvs[i as usize].y;
-                        let copy = match shifted.get(&i) {
-                            Some(&c) => c,
-                            None => {
-                                let c = self.duplicate_vertex(i, &mut uvs, Vec2::new(u + 1.0, v));
-                                shifted.insert(i, c);
-                                c
-                            }
-                        };
-                        t[k] = copy;
-                        corner_u[k] = u + 1.0;
-                    } else {
-                        corner_u[k] = u;
-                    }
-                }
-                let off: Vec<f32> = (0..3).filter(|&k| !axis[k]).map(|k| corner_u[k]).collect();
-                if !off.is_empty() && off.len() < 3 {
-                    let mean = off.iter().sum::<f32>() / off.len() as f32;
-                    for k in 0..3 {
-                        if axis[k] {
-                            let i = t[k];
-                            let v = uvs[i as usize].y;
-                            t[k] = self.duplicate_vertex(i, &mut uvs, Vec2::new(mean, v));
-                        }
-                    }
-                }
-            }
-            self.indices = indices;
-        }
-        self.texcoords = Some(uvs);
-        if self.normals.is_some() {
-            self.compute_tangents();
-        }
     }
 
     /// Moves each triangle's texture coordinates by whole repeats so that the smallest is in
