@@ -8,7 +8,6 @@
 use std::path::Path;
 use std::time::Instant;
 
-use effectc_compiler::Stage;
 use effectc_compiler::effect::{MagFilter, MinFilter};
 
 use crate::error::{Error, Result};
@@ -456,68 +455,4 @@ pub fn plot_svg(rows: &[Row], title: &str) -> Result<String> {
         root.present().map_err(|e| err(&e))?;
     }
     Ok(svg)
-}
-
-/// The WGSL of a stage with every float varying interpolated without perspective
-/// correction: the vertex stage's output struct and the fragment entry point's inputs get
-/// `@interpolate(linear)` (WGSL's noperspective). Flat or already qualified varyings stay.
-pub fn affine_wgsl(stage: Stage, wgsl: &str) -> String {
-    let qualify = |decl: &str| -> String {
-        // `@location(N) name: type`, float types only.
-        let mut out = String::new();
-        let mut rest = decl;
-        while let Some(i) = rest.find("@location(") {
-            out.push_str(&rest[..i]);
-            let tail = &rest[i..];
-            let end = tail.find(')').map_or(tail.len(), |e| e + 1);
-            out.push_str(&tail[..end]);
-            let after = &tail[end..];
-            let ty_start = after.find(':').map(|c| c + 1);
-            let is_float = ty_start.is_some_and(|c| {
-                let ty = after[c..].trim_start();
-                ty.starts_with("f32")
-                    || ty.starts_with("vec2<f32>")
-                    || ty.starts_with("vec3<f32>")
-                    || ty.starts_with("vec4<f32>")
-            });
-            if is_float && !after.trim_start().starts_with("@interpolate") {
-                out.push_str(" @interpolate(linear)");
-            }
-            rest = after;
-        }
-        out.push_str(rest);
-        out
-    };
-    let mut out = String::with_capacity(wgsl.len() + 64);
-    let mut in_output_struct = false;
-    for line in wgsl.lines() {
-        let t = line.trim_start();
-        let changed = match stage {
-            Stage::Vertex => {
-                if t.starts_with("struct VertexOutput") {
-                    in_output_struct = true;
-                } else if t.starts_with('}') {
-                    in_output_struct = false;
-                }
-                if in_output_struct && t.starts_with("@location(") {
-                    qualify(line)
-                } else {
-                    line.to_string()
-                }
-            }
-            Stage::Fragment => {
-                if t.starts_with("fn main(") {
-                    match line.find(") ->").or_else(|| line.rfind(')')) {
-                        Some(end) => format!("{}{}", qualify(&line[..end]), &line[end..]),
-                        None => line.to_string(),
-                    }
-                } else {
-                    line.to_string()
-                }
-            }
-        };
-        out.push_str(&changed);
-        out.push('\n');
-    }
-    out
 }

@@ -1,17 +1,18 @@
 //! Effects as the runtime sees them: a bundle and its shader code, either read from the files
 //! `effectc compile` wrote or compiled in memory from an effect file by the compiler library.
 //!
-//! Consumes a `NAME.bundle.ron` or a `NAME.ron` effect; produces an [`Effect`].
+//! Consumes a `NAME.bundle.ron`, or a `NAME.ron` effect and the compiler options to compile it
+//! with; produces an [`Effect`].
 
 use std::path::{Path, PathBuf};
 
 use effectc_compiler::confine::{Access, Folder, read_file};
+use effectc_compiler::{Bundle, Options as CompileOptions, Stage};
+
+use crate::error::{Error, Result};
 
 /// Largest file a bundle is read from (its RON, a WGSL or SPIR-V file).
 pub const MAX_BUNDLE_FILE_BYTES: u64 = 16 << 20;
-use effectc_compiler::{Bundle, Stage};
-
-use crate::error::{Error, Result};
 
 /// One stage's code in both forms the compiler writes.
 #[derive(Clone, Debug)]
@@ -49,12 +50,16 @@ impl Effect {
     /// # Errors
     /// As [`Effect::compile`].
     pub fn compile_with(path: &Path, features: &[String], access: &Access) -> Result<Effect> {
-        let options = effectc_compiler::Options {
-            features: features.to_vec(),
-            access: access.clone(),
-            ..Default::default()
-        };
-        let out = effectc_compiler::compile_effect(path, &options).map_err(|f| Error::Compile {
+        Effect::compile_with_options(path, &options(features, access))
+    }
+
+    /// As [`Effect::compile`], with every compiler option given: features, what the effect may
+    /// read, affine varyings and the rest of [`effectc_compiler::Options`].
+    ///
+    /// # Errors
+    /// As [`Effect::compile`].
+    pub fn compile_with_options(path: &Path, options: &CompileOptions) -> Result<Effect> {
+        let out = effectc_compiler::compile_effect(path, options).map_err(|f| Error::Compile {
             path: path.to_path_buf(),
             diagnostics: f.sources.render(&f.diagnostics, false),
         })?;
@@ -135,11 +140,41 @@ impl Effect {
     /// # Errors
     /// As [`Effect::compile_with`] or [`Effect::load_bundle_with`].
     pub fn open_with(path: &Path, features: &[String], access: &Access) -> Result<Effect> {
-        if path.to_string_lossy().ends_with(".bundle.ron") {
-            Effect::load_bundle_with(path, access)
-        } else {
-            Effect::compile_with(path, features, access)
+        Effect::open_with_options(path, &options(features, access))
+    }
+
+    /// As [`Effect::open`], compiling with these options. A bundle is loaded as it was
+    /// compiled (reading the files `options.access` allows, its features fixed already).
+    ///
+    /// # Errors
+    /// As [`Effect::compile_with_options`] or [`Effect::load_bundle_with`], and
+    /// [`Error::Precompiled`] for a bundle where the options change the shaders
+    /// (`affine_varyings`).
+    pub fn open_with_options(path: &Path, options: &CompileOptions) -> Result<Effect> {
+        if !is_bundle(path) {
+            return Effect::compile_with_options(path, options);
         }
+        if options.affine_varyings {
+            return Err(Error::Precompiled {
+                path: path.to_path_buf(),
+                needs: "with affine varyings".into(),
+            });
+        }
+        Effect::load_bundle_with(path, &options.access)
+    }
+}
+
+/// Whether a path names a compiled bundle (`NAME.bundle.ron`) rather than an effect file.
+pub fn is_bundle(path: &Path) -> bool {
+    path.to_string_lossy().ends_with(".bundle.ron")
+}
+
+/// The compiler options of a plain compile: these features, this access, defaults otherwise.
+fn options(features: &[String], access: &Access) -> CompileOptions {
+    CompileOptions {
+        features: features.to_vec(),
+        access: access.clone(),
+        ..Default::default()
     }
 }
 

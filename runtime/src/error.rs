@@ -36,6 +36,12 @@ pub enum Error {
     BundleFormat { path: PathBuf, message: String },
     #[error("effect `{path}` does not compile:\n{diagnostics}")]
     Compile { path: PathBuf, diagnostics: String },
+    /// A compiled bundle where the effect had to be compiled with other options (`needs`, such
+    /// as affine varyings): its shaders are fixed, so nothing was loaded.
+    #[error(
+        "`{path}` is a precompiled bundle and cannot be recompiled {needs}; name its effect file (`NAME.ron`) instead"
+    )]
+    Precompiled { path: PathBuf, needs: String },
     #[error("`{path}`:{line}:{column}: {message}")]
     SceneFormat {
         path: PathBuf,

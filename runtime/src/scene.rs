@@ -433,8 +433,10 @@ pub struct Options {
     /// Replaces every texture's filters (min, mag, anisotropy), keeping wrap and LOD clamp;
     /// mip chains are made for every texture. For accuracy ladders.
     pub filter: Option<(MinFilter, MagFilter, u32)>,
-    /// Interpolates every float varying without perspective correction (`@interpolate(linear)`
-    /// in the WGSL); only with `Via::Wgsl`.
+    /// Interpolates every float varying without perspective correction: each effect is
+    /// compiled with [`effectc_compiler::Options::affine_varyings`] (`@interpolate(linear)` in
+    /// the WGSL, `NoPerspective` in the SPIR-V). A bundle cannot be recompiled so: an object
+    /// naming one fails with [`Error::Precompiled`].
     pub affine: bool,
     /// An object that cannot be loaded (its effect does not compile, a unit is wrong, a file
     /// is missing) is left out and listed in [`LoadReport::failed`] instead of failing the
@@ -559,11 +561,6 @@ impl Scene {
         }
         objects.extend(file.objects.iter().cloned());
 
-        if options.affine && options.via != Via::Wgsl {
-            return Err(Error::Invalid {
-                message: "affine interpolation is applied to the WGSL; render it via WGSL".into(),
-            });
-        }
         let mut loader = Loader {
             gpu,
             folder: &folder,
@@ -676,7 +673,7 @@ impl Scene {
 /// declares only with feature `F` enables `F` (binding a gloss map selects the `GLOSS`
 /// variant). Read from the effect file; a bundle, compiled already, implies nothing.
 fn implied_features(effect: &Path, o: &Object) -> Vec<String> {
-    if effect.to_string_lossy().ends_with(".bundle.ron") {
+    if crate::effect::is_bundle(effect) {
         return Vec::new();
     }
     let Some(text) = read_file(effect, effectc_compiler::limits::MAX_EFFECT_BYTES as u64)
@@ -804,18 +801,19 @@ impl Loader<'_> {
         if let Some(p) = self.pipelines.get(&key) {
             return Ok(p.clone());
         }
-        let mut compiled = Effect::open_with(&path, &features, &self.access)?;
+        let options = effectc_compiler::Options {
+            features: features.clone(),
+            access: self.access.clone(),
+            affine_varyings: self.affine,
+            ..Default::default()
+        };
+        let mut compiled = Effect::open_with_options(&path, &options)?;
         if let Some((min, mag, anisotropy)) = self.filter {
             for t in &mut compiled.bundle.textures {
                 t.sampler_state.min = min;
                 t.sampler_state.mag = mag;
                 t.sampler_state.anisotropy = anisotropy;
                 t.mipmaps = true;
-            }
-        }
-        if self.affine {
-            for s in &mut compiled.shaders {
-                s.wgsl = crate::accuracy::affine_wgsl(s.stage, &s.wgsl);
             }
         }
         let compiled = Arc::new(compiled);

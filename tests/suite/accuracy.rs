@@ -1,7 +1,7 @@
 //! Accuracy: GPU frames against the CPU reference renderer, and the hard cases
 //! (`*_stability_*`) that must stay numerically stable.
 
-use effectc_runtime::{ColorFormat, Frame, Scene, reference, scene};
+use effectc_runtime::{ColorFormat, Frame, Scene, Via, reference, scene};
 
 use crate::common::at_root;
 use crate::render::{flip_frames, gpu};
@@ -223,27 +223,221 @@ fn the_env_map_ladder_offers_vertex_fragment_cube_and_sphere() {
     assert!(!names("checker_horizon").iter().any(|n| n == "sphere"));
 }
 
+/// Each location varying of the module's `stage` entry point (the vertex stage's outputs, the
+/// fragment stage's inputs), as (whether it is a float, its interpolation).
+fn varyings(
+    module: &naga::Module,
+    stage: naga::ShaderStage,
+) -> Vec<(bool, Option<naga::Interpolation>)> {
+    use naga::{Binding, ScalarKind, TypeInner};
+    let ep = module
+        .entry_points
+        .iter()
+        .find(|e| e.stage == stage)
+        .expect("an entry point of the stage");
+    let bound: Vec<(Option<&Binding>, naga::Handle<naga::Type>)> = match stage {
+        naga::ShaderStage::Vertex => ep
+            .function
+            .result
+            .iter()
+            .map(|r| (r.binding.as_ref(), r.ty))
+            .collect(),
+        _ => ep
+            .function
+            .arguments
+            .iter()
+            .map(|a| (a.binding.as_ref(), a.ty))
+            .collect(),
+    };
+    let mut out = Vec::new();
+    let mut push = |b: Option<&Binding>, ty: naga::Handle<naga::Type>| {
+        if let Some(Binding::Location { interpolation, .. }) = b {
+            let float = matches!(
+                module.types[ty].inner,
+                TypeInner::Scalar(s) | TypeInner::Vector { scalar: s, .. } if s.kind == ScalarKind::Float
+            );
+            out.push((float, *interpolation));
+        }
+    };
+    for (b, ty) in bound {
+        match &module.types[ty].inner {
+            TypeInner::Struct { members, .. } => {
+                for m in members {
+                    push(m.binding.as_ref(), m.ty);
+                }
+            }
+            _ => push(b, ty),
+        }
+    }
+    out
+}
+
+/// An effect with a float, a vector and a flat integer varying, in a folder of its own.
+fn varying_effect() -> tempfile::TempDir {
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let files = [
+        (
+            "varyings.vert",
+            "#version 150\nin vec3 position;\nin vec2 texcoord;\nuniform mat4 viewProjection;\nout vec2 uv;\nout float height;\nflat out int id;\nvoid main() {\n    uv = texcoord;\n    height = position.z;\n    id = 3;\n    gl_Position = viewProjection * vec4(position, 1.0);\n}\n",
+        ),
+        (
+            "varyings.frag",
+            "#version 150\nin vec2 uv;\nin float height;\nflat in int id;\nout vec4 color;\nvoid main() {\n    color = vec4(uv, height, float(id));\n}\n",
+        ),
+        (
+            "varyings.ron",
+            r#"Effect(
+    name: "varyings",
+    vertex: File("varyings.vert"),
+    fragment: File("varyings.frag"),
+    uniforms: { "viewProjection": (semantic: WorldToClip) },
+    attributes: { "position": Position, "texcoord": TexCoord },
+)"#,
+        ),
+    ];
+    for (name, text) in files {
+        std::fs::write(dir.path().join(name), text).expect("write");
+    }
+    dir
+}
+
+/// The affine rung's effects are compiled with `affine_varyings`: on naga's IR, before WGSL and
+/// SPIR-V are written, so both forms interpolate the float varyings linearly.
 #[test]
 fn affine_interpolation_qualifies_float_varyings_only() {
-    use effectc_compiler::Stage;
-    let vert = "struct VertexOutput {\n    @location(0) uv: vec2<f32>,\n    @location(1) @interpolate(flat) id: u32,\n    @builtin(position) gl_Position: vec4<f32>,\n}\n@vertex \nfn main(@location(0) position: vec3<f32>) -> VertexOutput {\n";
-    let out = effectc_runtime::accuracy::affine_wgsl(Stage::Vertex, vert);
-    assert!(
-        out.contains("@location(0) @interpolate(linear) uv: vec2<f32>"),
-        "{out}"
+    let dir = varying_effect();
+    let compile = |affine_varyings| {
+        effectc_runtime::Effect::compile_with_options(
+            &dir.path().join("varyings.ron"),
+            &effectc_compiler::Options {
+                affine_varyings,
+                ..Default::default()
+            },
+        )
+        .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let affine = compile(true);
+    assert_eq!(affine.shaders.len(), 2);
+    for s in &affine.shaders {
+        let stage = s.stage.naga();
+        let wgsl = naga::front::wgsl::parse_str(&s.wgsl).expect("the WGSL parses");
+        let bytes: Vec<u8> = s.spirv.iter().flat_map(|w| w.to_le_bytes()).collect();
+        let spirv = naga::front::spv::parse_u8_slice(&bytes, &Default::default())
+            .expect("the SPIR-V parses");
+        for (form, module) in [("WGSL", &wgsl), ("SPIR-V", &spirv)] {
+            let v = varyings(module, stage);
+            assert_eq!(v.len(), 3, "{form} {stage:?}: {v:?}\n{}", s.wgsl);
+            for (float, interpolation) in v {
+                let want = if float {
+                    naga::Interpolation::Linear
+                } else {
+                    naga::Interpolation::Flat
+                };
+                assert_eq!(interpolation, Some(want), "{form} {stage:?}\n{}", s.wgsl);
+            }
+        }
+        assert!(s.wgsl.contains("@interpolate(linear)"), "{}", s.wgsl);
+        assert!(s.wgsl.contains("@interpolate(flat)"), "{}", s.wgsl);
+        if stage == naga::ShaderStage::Vertex {
+            // Vertex inputs are attributes, not varyings: they stay.
+            let ep = &wgsl.entry_points[0];
+            assert!(
+                ep.function.arguments.iter().all(|a| !matches!(
+                    a.binding,
+                    Some(naga::Binding::Location {
+                        interpolation: Some(naga::Interpolation::Linear),
+                        ..
+                    })
+                )),
+                "{}",
+                s.wgsl
+            );
+        }
+    }
+    // Without the option the varyings stay perspective-correct.
+    for s in &compile(false).shaders {
+        assert!(!s.wgsl.contains("@interpolate(linear)"), "{}", s.wgsl);
+    }
+}
+
+/// The SPIR-V is affine too, the varyings being changed on the IR: the affine rung renders the
+/// same frame via WGSL and via SPIR-V, and not the perspective-correct one.
+#[test]
+fn affine_frames_via_wgsl_and_spirv_are_identical() {
+    let Some(gpu) = gpu() else { return };
+    let path = at_root().join("effects/scenes/checker_horizon.ron");
+    let frame = |via, affine| {
+        let options = scene::Options {
+            via,
+            affine,
+            width: Some(128),
+            height: Some(128),
+            ..Default::default()
+        };
+        let mut s = Scene::load(gpu, &path, &options).unwrap_or_else(|e| panic!("{e}"));
+        s.render(gpu).unwrap_or_else(|e| panic!("{e}")).to_rgba8()
+    };
+    let differing = |a: &[u8], b: &[u8]| a.iter().zip(b).filter(|(x, y)| x != y).count();
+    let wgsl = frame(Via::Wgsl, true);
+    assert_eq!(
+        differing(&wgsl, &frame(Via::Spirv, true)),
+        0,
+        "bytes differ between the affine frames via WGSL and via SPIR-V"
     );
     assert!(
-        out.contains("@location(1) @interpolate(flat) id: u32"),
-        "{out}"
+        differing(&wgsl, &frame(Via::Wgsl, false)) > 0,
+        "the affine frame is the perspective frame"
     );
+}
+
+/// A compiled bundle cannot be recompiled with affine varyings: the affine rung says so rather
+/// than measuring the perspective-correct shaders under the affine name.
+#[test]
+fn an_affine_scene_refuses_a_precompiled_bundle() {
+    let dir = varying_effect();
+    let out = dir.path().join("out");
+    let (code, _, err) = crate::common::effectc(&[
+        "compile",
+        &dir.path().join("varyings.ron").to_string_lossy(),
+        "-o",
+        &out.to_string_lossy(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let bundle = out.join("varyings.bundle.ron");
+    let options = effectc_compiler::Options {
+        affine_varyings: true,
+        ..Default::default()
+    };
+    match effectc_runtime::Effect::open_with_options(&bundle, &options) {
+        Err(effectc_runtime::Error::Precompiled { path, .. }) => assert_eq!(path, bundle),
+        Err(e) => panic!("another error: {e}"),
+        Ok(_) => panic!("a bundle was loaded in affine mode"),
+    }
+    let plain = effectc_compiler::Options::default();
+    effectc_runtime::Effect::open_with_options(&bundle, &plain).unwrap_or_else(|e| panic!("{e}"));
+    let Some(gpu) = gpu() else { return };
+    std::fs::write(
+        dir.path().join("scene.ron"),
+        r#"Scene(
+    output: (width: 16, height: 16),
+    camera: (position: (0.0, 0.0, 3.0)),
+    objects: [(name: "plane", mesh: Plane(size: 1.0, repeat: 1.0), effect: "out/varyings.bundle.ron")],
+)"#,
+    )
+    .expect("write");
+    let affine = scene::Options {
+        affine: true,
+        ..Default::default()
+    };
+    let err = match Scene::load(gpu, &dir.path().join("scene.ron"), &affine) {
+        Err(e) => e.to_string(),
+        Ok(_) => panic!("an affine scene loaded a bundle"),
+    };
     assert!(
-        out.contains("fn main(@location(0) position: vec3<f32>)"),
-        "vertex inputs stay: {out}"
-    );
-    let frag = "fn main(@location(0) uv: vec2<f32>) -> FragmentOutput {\n";
-    let out = effectc_runtime::accuracy::affine_wgsl(Stage::Fragment, frag);
-    assert!(
-        out.contains("fn main(@location(0) @interpolate(linear) uv: vec2<f32>) -> FragmentOutput"),
-        "{out}"
+        err.contains("object `plane`")
+            && err
+                .contains("is a precompiled bundle and cannot be recompiled with affine varyings"),
+        "{err}"
     );
 }
