@@ -26,7 +26,8 @@ const RELAXED: &str = "diagnostic(off, derivative_uniformity);";
 const INSTALL: &str = "    apt-get install -y chromium\n    npm ci --prefix tests/browser";
 /// The script's exit status when Chromium starts and WebGPU gives it no adapter.
 const NO_ADAPTER: i32 = 3;
-/// The runtime's stride for every vertex buffer (`ATTRIBUTE_STRIDE` in runtime/src/render.rs).
+/// The runtime's stride for every vertex buffer (`ATTRIBUTE_STRIDE` in
+/// runtime/src/render/pipeline.rs).
 const ATTRIBUTE_STRIDE: u32 = 16;
 
 #[test]
@@ -275,8 +276,9 @@ fn snapshot_body(text: &str) -> Option<&str> {
 }
 
 /// The render pipeline the runtime builds for `bundle` (`Pipeline::new` in
-/// runtime/src/render.rs), drawing into its default target (RGBA8 sRGB, one sample), in WebGPU's
-/// JavaScript spelling. `module` names the manifest's module for one of the bundle's WGSL files.
+/// runtime/src/render/pipeline.rs), drawing into its default target (RGBA8 sRGB, one sample), in
+/// WebGPU's JavaScript spelling. `module` names the manifest's module for one of the bundle's WGSL
+/// files.
 fn pipeline(name: &str, bundle: &Bundle, module: impl Fn(&str) -> String) -> Result<Value, String> {
     let shader = |stage: Stage| {
         bundle

@@ -1,0 +1,210 @@
+//! What one draw binds: a [`Mesh`] uploaded as one vertex buffer per attribute ([`GpuMesh`]),
+//! and an object's pipeline, mesh, texture units and uniform buffer tied together in bind
+//! groups ([`Draw`]), checked against what the effect reads.
+//!
+//! Consumes a [`Pipeline`], a [`Mesh`], [`Units`] and [`Uniforms`]; produces a [`Draw`].
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use effectc_compiler::bundle::TextureBinding;
+use effectc_compiler::effect::AttributeSemantic;
+use glam::Vec4;
+
+use super::pipeline::Pipeline;
+use super::samplers::Samplers;
+use crate::Gpu;
+use crate::effect::Effect;
+use crate::error::{Error, Result};
+use crate::mesh::Mesh;
+use crate::uniforms::Uniforms;
+use crate::units::Units;
+
+/// A mesh on the GPU: one buffer of four floats per vertex per attribute.
+pub struct GpuMesh {
+    pub(super) streams: HashMap<AttributeSemantic, wgpu::Buffer>,
+    pub(super) index: wgpu::Buffer,
+    pub(super) index_count: u32,
+}
+
+impl GpuMesh {
+    /// Uploads a mesh, computing normals and tangents it lacks.
+    ///
+    /// # Errors
+    /// wgpu rejected a buffer (out of memory).
+    pub fn upload(gpu: &Gpu, mesh: &Mesh, label: &str) -> Result<GpuMesh> {
+        let mut mesh = mesh.clone();
+        if mesh.normals.is_none() {
+            mesh.compute_normals();
+        }
+        if mesh.tangents.is_none() {
+            mesh.compute_tangents();
+        }
+        use wgpu::util::DeviceExt as _;
+        let make = |data: Vec<Vec4>| {
+            gpu.device
+                .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(label),
+                    contents: bytemuck::cast_slice(&data),
+                    usage: wgpu::BufferUsages::VERTEX,
+                })
+        };
+        gpu.scoped(label, "the mesh buffers", || {
+            let mut streams = HashMap::new();
+            streams.insert(
+                AttributeSemantic::Position,
+                make(mesh.positions.iter().map(|p| p.extend(1.0)).collect()),
+            );
+            if let Some(n) = &mesh.normals {
+                streams.insert(
+                    AttributeSemantic::Normal,
+                    make(n.iter().map(|v| v.extend(0.0)).collect()),
+                );
+            }
+            if let Some(t) = &mesh.texcoords {
+                let uv: Vec<Vec4> = t.iter().map(|v| Vec4::new(v.x, v.y, 0.0, 1.0)).collect();
+                // GL's gl_MultiTexCoord1–7 read the mesh's one set too.
+                for set in 1..8 {
+                    if let Some(s) = AttributeSemantic::tex_coord(set) {
+                        streams.insert(s, make(uv.clone()));
+                    }
+                }
+                streams.insert(AttributeSemantic::TexCoord, make(uv));
+            }
+            if let Some(t) = &mesh.tangents {
+                streams.insert(AttributeSemantic::Tangent, make(t.clone()));
+            }
+            streams.insert(
+                AttributeSemantic::Color,
+                make(vec![Vec4::ONE; mesh.positions.len()]),
+            );
+            // GL's initial current secondary colour and fog coordinate.
+            streams.insert(
+                AttributeSemantic::SecondaryColor,
+                make(vec![Vec4::W; mesh.positions.len()]),
+            );
+            streams.insert(
+                AttributeSemantic::FogCoord,
+                make(vec![Vec4::ZERO; mesh.positions.len()]),
+            );
+            let index = gpu
+                .device
+                .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(label),
+                    contents: bytemuck::cast_slice(&mesh.indices),
+                    usage: wgpu::BufferUsages::INDEX,
+                });
+            GpuMesh {
+                streams,
+                index,
+                index_count: mesh.indices.len() as u32,
+            }
+        })
+    }
+}
+
+/// One object ready to draw: pipeline, mesh, bound units and its uniform buffer.
+pub struct Draw {
+    pub label: String,
+    pub(super) pipeline: Arc<Pipeline>,
+    pub(super) mesh: Arc<GpuMesh>,
+    pub(super) uniform_buffer: Option<wgpu::Buffer>,
+    pub(super) uniform_group: wgpu::BindGroup,
+    pub(super) texture_group: wgpu::BindGroup,
+    pub uniforms: Uniforms,
+    pub model_to_world: glam::Mat4,
+    /// The object's material (GL's `gl_FrontMaterial`).
+    pub material: crate::uniforms::Material,
+}
+
+impl Draw {
+    /// Binds the units' textures and samplers to the pipeline's effect.
+    ///
+    /// # Errors
+    /// A unit the effect samples has nothing bound or a texture of the wrong kind, the mesh
+    /// lacks an attribute the effect reads, or wgpu rejected a bind group.
+    pub fn new(
+        gpu: &Gpu,
+        samplers: &Samplers,
+        label: &str,
+        pipeline: Arc<Pipeline>,
+        mesh: Arc<GpuMesh>,
+        units: &Units,
+        uniforms: Uniforms,
+    ) -> Result<Draw> {
+        let effect = pipeline.effect.clone();
+        let b = &effect.bundle;
+        let name = b.name.as_str();
+        for (semantic, input) in pipeline.inputs.iter().zip(&b.vertex_inputs) {
+            if !mesh.streams.contains_key(semantic) {
+                return Err(Error::VertexInput {
+                    effect: name.into(),
+                    input: input.name.clone(),
+                    message: format!(
+                        "reads {semantic:?}, which the mesh does not have (generate texture coordinates with `texgen`)"
+                    ),
+                });
+            }
+        }
+        let bound = units.resolve(name, &b.textures)?;
+        let sampler_list: Vec<Arc<wgpu::Sampler>> = b
+            .textures
+            .iter()
+            .map(|t: &TextureBinding| samplers.get(gpu, &t.sampler_state))
+            .collect();
+        gpu.scoped(name, "the bind groups", || {
+            let uniform_buffer = b.uniform_block.as_ref().map(|u| {
+                gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some(label),
+                    size: u64::from(u.size.max(16)),
+                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                    mapped_at_creation: false,
+                })
+            });
+            let uniform_entries: Vec<wgpu::BindGroupEntry> =
+                match (&b.uniform_block, &uniform_buffer) {
+                    (Some(u), Some(buf)) => vec![wgpu::BindGroupEntry {
+                        binding: u.slot.binding,
+                        resource: buf.as_entire_binding(),
+                    }],
+                    _ => vec![],
+                };
+            let mut texture_entries = Vec::new();
+            for ((t, tex), sampler) in b.textures.iter().zip(&bound).zip(&sampler_list) {
+                texture_entries.push(wgpu::BindGroupEntry {
+                    binding: t.texture.binding,
+                    resource: wgpu::BindingResource::TextureView(&tex.view),
+                });
+                texture_entries.push(wgpu::BindGroupEntry {
+                    binding: t.sampler.binding,
+                    resource: wgpu::BindingResource::Sampler(sampler),
+                });
+            }
+            let uniform_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(label),
+                layout: &pipeline.uniform_layout,
+                entries: &uniform_entries,
+            });
+            let texture_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(label),
+                layout: &pipeline.texture_layout,
+                entries: &texture_entries,
+            });
+            Draw {
+                label: label.into(),
+                pipeline: pipeline.clone(),
+                mesh: mesh.clone(),
+                uniform_buffer,
+                uniform_group,
+                texture_group,
+                uniforms,
+                model_to_world: glam::Mat4::IDENTITY,
+                material: Default::default(),
+            }
+        })
+    }
+
+    pub fn effect(&self) -> &Effect {
+        &self.pipeline.effect
+    }
+}

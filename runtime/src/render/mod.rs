@@ -1,0 +1,45 @@
+//! Pipelines and draws: turns an [`Effect`](crate::Effect) into a wgpu render pipeline whose
+//! bind group layouts come from the bundle's tables, binds texture units and uniforms to it, and
+//! renders draws into an offscreen target that is read back as a [`Frame`](crate::Frame).
+//!
+//! Consumes effects, meshes, [`Units`](crate::Units) and uniforms; produces frames. One step
+//! per file:
+//! - `pipeline.rs`: [`Pipeline`], an effect's render pipeline and bind group layouts;
+//! - `samplers.rs`: [`Samplers`], sampler states made into wgpu samplers once each;
+//! - `target.rs`: [`Target`] and [`ColorFormat`], the frame's size and format, and its
+//!   [`Attachments`];
+//! - `draw.rs`: [`GpuMesh`] and [`Draw`], what one object binds;
+//! - `pass.rs`: [`render`], the render pass over the draws and the readback.
+//!
+//! This file holds [`Via`], the shader form wgpu is given.
+
+mod draw;
+mod pass;
+mod pipeline;
+mod samplers;
+mod target;
+
+pub use draw::{Draw, GpuMesh};
+pub use pass::{GL_FROM_WEBGPU_DEPTH, render};
+pub use pipeline::Pipeline;
+pub use samplers::Samplers;
+pub use target::{Attachments, ColorFormat, Target};
+
+/// Which compiled form of the shaders wgpu is given.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Via {
+    #[default]
+    Wgsl,
+    Spirv,
+}
+
+impl std::str::FromStr for Via {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "wgsl" => Ok(Via::Wgsl),
+            "spirv" => Ok(Via::Spirv),
+            _ => Err(format!("unknown shader form `{s}` (wgsl or spirv)")),
+        }
+    }
+}

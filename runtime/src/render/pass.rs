@@ -1,0 +1,212 @@
+//! The render pass: each draw's uniforms filled from the frame state, the draws recorded in
+//! order into a target's attachments, and the frame copied out and read back (with the pass's
+//! GPU time where the adapter has timestamps).
+//!
+//! Consumes [`Attachments`], [`Draw`]s and the per-frame [`uniforms::Frame`]; produces a
+//! [`Frame`].
+
+use super::draw::Draw;
+use super::target::{Attachments, ColorFormat};
+use crate::Gpu;
+use crate::error::{Error, Result};
+use crate::frame::{Frame, Pixels};
+use crate::uniforms;
+
+/// WebGPU's clip depth (0 ≤ z ≤ w) to GL's (−w ≤ z ≤ w): z ↦ 2z − w.
+pub const GL_FROM_WEBGPU_DEPTH: glam::Mat4 = glam::Mat4::from_cols(
+    glam::Vec4::X,
+    glam::Vec4::Y,
+    glam::Vec4::new(0.0, 0.0, 2.0, 0.0),
+    glam::Vec4::new(0.0, 0.0, -1.0, 1.0),
+);
+
+/// Renders the draws in order into the attachments, cleared to `clear` (linear RGBA), and
+/// reads the frame back.
+///
+/// # Errors
+/// A draw's pipeline was built for another target, wgpu reported an error, the device was
+/// lost, or the readback timed out.
+pub fn render(
+    gpu: &Gpu,
+    attachments: &Attachments,
+    clear: [f64; 4],
+    draws: &mut [Draw],
+    frame_state: &uniforms::Frame,
+) -> Result<Frame> {
+    let target = attachments.target;
+    for d in draws.iter_mut() {
+        let mut state = *frame_state;
+        state.model_to_world = d.model_to_world;
+        state.material = d.material;
+        if d.pipeline.effect.bundle.view == effectc_compiler::effect::ViewMode::RotationOnly {
+            state.world_to_view.w_axis = glam::Vec4::W;
+        }
+        if d.pipeline.effect.bundle.clip_depth == effectc_compiler::effect::ClipDepth::Gl {
+            // z_gl = 2 z − w: the GL-style projection a ported program would build; the vertex
+            // stage maps it back to WebGPU's range.
+            state.view_to_clip = GL_FROM_WEBGPU_DEPTH * state.view_to_clip;
+        }
+        d.uniforms.fill_semantics(&state);
+        if let Some(buf) = &d.uniform_buffer {
+            gpu.queue.write_buffer(buf, 0, d.uniforms.bytes());
+        }
+    }
+    let frame = gpu.scoped("(frame)", "the frame", || {
+        let color_view = attachments.color.create_view(&Default::default());
+        let resolve_view = attachments
+            .resolve
+            .as_ref()
+            .map(|t| t.create_view(&Default::default()));
+        let depth_view = attachments.depth.create_view(&Default::default());
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("effectc frame"),
+            });
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("effectc frame"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &color_view,
+                    depth_slice: None,
+                    resolve_target: resolve_view.as_ref(),
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color {
+                            r: clear[0],
+                            g: clear[1],
+                            b: clear[2],
+                            a: clear[3],
+                        }),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &depth_view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: attachments.timestamps.as_ref().map(|t| {
+                    wgpu::RenderPassTimestampWrites {
+                        query_set: &t.queries,
+                        beginning_of_pass_write_index: Some(0),
+                        end_of_pass_write_index: Some(1),
+                    }
+                }),
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            for d in draws.iter() {
+                pass.set_pipeline(&d.pipeline.pipeline);
+                pass.set_bind_group(0, &d.uniform_group, &[]);
+                pass.set_bind_group(1, &d.texture_group, &[]);
+                for (slot, semantic) in d.pipeline.inputs.iter().enumerate() {
+                    if let Some(buf) = d.mesh.streams.get(semantic) {
+                        pass.set_vertex_buffer(slot as u32, buf.slice(..));
+                    }
+                }
+                pass.set_index_buffer(d.mesh.index.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..d.mesh.index_count, 0, 0..1);
+            }
+        }
+        let source = attachments.resolve.as_ref().unwrap_or(&attachments.color);
+        encoder.copy_texture_to_buffer(
+            source.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &attachments.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(attachments.padded_row),
+                    rows_per_image: Some(target.height),
+                },
+            },
+            wgpu::Extent3d {
+                width: target.width,
+                height: target.height,
+                depth_or_array_layers: 1,
+            },
+        );
+        if let Some(t) = &attachments.timestamps {
+            encoder.resolve_query_set(&t.queries, 0..2, &t.resolve, 0);
+            encoder.copy_buffer_to_buffer(&t.resolve, 0, &t.readback, 0, 16);
+        }
+        gpu.queue.submit([encoder.finish()]);
+    });
+    // A pipeline built for another target shows up here as a validation error.
+    frame?;
+    read_back(gpu, attachments)
+}
+
+fn read_back(gpu: &Gpu, a: &Attachments) -> Result<Frame> {
+    let slice = a.readback.slice(..);
+    let (tx, rx) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    let (ttx, trx) = std::sync::mpsc::channel();
+    if let Some(t) = &a.timestamps {
+        t.readback
+            .slice(..)
+            .map_async(wgpu::MapMode::Read, move |r| {
+                let _ = ttx.send(r);
+            });
+    }
+    gpu.wait("reading the frame back")?;
+    let gpu_ms = a.timestamps.as_ref().and_then(|t| {
+        trx.recv_timeout(crate::gpu::GPU_TIMEOUT).ok()?.ok()?;
+        let ms = {
+            let view = t.readback.slice(..).get_mapped_range().ok()?;
+            let at =
+                |i: usize| u64::from_le_bytes(view[i * 8..i * 8 + 8].try_into().unwrap_or([0; 8]));
+            at(1).saturating_sub(at(0)) as f64 * f64::from(t.period_ns) / 1e6
+        };
+        t.readback.unmap();
+        Some(ms)
+    });
+    match rx.recv_timeout(crate::gpu::GPU_TIMEOUT) {
+        Ok(Ok(())) => {}
+        Ok(Err(e)) => {
+            return Err(Error::DeviceLost {
+                message: format!("mapping the readback buffer failed: {e}"),
+            });
+        }
+        Err(_) => {
+            return Err(Error::Timeout {
+                doing: "mapping the readback buffer".into(),
+                seconds: crate::gpu::GPU_TIMEOUT.as_secs(),
+            });
+        }
+    }
+    let t = a.target;
+    let row_bytes = match t.format {
+        ColorFormat::Srgb8 => t.width as usize * 4,
+        ColorFormat::Float32 => t.width as usize * 16,
+    };
+    let pixels = {
+        let view = slice.get_mapped_range().map_err(|e| Error::DeviceLost {
+            message: format!("the readback buffer is not readable: {e}"),
+        })?;
+        let mut bytes = Vec::with_capacity(row_bytes * t.height as usize);
+        for row in view.chunks(a.padded_row as usize).take(t.height as usize) {
+            bytes.extend_from_slice(&row[..row_bytes]);
+        }
+        match t.format {
+            ColorFormat::Srgb8 => Pixels::Rgba8(bytes),
+            ColorFormat::Float32 => Pixels::Rgba32F(
+                bytes
+                    .chunks_exact(4)
+                    .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+                    .collect(),
+            ),
+        }
+    };
+    a.readback.unmap();
+    Ok(Frame {
+        width: t.width,
+        height: t.height,
+        pixels,
+        gpu_ms,
+    })
+}

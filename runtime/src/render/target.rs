@@ -1,0 +1,182 @@
+//! The frame a draw goes into: its size, colour format and sample count ([`Target`]), and the
+//! offscreen attachments made for it once and kept between frames ([`Attachments`]: colour,
+//! MSAA resolve, depth, the readback buffer and the pass timestamps).
+//!
+//! Consumes a [`Target`]; produces [`Attachments`] that the render pass draws into.
+
+use crate::Gpu;
+use crate::error::{Error, Result};
+
+/// The colour format of a frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ColorFormat {
+    /// 8-bit sRGB, what a PNG holds.
+    #[default]
+    Srgb8,
+    /// 32-bit float linear, for exact numeric checks (no blending, no MSAA).
+    Float32,
+}
+
+impl ColorFormat {
+    pub(super) fn wgpu(self) -> wgpu::TextureFormat {
+        match self {
+            ColorFormat::Srgb8 => wgpu::TextureFormat::Rgba8UnormSrgb,
+            ColorFormat::Float32 => wgpu::TextureFormat::Rgba32Float,
+        }
+    }
+}
+
+/// Size and format of an offscreen frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Target {
+    pub width: u32,
+    pub height: u32,
+    pub format: ColorFormat,
+    /// 1 or 4 samples per pixel.
+    pub msaa: u32,
+}
+
+impl Target {
+    pub fn new(width: u32, height: u32) -> Target {
+        Target {
+            width,
+            height,
+            format: ColorFormat::Srgb8,
+            msaa: 1,
+        }
+    }
+
+    pub(super) fn check(&self) -> Result<()> {
+        let invalid = |message: String| Err(Error::Invalid { message });
+        if self.width == 0 || self.height == 0 || self.width > 8192 || self.height > 8192 {
+            return invalid(format!(
+                "a frame of {}×{} is outside 1..=8192 in each dimension",
+                self.width, self.height
+            ));
+        }
+        if self.msaa != 1 && self.msaa != 4 {
+            return invalid(format!("MSAA takes 1 or 4 samples, not {}", self.msaa));
+        }
+        if self.msaa != 1 && self.format == ColorFormat::Float32 {
+            return invalid("RGBA32F frames cannot be multisampled (WebGPU)".into());
+        }
+        Ok(())
+    }
+}
+
+/// Every target's depth buffer.
+pub(super) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// The offscreen attachments of a target, kept between frames.
+pub struct Attachments {
+    pub(super) target: Target,
+    pub(super) color: wgpu::Texture,
+    /// The single-sampled texture an MSAA frame resolves into.
+    pub(super) resolve: Option<wgpu::Texture>,
+    pub(super) depth: wgpu::Texture,
+    pub(super) readback: wgpu::Buffer,
+    /// Bytes per row of `readback`: a texture-to-buffer copy pads rows to 256 bytes.
+    pub(super) padded_row: u32,
+    pub(super) timestamps: Option<Timestamps>,
+}
+
+/// Two timestamps around the render pass, resolved and read back with the frame.
+pub(super) struct Timestamps {
+    pub(super) queries: wgpu::QuerySet,
+    pub(super) resolve: wgpu::Buffer,
+    pub(super) readback: wgpu::Buffer,
+    pub(super) period_ns: f32,
+}
+
+impl Attachments {
+    /// # Errors
+    /// The target is invalid or too large for the device.
+    pub fn new(gpu: &Gpu, target: Target) -> Result<Attachments> {
+        target.check()?;
+        let size = wgpu::Extent3d {
+            width: target.width,
+            height: target.height,
+            depth_or_array_layers: 1,
+        };
+        let texture = |format, samples, usage| {
+            gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("effectc frame"),
+                size,
+                mip_level_count: 1,
+                sample_count: samples,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let bytes_per_pixel = match target.format {
+            ColorFormat::Srgb8 => 4,
+            ColorFormat::Float32 => 16,
+        };
+        // Rows of a texture-to-buffer copy are padded to 256 bytes.
+        let padded_row = (target.width * bytes_per_pixel)
+            .div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        gpu.scoped("(frame)", "the frame attachments", || {
+            let copy = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+            let (color, resolve) = if target.msaa > 1 {
+                (
+                    texture(
+                        target.format.wgpu(),
+                        target.msaa,
+                        wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    ),
+                    Some(texture(target.format.wgpu(), 1, copy)),
+                )
+            } else {
+                (texture(target.format.wgpu(), 1, copy), None)
+            };
+            Attachments {
+                target,
+                color,
+                resolve,
+                depth: texture(
+                    DEPTH_FORMAT,
+                    target.msaa,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT,
+                ),
+                readback: gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("effectc readback"),
+                    size: u64::from(padded_row) * u64::from(target.height),
+                    usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                    mapped_at_creation: false,
+                }),
+                padded_row,
+                timestamps: gpu
+                    .device
+                    .features()
+                    .contains(wgpu::Features::TIMESTAMP_QUERY)
+                    .then(|| Timestamps {
+                        queries: gpu.device.create_query_set(&wgpu::QuerySetDescriptor {
+                            label: Some("effectc pass time"),
+                            ty: wgpu::QueryType::Timestamp,
+                            count: 2,
+                        }),
+                        resolve: gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                            label: Some("effectc pass time"),
+                            size: 16,
+                            usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+                            mapped_at_creation: false,
+                        }),
+                        readback: gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                            label: Some("effectc pass time"),
+                            size: 16,
+                            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                            mapped_at_creation: false,
+                        }),
+                        period_ns: gpu.queue.get_timestamp_period(),
+                    }),
+            }
+        })
+    }
+
+    pub fn target(&self) -> Target {
+        self.target
+    }
+}
