@@ -5,10 +5,15 @@
 //! renders scenes headlessly into frames that are read back for tests and PNGs.
 //!
 //! The pipeline, one module per step:
-//! [`effect`] (bundle or effect file → [`Effect`]) → [`render::Pipeline`] (wgpu pipeline from
-//! the bundle's tables) → [`units`] + [`uniforms`] + [`mesh`] + [`texture`] (what one draw
-//! binds) → [`render::render`] (draws → [`Frame`]). [`scene`] drives all of it from a RON file;
-//! [`gpu`] owns the device and turns wgpu's errors into [`Error`]s.
+//! [`effect`] (bundle, or effect file and compiler options → [`Effect`]) → [`render::Pipeline`]
+//! (wgpu pipeline from the bundle's tables) → [`units`] + [`uniforms`] + [`mesh`] (shapes, OBJ,
+//! texgen) + [`texture`] (what one draw binds) → [`render::render`] (draws → [`Frame`]).
+//! [`scene`] drives all of it from a RON file; [`gpu`] owns the device and turns wgpu's errors
+//! into [`Error`]s. [`render`], [`scene`] and [`mesh`] are folders with one file per step, named
+//! in their module docs.
+//!
+//! Built on the pipeline, never imported by it: [`reference`], the CPU renderer that is the
+//! ground truth, and [`accuracy`], the ladder that measures GPU frames against it.
 
 pub mod accuracy;
 pub mod cube;

@@ -10,7 +10,6 @@ use effectc_compiler::diag::Code;
 use crate::common::at_root;
 
 /// Longest a source file may grow before it is split.
-#[allow(dead_code)]
 const MAX_FILE_LINES: usize = 900;
 
 fn rust_files(dir: &Path) -> Vec<PathBuf> {
@@ -235,6 +234,61 @@ fn the_circle_finder_finds_a_circle() {
     );
     let flat: Vec<String> = paths.iter().map(|p| p.join("::")).collect();
     assert_eq!(flat, ["a", "b::c", "b::d::e", "x::f::G"]);
+}
+
+/// The runtime's files stay short (the compiler's longest are not split yet, so only the
+/// runtime is held to it).
+#[test]
+fn no_runtime_file_is_too_long() {
+    let root = at_root();
+    let files = rust_files(&root.join("runtime/src"));
+    assert!(files.len() > 10, "the files were read: {}", files.len());
+    let long: Vec<String> = files
+        .iter()
+        .filter_map(|f| {
+            let n = std::fs::read_to_string(f).expect("source").lines().count();
+            (n > MAX_FILE_LINES).then(|| format!("{} ({n} lines)", f.display()))
+        })
+        .collect();
+    assert!(
+        long.is_empty(),
+        "over {MAX_FILE_LINES} lines, split them: {long:?}"
+    );
+}
+
+/// The runtime's layers, lowest first, do not import the modules built on them: the reference
+/// renderer and the accuracy ladder use meshes, textures, scenes and the renderer, never the
+/// other way round.
+#[test]
+fn the_runtime_layers_do_not_import_the_reference_or_the_ladder() {
+    let root = at_root();
+    let graph = import_graph(&root.join("runtime/src"));
+    let lower = [
+        "mesh", "texture", "units", "uniforms", "render", "scene", "gpu", "frame", "cube",
+        "effect", "error",
+    ];
+    let higher = ["reference", "accuracy"];
+    for layer in lower {
+        assert!(
+            graph.keys().any(|m| m.first().is_some_and(|m| m == layer)),
+            "module `{layer}` was read"
+        );
+    }
+    let mut wrong = Vec::new();
+    for (module, imports) in &graph {
+        if !module.first().is_some_and(|m| lower.contains(&m.as_str())) {
+            continue;
+        }
+        for i in imports {
+            if i.first().is_some_and(|m| higher.contains(&m.as_str())) {
+                wrong.push(format!("{} → {}", module.join("::"), i.join("::")));
+            }
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "lower layers importing higher ones: {wrong:?}"
+    );
 }
 
 #[test]
