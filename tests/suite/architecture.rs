@@ -236,13 +236,15 @@ fn the_circle_finder_finds_a_circle() {
     assert_eq!(flat, ["a", "b::c", "b::d::e", "x::f::G"]);
 }
 
-/// The runtime's files stay short (the compiler's longest are not split yet, so only the
-/// runtime is held to it).
+/// No source file grows past [`MAX_FILE_LINES`]: a longer one holds more than one job.
 #[test]
-fn no_runtime_file_is_too_long() {
+fn no_file_is_too_long() {
     let root = at_root();
-    let files = rust_files(&root.join("runtime/src"));
-    assert!(files.len() > 10, "the files were read: {}", files.len());
+    let files: Vec<PathBuf> = ["compiler/src", "runtime/src", "cli/src"]
+        .iter()
+        .flat_map(|d| rust_files(&root.join(d)))
+        .collect();
+    assert!(files.len() > 40, "the files were read: {}", files.len());
     let long: Vec<String> = files
         .iter()
         .filter_map(|f| {
