@@ -28,6 +28,15 @@ enum Described {
     Ir(Box<IrStage>),
 }
 
+impl Described {
+    fn stage(&self) -> Stage {
+        match self {
+            Described::Glsl(s, _) => *s,
+            Described::Ir(ir) => ir.stage,
+        }
+    }
+}
+
 /// A stage read by naga's frontend and validated, its globals claimed for the effect.
 struct IrStage {
     stage: Stage,
@@ -400,8 +409,9 @@ fn compile_stages(
             }
         }
     }
-    // The plan reads the stages in pipeline order.
+    // The plan, the outputs and the bundle take the stages in pipeline order.
     infos.sort_by_key(|i| i.stage);
+    described.sort_by_key(Described::stage);
     if diags.iter().any(Diagnostic::is_error) {
         return Err(Failure {
             diagnostics: diags,

@@ -407,3 +407,58 @@ fn hlsl_effects_give_the_glsl_bundles_and_frames() {
     }
     assert!(compared >= 3, "scenes compared: {compared}");
 }
+
+/// Mixed languages in one effect: each library effect with its GLSL vertex stage and its WGSL
+/// twin's fragment stage, and the other way round, gives the GLSL effect's bundle (the stages
+/// link across the languages: GLSL by name, WGSL by location, one uniform block).
+#[test]
+fn mixed_language_effects_give_the_glsl_bundles() {
+    let root = at_root();
+    let scratch = tempfile::tempdir().expect("scratch");
+    for name in wgsl_twins() {
+        let glsl_path = root.join(format!("effects/{name}.ron"));
+        let text = std::fs::read_to_string(&glsl_path).expect("effect");
+        let wgsl = root.join(format!("effects/wgsl/{name}.wgsl"));
+        let g = bundle(&glsl_path, &[]);
+        for (vertex, fragment) in [
+            (
+                root.join(format!("effects/{name}.vert")),
+                wgsl.clone(),
+            ),
+            (wgsl.clone(), root.join(format!("effects/{name}.frag"))),
+        ] {
+            let mixed = text
+                .replace(
+                    &format!("File(\"{name}.vert\")"),
+                    &format!("File({:?})", vertex.display().to_string()),
+                )
+                .replace(
+                    &format!("File(\"{name}.frag\")"),
+                    &format!("File({:?})", fragment.display().to_string()),
+                );
+            let path = scratch.path().join(format!("{name}.ron"));
+            std::fs::write(&path, mixed).expect("write");
+            let options = Options {
+                access: effectc_compiler::confine::Access::allowing_outside(true),
+                ..Options::default()
+            };
+            let out = compile_effect(&path, &options).unwrap_or_else(|f| {
+                panic!(
+                    "{name} ({} + {}): {}",
+                    vertex.display(),
+                    fragment.display(),
+                    f.sources.render(&f.diagnostics, false)
+                )
+            });
+            assert!(out.warnings.is_empty(), "{name}: warnings");
+            let (gt, mt) = (comparable(g.clone(), &g), comparable(out.bundle, &g));
+            assert!(
+                gt == mt,
+                "{name} ({} + {}): the mixed effect's bundle differs:\n{}",
+                vertex.display(),
+                fragment.display(),
+                first_difference(&gt, &mt)
+            );
+        }
+    }
+}
