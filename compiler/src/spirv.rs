@@ -258,21 +258,12 @@ fn split_combined(m: &mut Module) -> Result<(), String> {
     let mut globals = Vec::with_capacity(m.types_global_values.len() + 8);
     for mut i in std::mem::take(&mut m.types_global_values) {
         let after = i.result_id;
-        let split = (i.class.opcode == Op::Variable)
-            .then(|| i.result_type.and_then(|t| kinds.get(&t).copied()))
+        let extra = (i.class.opcode == Op::Variable)
+            .then(|| {
+                let uniform = vec![Operand::StorageClass(StorageClass::UniformConstant)];
+                split_value(&mut i, uniform, &kinds, &mut ids, &mut halves)
+            })
             .flatten();
-        let mut extra = None;
-        if let (Some(k), Some(var)) = (split, i.result_id) {
-            i.result_type = Some(k.image_ptr);
-            let s = ids.fresh();
-            extra = Some(Instruction::new(
-                Op::Variable,
-                Some(k.sampler_ptr),
-                Some(s),
-                vec![Operand::StorageClass(StorageClass::UniformConstant)],
-            ));
-            halves.insert(var, (k, s));
-        }
         globals.push(i);
         globals.extend(extra);
         for (_, t) in new_types.iter().filter(|(a, _)| Some(*a) == after) {
@@ -288,20 +279,8 @@ fn split_combined(m: &mut Module) -> Result<(), String> {
         let mut params = Vec::with_capacity(f.parameters.len());
         let mut changed = false;
         for mut p in std::mem::take(&mut f.parameters) {
-            let split = p.result_type.and_then(|t| kinds.get(&t).copied());
-            let mut extra = None;
-            if let (Some(k), Some(r)) = (split, p.result_id) {
-                p.result_type = Some(k.image_ptr);
-                let s = ids.fresh();
-                extra = Some(Instruction::new(
-                    Op::FunctionParameter,
-                    Some(k.sampler_ptr),
-                    Some(s),
-                    vec![],
-                ));
-                halves.insert(r, (k, s));
-                changed = true;
-            }
+            let extra = split_value(&mut p, Vec::new(), &kinds, &mut ids, &mut halves);
+            changed |= extra.is_some();
             params.push(p);
             params.extend(extra);
         }
@@ -408,6 +387,28 @@ fn split_combined(m: &mut Module) -> Result<(), String> {
         h.bound = ids.0;
     }
     Ok(())
+}
+
+/// A variable or parameter of combined type becomes its texture half; returns its sampler half
+/// (the same instruction with `operands`, of the sampler pointer type), recorded in `halves`.
+fn split_value(
+    value: &mut Instruction,
+    operands: Vec<Operand>,
+    kinds: &BTreeMap<Word, Combined>,
+    ids: &mut Ids,
+    halves: &mut BTreeMap<Word, (Combined, Word)>,
+) -> Option<Instruction> {
+    let kind = kinds.get(&value.result_type?).copied()?;
+    let whole = value.result_id?;
+    value.result_type = Some(kind.image_ptr);
+    let sampler = ids.fresh();
+    halves.insert(whole, (kind, sampler));
+    Some(Instruction::new(
+        value.class.opcode,
+        Some(kind.sampler_ptr),
+        Some(sampler),
+        operands,
+    ))
 }
 
 /// The texture half keeps the combined variable's name with `_texture`, its set and binding;

@@ -140,7 +140,7 @@ fn first_difference(a: &str, b: &str) -> String {
 fn with_twins(
     scene: &Path,
     twins: &[String],
-    twin: impl Fn(&str) -> String,
+    twin: &impl Fn(&str) -> String,
 ) -> Option<scene::SceneFile> {
     let mut file = scene::SceneFile::read(scene).expect("scene");
     let mut replaced = false;
@@ -167,30 +167,49 @@ fn with_twins(
 fn wgsl_twins_render_the_glsl_frames() {
     let Some(gpu) = gpu() else { return };
     at_root();
-    let twins = wgsl_twins();
+    let compared = compare_frames(
+        gpu,
+        &wgsl_twins(),
+        |n| format!("../wgsl/{n}.ron"),
+        "the WGSL twins",
+    );
+    assert!(compared >= 12, "scenes compared: {compared}");
+}
+
+/// Renders every demo scene that uses one of `twins` with the GLSL effects and again with the
+/// twins (`twin`: effect name → its path, relative to the scene or absolute), and checks that the
+/// frames agree; returns how many scenes it compared. The same math in the same order: the
+/// frames agree to rounding (measured on lavapipe: see the README's test list).
+fn compare_frames(
+    gpu: &effectc_runtime::Gpu,
+    twins: &[String],
+    twin: impl Fn(&str) -> String,
+    what: &str,
+) -> usize {
+    let options = scene::Options {
+        allow_outside: true,
+        ..Default::default()
+    };
     let mut compared = 0;
     for path in demo_scenes() {
-        let Some(twinned) = with_twins(&path, &twins, |n| format!("../wgsl/{n}.ron")) else {
+        let Some(twinned) = with_twins(&path, twins, &twin) else {
             continue;
         };
-        let options = scene::Options::default();
         let glsl = Scene::load(gpu, &path, &options)
             .and_then(|mut s| s.render(gpu))
             .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        let wgsl = Scene::from_file(gpu, twinned, &path, &options)
+        let other = Scene::from_file(gpu, twinned, &path, &options)
             .and_then(|mut s| s.render(gpu))
-            .unwrap_or_else(|e| panic!("{} with WGSL twins: {e}", path.display()));
-        let (mean, p99) = flip_frames(&glsl, &wgsl);
-        // The same math in the same order: the frames agree to rounding (measured on lavapipe:
-        // see the README's test list).
+            .unwrap_or_else(|e| panic!("{} with {what}: {e}", path.display()));
+        let (mean, p99) = flip_frames(&glsl, &other);
         assert!(
             mean <= TWIN_FLIP_MEAN && p99 <= TWIN_FLIP_P99,
-            "{}: the WGSL twins' frame differs from the GLSL one: FLIP mean {mean}, p99 {p99}",
+            "{}: the frame with {what} differs from the GLSL one: FLIP mean {mean}, p99 {p99}",
             path.display()
         );
         compared += 1;
     }
-    assert!(compared >= 12, "scenes compared: {compared}");
+    compared
 }
 
 /// FLIP bounds between a GLSL effect's frame and its twin's.
@@ -291,32 +310,13 @@ fn spirv_twins_render_the_glsl_frames() {
     for name in &twins {
         spirv_twin(scratch.path(), name, &[]);
     }
-    let mut compared = 0;
-    for path in demo_scenes() {
-        let dir = scratch.path().to_path_buf();
-        let Some(twinned) = with_twins(&path, &twins, |n| {
-            dir.join(format!("{n}.ron")).display().to_string()
-        }) else {
-            continue;
-        };
-        let options = scene::Options {
-            allow_outside: true,
-            ..Default::default()
-        };
-        let glsl = Scene::load(gpu, &path, &options)
-            .and_then(|mut s| s.render(gpu))
-            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        let spirv = Scene::from_file(gpu, twinned, &path, &options)
-            .and_then(|mut s| s.render(gpu))
-            .unwrap_or_else(|e| panic!("{} with SPIR-V twins: {e}", path.display()));
-        let (mean, p99) = flip_frames(&glsl, &spirv);
-        assert!(
-            mean <= TWIN_FLIP_MEAN && p99 <= TWIN_FLIP_P99,
-            "{}: the SPIR-V twins' frame differs from the GLSL one: FLIP mean {mean}, p99 {p99}",
-            path.display()
-        );
-        compared += 1;
-    }
+    let dir = scratch.path().to_path_buf();
+    let compared = compare_frames(
+        gpu,
+        &twins,
+        |n| dir.join(format!("{n}.ron")).display().to_string(),
+        "the SPIR-V twins",
+    );
     assert!(compared >= 10, "scenes compared: {compared}");
 }
 
@@ -379,32 +379,13 @@ fn hlsl_effects_give_the_glsl_bundles_and_frames() {
         );
     }
     let Some(gpu) = gpu() else { return };
-    let mut compared = 0;
-    for path in demo_scenes() {
-        let dir = scratch.path().to_path_buf();
-        let Some(twinned) = with_twins(&path, &hlsl, |n| {
-            dir.join(format!("{n}.ron")).display().to_string()
-        }) else {
-            continue;
-        };
-        let options = scene::Options {
-            allow_outside: true,
-            ..Default::default()
-        };
-        let glsl = Scene::load(gpu, &path, &options)
-            .and_then(|mut s| s.render(gpu))
-            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        let frame = Scene::from_file(gpu, twinned, &path, &options)
-            .and_then(|mut s| s.render(gpu))
-            .unwrap_or_else(|e| panic!("{} with the HLSL effects: {e}", path.display()));
-        let (mean, p99) = flip_frames(&glsl, &frame);
-        assert!(
-            mean <= TWIN_FLIP_MEAN && p99 <= TWIN_FLIP_P99,
-            "{}: the HLSL effects' frame differs from the GLSL one: FLIP mean {mean}, p99 {p99}",
-            path.display()
-        );
-        compared += 1;
-    }
+    let dir = scratch.path().to_path_buf();
+    let compared = compare_frames(
+        gpu,
+        &hlsl,
+        |n| dir.join(format!("{n}.ron")).display().to_string(),
+        "the HLSL effects",
+    );
     assert!(compared >= 3, "scenes compared: {compared}");
 }
 
@@ -421,10 +402,7 @@ fn mixed_language_effects_give_the_glsl_bundles() {
         let wgsl = root.join(format!("effects/wgsl/{name}.wgsl"));
         let g = bundle(&glsl_path, &[]);
         for (vertex, fragment) in [
-            (
-                root.join(format!("effects/{name}.vert")),
-                wgsl.clone(),
-            ),
+            (root.join(format!("effects/{name}.vert")), wgsl.clone()),
             (wgsl.clone(), root.join(format!("effects/{name}.frag"))),
         ] {
             let mixed = text

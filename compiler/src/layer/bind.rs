@@ -146,17 +146,7 @@ pub fn claim(
         .filter(|t| facts.used.contains(&t.handle))
     {
         let Some(name) = owner(&t.name, effect, false) else {
-            diags.push(
-                Diagnostic::error(
-                    Code::SamplerWithoutTexture,
-                    format!(
-                        "the texture `{}` of the {stage} stage has no texture in the effect file",
-                        t.name
-                    ),
-                )
-                .with_primary(text.span(&t.span), "declared here")
-                .with_note(no_owner_note(&t.name, "_texture")),
-            );
+            diags.push(unowned(&text, "texture", &t.name, &t.span));
             continue;
         };
         let Some(kind) = t.kind else {
@@ -215,17 +205,7 @@ pub fn claim(
         });
         match owners.as_slice() {
             [] if of_unclaimed => {}
-            [] => diags.push(
-                Diagnostic::error(
-                    Code::SamplerWithoutTexture,
-                    format!(
-                        "the sampler `{}` of the {stage} stage has no texture in the effect file",
-                        s.name
-                    ),
-                )
-                .with_primary(text.span(&s.span), "declared here")
-                .with_note(no_owner_note(&s.name, "_sampler")),
-            ),
+            [] => diags.push(unowned(&text, "sampler", &s.name, &s.span)),
             [one] => {
                 let entry = claimed.textures.entry(one.clone()).or_default();
                 entry.1 = Some(s.handle);
@@ -346,6 +326,24 @@ impl Claimed {
             ..Default::default()
         }
     }
+}
+
+/// E0101 for a texture or sampler global (`what`) that belongs to no effect texture.
+fn unowned(
+    text: &Text,
+    what: &str,
+    var: &str,
+    span: &Option<std::ops::Range<usize>>,
+) -> Diagnostic {
+    Diagnostic::error(
+        Code::SamplerWithoutTexture,
+        format!(
+            "the {what} `{var}` of the {} stage has no texture in the effect file",
+            text.stage.name()
+        ),
+    )
+    .with_primary(text.span(span), "declared here")
+    .with_note(no_owner_note(var, &format!("_{what}")))
 }
 
 fn no_owner_note(var: &str, suffix: &str) -> String {
