@@ -17,7 +17,7 @@ use crate::binding::{
     TEXTURE_GROUP, UNIFORM_BINDING, UNIFORM_GROUP, sampler_binding, texture_binding,
 };
 use crate::diag::{Code, Diagnostic, FileId, Span};
-use crate::effect::{Effect, TextureKind};
+use crate::effect::Effect;
 use crate::glsl::analyze::{SamplerDecl, SamplerType, StageInfo, UniformDecl, Varying};
 use crate::glsl::parse::Version;
 
@@ -377,12 +377,4 @@ pub fn remap(module: &mut Module, claimed: &Claimed, units: &BTreeMap<String, u3
     if let Some(u) = claimed.uniforms {
         set(u, UNIFORM_GROUP, UNIFORM_BINDING);
     }
-}
-
-/// The kind of a texture global claimed for `name`.
-pub fn kind_of(info: &StageInfo, name: &str) -> Option<TextureKind> {
-    info.samplers
-        .iter()
-        .find(|d| d.name == name)
-        .map(|d| d.ty.kind())
 }
