@@ -497,7 +497,9 @@ fn compile_stages(
                     entry,
                     file,
                 } = *ir;
-                layer::bind::remap(&mut module, &claimed, &plan.units);
+                if effect.is_none_or(|(e, _)| e.bindings == effect::Bindings::Model) {
+                    layer::bind::remap(&mut module, &claimed, &plan.units);
+                }
                 let renames = claimed.renames(&module);
                 match backend::emit_located(module, info, stage, options.targets, None, file) {
                     Ok(out) => compiled.push(CompiledStage {
@@ -523,6 +525,18 @@ fn compile_stages(
     numeric::lint(&compiled, &mut diags);
 
     let reflected = reflect::reflect(effect.map(|(e, _)| e), &plan, &infos, &compiled, &mut diags);
+    // Slots kept as written that collide are shown at the effect's choice to keep them.
+    if let Some((_, loc)) = effect {
+        for d in diags
+            .iter_mut()
+            .filter(|d| d.code == Code::SlotsDisagree && d.labels.is_empty())
+        {
+            *d = d.clone().with_primary(
+                loc.first(&["bindings"]),
+                "bindings kept as the stages write them",
+            );
+        }
+    }
     if options.deny_warnings {
         for d in &mut diags {
             if d.severity == Severity::Warning {

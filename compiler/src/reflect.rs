@@ -95,19 +95,29 @@ pub fn reflect(
             (None, Some(t)) => t.kind(),
             (None, None) => TextureKind::Tex2D,
         };
+        // The slots as the stages' modules have them: the unit's, unless an effect keeps a WGSL
+        // or SPIR-V stage's own bindings.
+        let model = (
+            Slot {
+                group: binding::TEXTURE_GROUP,
+                binding: binding::texture_binding(*unit),
+            },
+            Slot {
+                group: binding::TEXTURE_GROUP,
+                binding: binding::sampler_binding(*unit),
+            },
+        );
+        let texture =
+            slot_in_stages(compiled, &renames, name, |(t, _)| t, diags).unwrap_or(model.0);
+        let sampler =
+            slot_in_stages(compiled, &renames, name, |(_, s)| s, diags).unwrap_or(model.1);
         textures.push(TextureBinding {
             uniform: name.clone(),
             unit: *unit,
             kind,
             mipmaps: decl.is_none_or(|d| d.mipmaps),
-            texture: Slot {
-                group: binding::TEXTURE_GROUP,
-                binding: binding::texture_binding(*unit),
-            },
-            sampler: Slot {
-                group: binding::TEXTURE_GROUP,
-                binding: binding::sampler_binding(*unit),
-            },
+            texture,
+            sampler,
             // A depth kind's comparison is written out (GL's LessEqual where none is given).
             sampler_state: {
                 let mut s = decl.map(|d| d.sampler.clone()).unwrap_or_default();
@@ -129,6 +139,7 @@ pub fn reflect(
         }
     }
 
+    slots_apart(&textures, uniform_block.as_ref(), diags);
     if let Some(b) = &uniform_block
         && b.size > crate::limits::MAX_UNIFORM_BYTES
     {
@@ -223,6 +234,90 @@ pub fn reflect(
     }
 }
 
+/// The slot of effect texture `name`'s texture or sampler global (`pick` chooses which of the
+/// pair of names), as the stages that have it bind it; an error if two stages disagree.
+fn slot_in_stages(
+    compiled: &[CompiledStage],
+    renames: &[(Stage, &Renames)],
+    name: &str,
+    pick: impl Fn(&(String, String)) -> &String,
+    diags: &mut Vec<Diagnostic>,
+) -> Option<Slot> {
+    let mut found: Option<(Stage, Slot)> = None;
+    for c in compiled {
+        let Some((_, names)) = renames.iter().find(|(s, _)| *s == c.stage) else {
+            continue;
+        };
+        let Some(var) = names.samplers.get(name).map(&pick) else {
+            continue;
+        };
+        let Some(b) = c
+            .out
+            .module
+            .global_variables
+            .iter()
+            .find(|(_, g)| g.name.as_ref() == Some(var))
+            .and_then(|(_, g)| g.binding)
+        else {
+            continue;
+        };
+        let slot = Slot {
+            group: b.group,
+            binding: b.binding,
+        };
+        match found {
+            Some((other, s)) if s != slot => diags.push(
+                Diagnostic::error(
+                    Code::SlotsDisagree,
+                    format!(
+                        "`{var}` of texture `{name}` is at @group({}) @binding({}) in the {} stage but @group({}) @binding({}) in the {} stage",
+                        slot.group, slot.binding, c.stage.name(), s.group, s.binding, other.name()
+                    ),
+                )
+                .with_note("the stages share one bind group layout: bind the texture at one slot (or let effectc bind it: `bindings: Model`)"),
+            ),
+            Some(_) => {}
+            None => found = Some((c.stage, slot)),
+        }
+    }
+    found.map(|(_, s)| s)
+}
+
+/// Every slot holds one resource (the block, a texture, a sampler): an error for two in one,
+/// which bindings kept as written can give.
+fn slots_apart(
+    textures: &[TextureBinding],
+    block: Option<&UniformBlock>,
+    diags: &mut Vec<Diagnostic>,
+) {
+    let mut taken: Vec<(Slot, String)> = Vec::new();
+    let listed = block
+        .map(|b| (b.slot, "the uniform block".to_string()))
+        .into_iter()
+        .chain(textures.iter().flat_map(|t| {
+            [
+                (t.texture, format!("texture `{}`", t.uniform)),
+                (t.sampler, format!("the sampler of texture `{}`", t.uniform)),
+            ]
+        }));
+    for (slot, what) in listed {
+        if let Some((_, other)) = taken.iter().find(|(s, _)| *s == slot) {
+            diags.push(
+                Diagnostic::error(
+                    Code::SlotsDisagree,
+                    format!(
+                        "{what} and {other} are both at @group({}) @binding({})",
+                        slot.group, slot.binding
+                    ),
+                )
+                .with_note("each resource needs a slot of its own: change one binding (or let effectc bind them: `bindings: Model`)"),
+            );
+        } else {
+            taken.push((slot, what));
+        }
+    }
+}
+
 /// Adds a stage's view of the uniform block to the shared one. Stages written apart (WGSL,
 /// SPIR-V) must agree where they overlap: a member of one name at one offset with one type.
 fn merge_blocks(
@@ -285,12 +380,31 @@ fn uniform_layout(
     infos: &[StageInfo],
     renames: &[(Stage, &Renames)],
 ) -> Option<UniformBlock> {
-    let (_, global) = module.global_variables.iter().find(|(_, g)| {
-        g.space == AddressSpace::Uniform
-            && g.binding.as_ref().is_some_and(|b| {
+    // The block at the binding model's slot; else (bindings kept as written) the stage's one
+    // uniform buffer of struct type.
+    let uniform_structs = || {
+        module.global_variables.iter().filter(|(_, g)| {
+            g.space == AddressSpace::Uniform
+                && matches!(module.types[g.ty].inner, TypeInner::Struct { .. })
+        })
+    };
+    let (_, global) = uniform_structs()
+        .find(|(_, g)| {
+            g.binding.as_ref().is_some_and(|b| {
                 b.group == binding::UNIFORM_GROUP && b.binding == binding::UNIFORM_BINDING
             })
-    })?;
+        })
+        .or_else(|| uniform_structs().next())?;
+    let slot = global.binding.map_or(
+        Slot {
+            group: binding::UNIFORM_GROUP,
+            binding: binding::UNIFORM_BINDING,
+        },
+        |b| Slot {
+            group: b.group,
+            binding: b.binding,
+        },
+    );
     let mut layouter = naga::proc::Layouter::default();
     layouter.update(module.to_ctx()).ok()?;
     let TypeInner::Struct { members, span } = &module.types[global.ty].inner else {
@@ -340,10 +454,7 @@ fn uniform_layout(
         );
     }
     Some(UniformBlock {
-        slot: Slot {
-            group: binding::UNIFORM_GROUP,
-            binding: binding::UNIFORM_BINDING,
-        },
+        slot,
         size: *span,
         members: out,
     })

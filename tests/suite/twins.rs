@@ -440,3 +440,61 @@ fn mixed_language_effects_give_the_glsl_bundles() {
         }
     }
 }
+
+/// `bindings: AsWritten` keeps a WGSL stage's own `@group`/`@binding`s: the bundle lists them,
+/// the runtime builds its bind groups from them, and the frame is the one the binding model
+/// gives.
+#[test]
+fn bindings_as_written_are_kept_and_render() {
+    let root = at_root();
+    let scratch = tempfile::tempdir().expect("scratch");
+    let effect = std::fs::read_to_string(root.join("effects/wgsl/texture.ron"))
+        .expect("effect")
+        .replace(
+            "File(\"texture.wgsl\")",
+            &format!(
+                "File({:?})",
+                root.join("effects/wgsl/texture.wgsl").display().to_string()
+            ),
+        )
+        .replace(
+            "    features: {},",
+            "    features: {},\n    bindings: AsWritten,",
+        );
+    assert!(effect.contains("bindings: AsWritten"));
+    let path = scratch.path().join("texture.ron");
+    std::fs::write(&path, effect).expect("write");
+    let options = Options {
+        access: effectc_compiler::confine::Access::allowing_outside(true),
+        ..Options::default()
+    };
+    let out = compile_effect(&path, &options)
+        .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
+    let slot = |s: &effectc_compiler::bundle::Slot| (s.group, s.binding);
+    let block = out.bundle.uniform_block.as_ref().expect("a block");
+    assert_eq!(slot(&block.slot), (0, 0));
+    let t = &out.bundle.textures[0];
+    assert_eq!((slot(&t.texture), slot(&t.sampler)), ((0, 1), (0, 2)));
+    let wgsl = String::from_utf8_lossy(
+        &out.files
+            .iter()
+            .find(|(n, _)| n.ends_with("frag.wgsl"))
+            .expect("fragment WGSL")
+            .1,
+    )
+    .into_owned();
+    assert!(
+        wgsl.contains("@group(0) @binding(1) \nvar diffuseMap_texture"),
+        "{wgsl}"
+    );
+
+    let Some(gpu) = gpu() else { return };
+    let dir = scratch.path().to_path_buf();
+    let compared = compare_frames(
+        gpu,
+        &["texture".to_string()],
+        |n| dir.join(format!("{n}.ron")).display().to_string(),
+        "the WGSL twin at its own bindings",
+    );
+    assert!(compared >= 1);
+}

@@ -95,6 +95,7 @@ codes! {
     UniformsTooLarge = "E0143", Effect, "uniforms larger than WebGPU's guaranteed 64 KiB uniform buffer";
     TooManyUniforms = "E0144", Effect, "more than 1024 loose uniforms (MAX_UNIFORMS; an array or struct counts as one)";
     UniformBuffers = "E0145", Effect, "a WGSL or SPIR-V stage whose uniforms are not one uniform buffer of struct type (an effect's uniforms share one block)";
+    SlotsDisagree = "E0146", Effect, "with `bindings: AsWritten`, a texture at different slots in the two stages, or two resources at one slot";
     UnknownFeature = "E0150", Effect, "a texture or uniform in the effect file names a feature the effect does not have";
     NoSuchFeature = "E0151", Effect, "a feature asked for on the command line that the effect does not have";
     UnsetOverride = "E0152", Effect, "a WGSL or SPIR-V `override` with no default that is no feature of the effect (effectc sets overrides only for features)";

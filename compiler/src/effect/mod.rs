@@ -49,6 +49,21 @@ pub struct Effect {
     /// The entry point of a WGSL or SPIR-V stage whose module holds several of its stage.
     #[serde(default, skip_serializing_if = "EntryPoints::is_empty")]
     pub entry_points: EntryPoints,
+    /// Where a WGSL or SPIR-V stage's textures, samplers and uniform buffer are bound.
+    #[serde(default)]
+    pub bindings: Bindings,
+}
+
+/// Where a WGSL or SPIR-V stage's resources are bound (a GLSL stage's always follow the model).
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+pub enum Bindings {
+    /// Moved to effectc's binding model: the block at group 0, binding 0; unit *u*'s texture
+    /// and sampler at group 1, bindings 2*u* and 2*u* + 1.
+    #[default]
+    Model,
+    /// Kept as the stage writes them (`@group`/`@binding`, `set`/`binding`), and described so in
+    /// the bundle; the stages must agree, and no two resources may share a slot (E0146).
+    AsWritten,
 }
 
 /// Entry point names, by stage.

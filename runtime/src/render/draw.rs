@@ -109,8 +109,8 @@ pub struct Draw {
     pub(super) pipeline: Arc<Pipeline>,
     pub(super) mesh: Arc<GpuMesh>,
     pub(super) uniform_buffer: Option<wgpu::Buffer>,
-    pub(super) uniform_group: wgpu::BindGroup,
-    pub(super) texture_group: wgpu::BindGroup,
+    /// The bind groups, by group number.
+    pub(super) groups: Vec<wgpu::BindGroup>,
     pub uniforms: Uniforms,
     pub model_to_world: glam::Mat4,
     /// The object's material (GL's `gl_FrontMaterial`).
@@ -161,42 +161,56 @@ impl Draw {
                     mapped_at_creation: false,
                 })
             });
-            let uniform_entries: Vec<wgpu::BindGroupEntry> =
-                match (&b.uniform_block, &uniform_buffer) {
-                    (Some(u), Some(buf)) => vec![wgpu::BindGroupEntry {
+            // (group, entry) for every slot, as the pipeline's layouts list them.
+            let mut entries: Vec<(u32, wgpu::BindGroupEntry)> = Vec::new();
+            if let (Some(u), Some(buf)) = (&b.uniform_block, &uniform_buffer) {
+                entries.push((
+                    u.slot.group,
+                    wgpu::BindGroupEntry {
                         binding: u.slot.binding,
                         resource: buf.as_entire_binding(),
-                    }],
-                    _ => vec![],
-                };
-            let mut texture_entries = Vec::new();
-            for ((t, tex), sampler) in b.textures.iter().zip(&bound).zip(&sampler_list) {
-                texture_entries.push(wgpu::BindGroupEntry {
-                    binding: t.texture.binding,
-                    resource: wgpu::BindingResource::TextureView(&tex.view),
-                });
-                texture_entries.push(wgpu::BindGroupEntry {
-                    binding: t.sampler.binding,
-                    resource: wgpu::BindingResource::Sampler(sampler),
-                });
+                    },
+                ));
             }
-            let uniform_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some(label),
-                layout: &pipeline.uniform_layout,
-                entries: &uniform_entries,
-            });
-            let texture_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some(label),
-                layout: &pipeline.texture_layout,
-                entries: &texture_entries,
-            });
+            for ((t, tex), sampler) in b.textures.iter().zip(&bound).zip(&sampler_list) {
+                entries.push((
+                    t.texture.group,
+                    wgpu::BindGroupEntry {
+                        binding: t.texture.binding,
+                        resource: wgpu::BindingResource::TextureView(&tex.view),
+                    },
+                ));
+                entries.push((
+                    t.sampler.group,
+                    wgpu::BindGroupEntry {
+                        binding: t.sampler.binding,
+                        resource: wgpu::BindingResource::Sampler(sampler),
+                    },
+                ));
+            }
+            let groups: Vec<wgpu::BindGroup> = pipeline
+                .layouts
+                .iter()
+                .enumerate()
+                .map(|(g, layout)| {
+                    let group: Vec<wgpu::BindGroupEntry> = entries
+                        .iter()
+                        .filter(|(eg, _)| *eg as usize == g)
+                        .map(|(_, e)| e.clone())
+                        .collect();
+                    gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                        label: Some(label),
+                        layout,
+                        entries: &group,
+                    })
+                })
+                .collect();
             Draw {
                 label: label.into(),
                 pipeline: pipeline.clone(),
                 mesh: mesh.clone(),
                 uniform_buffer,
-                uniform_group,
-                texture_group,
+                groups,
                 uniforms,
                 model_to_world: glam::Mat4::IDENTITY,
                 material: Default::default(),

@@ -100,8 +100,9 @@ pub fn render(
             });
             for d in draws.iter() {
                 pass.set_pipeline(&d.pipeline.pipeline);
-                pass.set_bind_group(0, &d.uniform_group, &[]);
-                pass.set_bind_group(1, &d.texture_group, &[]);
+                for (g, group) in (0u32..).zip(&d.groups) {
+                    pass.set_bind_group(g, group, &[]);
+                }
                 for (slot, semantic) in d.pipeline.inputs.iter().enumerate() {
                     if let Some(buf) = d.mesh.streams.get(semantic) {
                         pass.set_vertex_buffer(slot as u32, buf.slice(..));

@@ -38,10 +38,10 @@ fn input_semantic(name: &str, declared: Option<AttributeSemantic>) -> Option<Att
 pub struct Pipeline {
     pub effect: Arc<Effect>,
     pub(super) pipeline: wgpu::RenderPipeline,
-    /// Bind group 0: the uniform block.
-    pub(super) uniform_layout: wgpu::BindGroupLayout,
-    /// Bind group 1: a texture and a sampler per texture unit.
-    pub(super) texture_layout: wgpu::BindGroupLayout,
+    /// One layout per bind group, by group number (with the binding model: group 0 the
+    /// uniform block, group 1 a texture and a sampler per unit; an effect that keeps a WGSL or
+    /// SPIR-V stage's own bindings has whatever groups its bundle lists).
+    pub(super) layouts: Vec<wgpu::BindGroupLayout>,
     /// Semantic of each vertex buffer slot, in slot order.
     pub(super) inputs: Vec<AttributeSemantic>,
 }
@@ -60,47 +60,59 @@ impl Pipeline {
         let device = &gpu.device;
 
         let visibility = wgpu::ShaderStages::VERTEX_FRAGMENT;
-        let uniform_entries: Vec<wgpu::BindGroupLayoutEntry> = b
+        // (group, entry) for every slot the bundle lists.
+        let mut entries: Vec<(u32, wgpu::BindGroupLayoutEntry)> = b
             .uniform_block
             .iter()
-            .map(|u| wgpu::BindGroupLayoutEntry {
-                binding: u.slot.binding,
-                visibility,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: wgpu::BufferSize::new(u64::from(u.size)),
-                },
-                count: None,
+            .map(|u| {
+                (
+                    u.slot.group,
+                    wgpu::BindGroupLayoutEntry {
+                        binding: u.slot.binding,
+                        visibility,
+                        ty: wgpu::BindingType::Buffer {
+                            ty: wgpu::BufferBindingType::Uniform,
+                            has_dynamic_offset: false,
+                            min_binding_size: wgpu::BufferSize::new(u64::from(u.size)),
+                        },
+                        count: None,
+                    },
+                )
             })
             .collect();
-        let mut texture_entries = Vec::new();
         for t in &b.textures {
-            texture_entries.push(wgpu::BindGroupLayoutEntry {
-                binding: t.texture.binding,
-                visibility,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: if t.kind.is_depth() {
-                        wgpu::TextureSampleType::Depth
-                    } else {
-                        wgpu::TextureSampleType::Float { filterable: true }
+            entries.push((
+                t.texture.group,
+                wgpu::BindGroupLayoutEntry {
+                    binding: t.texture.binding,
+                    visibility,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: if t.kind.is_depth() {
+                            wgpu::TextureSampleType::Depth
+                        } else {
+                            wgpu::TextureSampleType::Float { filterable: true }
+                        },
+                        view_dimension: crate::texture::view_dimension(t.kind),
+                        multisampled: false,
                     },
-                    view_dimension: crate::texture::view_dimension(t.kind),
-                    multisampled: false,
+                    count: None,
                 },
-                count: None,
-            });
-            texture_entries.push(wgpu::BindGroupLayoutEntry {
-                binding: t.sampler.binding,
-                visibility,
-                ty: wgpu::BindingType::Sampler(if t.kind.is_depth() {
-                    wgpu::SamplerBindingType::Comparison
-                } else {
-                    wgpu::SamplerBindingType::Filtering
-                }),
-                count: None,
-            });
+            ));
+            entries.push((
+                t.sampler.group,
+                wgpu::BindGroupLayoutEntry {
+                    binding: t.sampler.binding,
+                    visibility,
+                    ty: wgpu::BindingType::Sampler(if t.kind.is_depth() {
+                        wgpu::SamplerBindingType::Comparison
+                    } else {
+                        wgpu::SamplerBindingType::Filtering
+                    }),
+                    count: None,
+                },
+            ));
         }
+        let group_count = bind_group_count(b);
 
         let mut inputs = Vec::new();
         let mut attributes = Vec::new();
@@ -187,19 +199,24 @@ impl Pipeline {
                     (s.stage, module, s.entry_point.clone())
                 })
                 .collect();
-            let uniform_layout =
-                device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                    label: Some(&format!("{name} uniforms")),
-                    entries: &uniform_entries,
-                });
-            let texture_layout =
-                device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                    label: Some(&format!("{name} texture units")),
-                    entries: &texture_entries,
-                });
+            let layouts: Vec<wgpu::BindGroupLayout> = (0..group_count)
+                .map(|g| {
+                    let group: Vec<wgpu::BindGroupLayoutEntry> = entries
+                        .iter()
+                        .filter(|(eg, _)| *eg == g)
+                        .map(|(_, e)| *e)
+                        .collect();
+                    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                        label: Some(&format!("{name} group {g}")),
+                        entries: &group,
+                    })
+                })
+                .collect();
+            let layout_refs: Vec<Option<&wgpu::BindGroupLayout>> =
+                layouts.iter().map(Some).collect();
             let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some(&name),
-                bind_group_layouts: &[Some(&uniform_layout), Some(&texture_layout)],
+                bind_group_layouts: &layout_refs,
                 immediate_size: 0,
             });
             let find = |stage| modules.iter().find(|(s, _, _)| *s == stage);
@@ -256,10 +273,26 @@ impl Pipeline {
             Ok(Pipeline {
                 effect: effect.clone(),
                 pipeline,
-                uniform_layout,
-                texture_layout,
+                layouts,
                 inputs,
             })
         })?
     }
+}
+
+/// How many bind groups an effect's bundle uses: one past the highest group of its slots, and
+/// at least the binding model's two.
+pub(super) fn bind_group_count(b: &effectc_compiler::Bundle) -> u32 {
+    let highest = b
+        .uniform_block
+        .iter()
+        .map(|u| u.slot.group)
+        .chain(
+            b.textures
+                .iter()
+                .flat_map(|t| [t.texture.group, t.sampler.group]),
+        )
+        .max()
+        .unwrap_or(0);
+    (highest + 1).max(2)
 }
