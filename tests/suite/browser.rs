@@ -3,7 +3,7 @@
 //! (tint on SwiftShader) through `tests/browser/validate.mjs`; whatever it rejects fails.
 //!
 //! Consumes the library effects (`effects/*.ron`, with default options and with each of their
-//! features on its own), the acceptance corpus (`tests/acceptance`), both compiled in-process,
+//! features on its own) and their WGSL twins (`effects/wgsl/*.ron`), the acceptance corpus (`tests/acceptance`), both compiled in-process,
 //! and the committed WGSL snapshots (`tests/suite/snapshots/*_wgsl.snap`). Produces a JSON
 //! manifest of modules and pipeline descriptions for the script, and reads back its JSON result.
 //!
@@ -39,6 +39,14 @@ fn chromium_webgpu_accepts_every_module_and_pipeline() {
     }
     let mut manifest = Manifest::default();
     for path in crate::effects::library() {
+        if let Some(bundle) = manifest.add_effect(&path, &[]) {
+            for feature in bundle.available_features.keys() {
+                manifest.add_effect(&path, std::slice::from_ref(feature));
+            }
+        }
+    }
+    // The WGSL twins of the library, in every variant.
+    for path in crate::twins::wgsl_twin_paths() {
         if let Some(bundle) = manifest.add_effect(&path, &[]) {
             for feature in bundle.available_features.keys() {
                 manifest.add_effect(&path, std::slice::from_ref(feature));
@@ -290,18 +298,21 @@ fn pipeline(name: &str, bundle: &Bundle, module: impl Fn(&str) -> String) -> Res
     let (vertex, fragment) = (shader(Stage::Vertex)?, shader(Stage::Fragment)?);
     // The runtime makes every binding visible to both stages.
     let visibility = json!(["vertex", "fragment"]);
-    let uniforms: Vec<Value> = bundle
+    // (group, entry), as the runtime groups the bundle's slots.
+    let mut entries: Vec<(u32, Value)> = bundle
         .uniform_block
         .iter()
         .map(|u| {
-            json!({
-                "binding": u.slot.binding,
-                "visibility": visibility,
-                "buffer": { "type": "uniform", "minBindingSize": u.size },
-            })
+            (
+                u.slot.group,
+                json!({
+                    "binding": u.slot.binding,
+                    "visibility": visibility,
+                    "buffer": { "type": "uniform", "minBindingSize": u.size },
+                }),
+            )
         })
         .collect();
-    let mut units = Vec::new();
     for t in &bundle.textures {
         let dimension = match t.kind {
             TextureKind::Tex2D | TextureKind::Depth2D => "2d",
@@ -313,17 +324,35 @@ fn pipeline(name: &str, bundle: &Bundle, module: impl Fn(&str) -> String) -> Res
         } else {
             ("float", "filtering")
         };
-        units.push(json!({
-            "binding": t.texture.binding,
-            "visibility": visibility,
-            "texture": { "sampleType": sample_type, "viewDimension": dimension, "multisampled": false },
-        }));
-        units.push(json!({
-            "binding": t.sampler.binding,
-            "visibility": visibility,
-            "sampler": { "type": sampler },
-        }));
+        entries.push((
+            t.texture.group,
+            json!({
+                "binding": t.texture.binding,
+                "visibility": visibility,
+                "texture": { "sampleType": sample_type, "viewDimension": dimension, "multisampled": false },
+            }),
+        ));
+        entries.push((
+            t.sampler.group,
+            json!({
+                "binding": t.sampler.binding,
+                "visibility": visibility,
+                "sampler": { "type": sampler },
+            }),
+        ));
     }
+    // One layout per group up to the highest, at least the binding model's two.
+    let groups = entries.iter().map(|(g, _)| g + 1).max().unwrap_or(0).max(2);
+    let layouts: Vec<Value> = (0..groups)
+        .map(|g| {
+            let group: Vec<&Value> = entries
+                .iter()
+                .filter(|(eg, _)| *eg == g)
+                .map(|(_, e)| e)
+                .collect();
+            json!({ "entries": group })
+        })
+        .collect();
     let buffers: Vec<Value> = bundle
         .vertex_inputs
         .iter()
@@ -358,7 +387,7 @@ fn pipeline(name: &str, bundle: &Bundle, module: impl Fn(&str) -> String) -> Res
     }
     Ok(json!({
         "name": name,
-        "bindGroupLayouts": [{ "entries": uniforms }, { "entries": units }],
+        "bindGroupLayouts": layouts,
         "vertex": {
             "module": module(&vertex.wgsl),
             "entryPoint": vertex.entry_point,

@@ -12,6 +12,15 @@ use effectc_runtime::{Scene, scene};
 use crate::common::at_root;
 use crate::render::{flip_frames, gpu};
 
+/// The WGSL twins' effect files.
+pub fn wgsl_twin_paths() -> Vec<PathBuf> {
+    let dir = at_root().join("effects/wgsl");
+    wgsl_twins()
+        .into_iter()
+        .map(|n| dir.join(format!("{n}.ron")))
+        .collect()
+}
+
 /// The WGSL twins, by effect name.
 fn wgsl_twins() -> Vec<String> {
     let dir = at_root().join("effects/wgsl");
