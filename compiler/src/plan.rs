@@ -326,8 +326,8 @@ fn units_from_effect(
         }
         let declared: Vec<_> = stages
             .iter()
-            .flat_map(|s| s.samplers.iter())
-            .filter(|s| &s.name == name)
+            .flat_map(|st| st.samplers.iter().map(move |s| (st.stage, s)))
+            .filter(|(_, s)| &s.name == name)
             .collect();
         if separate_on_unit(name, t, stages, plan, diags) {
             plan.units.insert(name.clone(), t.unit);
@@ -353,22 +353,29 @@ fn units_from_effect(
                 }),
             );
         }
-        for s in declared {
+        for (stage, s) in declared {
             if s.ty.kind() != t.kind {
-                diags.push(
-                    Diagnostic::error(
-                        Code::KindMismatch,
-                        format!(
-                            "texture `{name}` is declared {:?} but the shader samples it as `{}`",
-                            t.kind,
-                            s.type_text()
-                        ),
-                    )
-                    .with_primary(s.span.clone(), format!("a `{}`", s.type_text()))
-                    .with_secondary(
-                        loc.first(&[&format!("{key}/kind"), &key]),
-                        format!("declared {:?}", t.kind),
+                let message = match &s.global {
+                    // A WGSL or SPIR-V stage: its global, by name.
+                    Some(global) => format!(
+                        "texture `{name}` is declared {:?} but the {} stage's `{global}` is a `{}`",
+                        t.kind,
+                        stage.name(),
+                        s.type_text()
                     ),
+                    None => format!(
+                        "texture `{name}` is declared {:?} but the shader samples it as `{}`",
+                        t.kind,
+                        s.type_text()
+                    ),
+                };
+                diags.push(
+                    Diagnostic::error(Code::KindMismatch, message)
+                        .with_primary(s.span.clone(), format!("a `{}`", s.type_text()))
+                        .with_secondary(
+                            loc.first(&[&format!("{key}/kind"), &key]),
+                            format!("declared {:?}", t.kind),
+                        ),
                 );
             }
         }

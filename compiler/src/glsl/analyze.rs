@@ -99,6 +99,8 @@ pub struct SamplerDecl {
     /// The texture's type as a WGSL or SPIR-V stage writes it (`texture_cube<f32>`), for
     /// messages; `None` in GLSL, where `ty` is what was written.
     pub written: Option<String>,
+    /// The texture global of a WGSL or SPIR-V stage (`diffuseMap_texture`); `None` in GLSL.
+    pub global: Option<String>,
     pub span: Option<Span>,
 }
 
@@ -566,6 +568,7 @@ fn analyze_list(
                         name,
                         ty: t,
                         written: None,
+                        global: None,
                         span,
                     });
                     continue;
@@ -589,6 +592,7 @@ fn analyze_list(
                             name: format!("{name}.{field}"),
                             ty: *t,
                             written: None,
+                            global: None,
                             span: span.clone(),
                         });
                     }

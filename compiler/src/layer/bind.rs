@@ -168,6 +168,7 @@ pub fn claim(
             name,
             ty: SamplerType::of_kind(kind),
             written: Some(t.written.clone()),
+            global: Some(t.name.clone()),
             span: text.span(&t.span),
         });
     }
