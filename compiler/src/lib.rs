@@ -1,13 +1,15 @@
-//! effectc's compiler: classic OpenGL GLSL effects in, validated WGSL and SPIR-V plus a bundle
-//! for the runtime out.
+//! effectc's compiler: texture-mapping effects in — classic OpenGL GLSL, WGSL or SPIR-V stages,
+//! in any mix — validated WGSL and SPIR-V plus a bundle for the runtime out.
 //!
 //! The pipeline (run by the private `driver` module), one module per arrow:
-//! effect file ([`effect`]) → each stage loaded (`load`), GLSL parsed ([`glsl::parse`]) and
-//! analyzed ([`glsl::analyze`]) → effect-level plan and validation ([`plan`]) → legalized GLSL
-//! 450 ([`glsl::rewrite`], [`glsl::show`]) → naga module, validation and targets ([`backend`]) →
-//! lints and reflection on the IR ([`numeric`], [`uniformity`], `reflect`) → [`bundle::Bundle`]
-//! and output files, every stage in the [`binding`] model. Every failure is a
-//! [`diag::Diagnostic`] rendered from [`diag::Sources`].
+//! effect file ([`effect`]) → each stage loaded (`load`): GLSL parsed ([`glsl::parse`]) and
+//! analyzed ([`glsl::analyze`]); WGSL read by naga, SPIR-V by naga after [`spirv`] splits its
+//! combined image-samplers; both described from their IR by the effect [`layer`] → effect-level
+//! plan and rules, the same for every language ([`plan`]) → GLSL legalized to GLSL 450
+//! ([`glsl::rewrite`], [`glsl::show`]) and read by naga; other stages moved onto the
+//! [`binding`] model → validation and targets ([`backend`]) → lints and reflection on the IR
+//! ([`numeric`], [`uniformity`], `reflect`) → [`bundle::Bundle`] and output files. Every failure
+//! is a [`diag::Diagnostic`] (its code a [`diag::Code`]) rendered from [`diag::Sources`].
 //!
 //! The entry points are [`compile_effect`] and [`compile_shader`].
 #![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
