@@ -336,6 +336,17 @@ fn unowned(
     var: &str,
     span: &Option<std::ops::Range<usize>>,
 ) -> Diagnostic {
+    if var.is_empty() {
+        return Diagnostic::error(
+            Code::SamplerWithoutTexture,
+            format!(
+                "the {} stage has an unnamed {what}, which no effect texture can name",
+                text.stage.name()
+            ),
+        )
+        .with_primary(text.span(span), "declared here")
+        .with_note("effectc binds textures and samplers by name: keep the SPIR-V module's debug names (glslangValidator without -g0, DXC without -Qstrip_debug)");
+    }
     Diagnostic::error(
         Code::SamplerWithoutTexture,
         format!(
