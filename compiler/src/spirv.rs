@@ -158,9 +158,12 @@ struct Combined {
 struct Ids(Word);
 
 impl Ids {
+    /// A new id; past the largest a module can have it keeps giving the last (the split then
+    /// fails: see [`split_combined`]).
     fn fresh(&mut self) -> Word {
-        self.0 += 1;
-        self.0 - 1
+        let id = self.0;
+        self.0 = self.0.saturating_add(1);
+        id
     }
 }
 
@@ -382,6 +385,9 @@ fn split_combined(m: &mut Module) -> Result<(), String> {
             }
         }
         e.operands = operands;
+    }
+    if ids.0 == Word::MAX {
+        return Err("the module's id bound leaves no room for the split's new ids".into());
     }
     if let Some(h) = m.header.as_mut() {
         h.bound = ids.0;

@@ -82,11 +82,13 @@ impl Text<'_> {
                 continue;
             };
             let decl = &after[..colon];
+            let decl = decl.trim_end();
             let word_start = decl
-                .trim_end()
-                .rfind(|c: char| !(c.is_alphanumeric() || c == '_'))
-                .map_or(0, |i| i + 1);
-            let word = decl.trim_end()[word_start..].trim();
+                .char_indices()
+                .rev()
+                .find(|(_, c)| !(c.is_alphanumeric() || *c == '_'))
+                .map_or(0, |(i, c)| i + c.len_utf8());
+            let word = decl.get(word_start..).unwrap_or_default();
             if word == name {
                 let abs = start + "@location(".len() + close + 1 + word_start;
                 return Some(Span::new(self.file?, abs..abs + word.len()));
