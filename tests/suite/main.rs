@@ -18,6 +18,7 @@ mod ports;
 mod property;
 mod render;
 mod runtime;
+mod spirv;
 mod stability;
 mod twins;
 mod uniformity;
