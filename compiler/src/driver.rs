@@ -115,7 +115,8 @@ fn describe_ir(
         stage,
         entry: entry_span(cx.effect, stage),
     };
-    let (claimed, stage_info) = layer::bind::claim(&module, &facts, the_effect, text, diags);
+    let (claimed, stage_info) =
+        layer::bind::claim(&module, &facts, the_effect, cx.features, text, diags);
     Ok((
         IrStage {
             stage,

@@ -8,7 +8,7 @@
 //! in the terms every language shares; [`remap`] then moves the globals to their unit's slots,
 //! as the GLSL legalizer writes them.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 use naga::{GlobalVariable, Handle, Module, ResourceBinding, TypeInner};
 
@@ -128,6 +128,7 @@ pub fn claim(
     module: &Module,
     facts: &StageFacts,
     effect: Option<&Effect>,
+    features: &BTreeSet<String>,
     text: Text,
     diags: &mut Vec<Diagnostic>,
 ) -> (Claimed, StageInfo) {
@@ -151,6 +152,29 @@ pub fn claim(
             diags.push(unowned(&text, "texture", &t.name, &t.span));
             continue;
         };
+        // A texture of a feature the variant leaves out cannot be sampled in it.
+        let feature = effect
+            .and_then(|e| e.textures.get(&name))
+            .and_then(|d| d.feature.as_ref())
+            .filter(|f| !crate::effect::feature_active(&Some(f.to_string()), features));
+        if let Some(f) = feature {
+            diags.push(
+                Diagnostic::error(
+                    Code::SamplerWithoutTexture,
+                    format!(
+                        "the {stage} stage samples `{}`, the texture `{name}`, which this variant leaves out (`feature: \"{f}\"`)",
+                        t.name
+                    ),
+                )
+                .with_primary(text.span(&t.span), "sampled in every variant")
+                .with_note(format!(
+                    "sample it only where the stage's `override {}: bool = false;` is {}, so this variant does not",
+                    crate::effect::feature_name(f),
+                    if f.starts_with('!') { "false" } else { "true" }
+                )),
+            );
+            continue;
+        }
         let Some(kind) = t.kind else {
             diags.push(
                 Diagnostic::error(
@@ -198,6 +222,7 @@ pub fn claim(
                             .map(|(n, _)| n.clone())
                     })
                     .collect();
+                v.sort();
                 v.dedup();
                 v
             }
