@@ -69,6 +69,7 @@ pub struct Compiled {
     pub module: Module,
     pub info: ModuleInfo,
     pub wgsl: String,
+    /// Empty unless [`Targets::spirv`].
     pub spirv: Vec<u32>,
     /// Extra targets: (file extension, text).
     pub extra: Vec<(&'static str, String)>,
@@ -277,7 +278,8 @@ pub fn validate(
     })
 }
 
-/// Writes WGSL (and checks it parses and validates again), SPIR-V and the extra targets.
+/// Writes WGSL (and checks it parses and validates again), and SPIR-V and the extra targets
+/// where they are asked for.
 pub fn emit(
     module: Module,
     info: ModuleInfo,
@@ -371,12 +373,17 @@ pub fn emit(
         .iter()
         .find(|e| e.stage == stage.naga())
         .map_or_else(|| "main".to_string(), |e| e.name.clone());
-    let pipeline = naga::back::spv::PipelineOptions {
-        shader_stage: stage.naga(),
-        entry_point: entry.clone(),
+    // Written only when asked for, as the extra targets are: nothing else reads it.
+    let spirv = if targets.spirv {
+        let pipeline = naga::back::spv::PipelineOptions {
+            shader_stage: stage.naga(),
+            entry_point: entry.clone(),
+        };
+        naga::back::spv::write_vec(&module, &info, &spirv_options(), Some(&pipeline))
+            .map_err(|e| internal("SPIR-V", &e))?
+    } else {
+        Vec::new()
     };
-    let spirv = naga::back::spv::write_vec(&module, &info, &spirv_options(), Some(&pipeline))
-        .map_err(|e| internal("SPIR-V", &e))?;
 
     let mut extra = Vec::new();
     if targets.glsl {
