@@ -4,7 +4,7 @@ GLSL 450 fragment shader (bench/vulkan.frag), run interleaved (A B C A B C ...) 
 same machine; prints the median wall time of each and its ratio to naga's.
 
     cargo build --release --bin effectc
-    python3 bench/vs-naga.py [ROUNDS] [EFFECTC] [SHADER]
+    python3 bench/vs-naga.py [--rounds N] [--shader FILE] [EFFECTC ...]
 
 naga (`naga --input-kind glsl --shader-stage frag SHADER OUT.wgsl`; naga 30's CLI does not take
 the stage from a bare `.frag`) parses, validates and writes one WGSL file. `effectc compile
@@ -17,8 +17,10 @@ SPIR-V out, the closer comparison. Two ways of running each:
 - fresh: every run writes into a new, empty folder (a new file for naga), made before the
   clock starts, as a first build does.
 
-EFFECTC defaults to $CARGO_TARGET_DIR/release/effectc (target/release/effectc).
+EFFECTC defaults to $CARGO_TARGET_DIR/release/effectc (target/release/effectc); give several
+(two builds, before and after a change) to time them in the same rounds.
 """
+import argparse
 import os
 import shutil
 import statistics
@@ -28,27 +30,8 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-ROUNDS = int(sys.argv[1]) if len(sys.argv) > 1 else 30
 TARGET = os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target"))
-EFFECTC = sys.argv[2] if len(sys.argv) > 2 else os.path.join(TARGET, "release", "effectc")
-SHADER = sys.argv[3] if len(sys.argv) > 3 else os.path.join(ROOT, "bench", "vulkan.frag")
 NAGA = shutil.which("naga") or "/usr/local/bin/naga"
-
-
-def naga(out):
-    return [NAGA, "--input-kind", "glsl", "--shader-stage", "frag", SHADER,
-            os.path.join(out, "naga.wgsl")]
-
-
-def effectc(*targets):
-    return lambda out: [EFFECTC, "compile", "--force", *targets, "-o", out, SHADER]
-
-
-COMMANDS = {
-    "naga": naga,
-    "effectc": effectc(),
-    "effectc --target wgsl": effectc("--target", "wgsl"),
-}
 
 
 def timed(cmd):
@@ -58,28 +41,44 @@ def timed(cmd):
 
 
 def main():
-    if not os.path.exists(EFFECTC):
-        sys.exit(f"no {EFFECTC}: build first (cargo build --release --bin effectc)")
+    args = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    args.add_argument("--rounds", type=int, default=30)
+    args.add_argument("--shader", default=os.path.join(ROOT, "bench", "vulkan.frag"))
+    args.add_argument("effectc", nargs="*", default=[os.path.join(TARGET, "release", "effectc")])
+    args = args.parse_args()
+    shader = os.path.abspath(args.shader)
+    commands = {"naga": lambda out: [NAGA, "--input-kind", "glsl", "--shader-stage", "frag",
+                                     shader, os.path.join(out, "naga.wgsl")]}
+    for i, binary in enumerate(args.effectc):
+        if not os.path.exists(binary):
+            sys.exit(f"no {binary}: build first (cargo build --release --bin effectc)")
+        label = "effectc" if len(args.effectc) == 1 else f"effectc[{i}]"
+        for targets in ([], ["--target", "wgsl"]):
+            commands[" ".join([label, *targets])] = (
+                lambda out, b=binary, t=targets: [b, "compile", "--force", *t, "-o", out, shader])
     scratch = tempfile.mkdtemp(prefix="vs-naga-")
-    kept = {name: os.path.join(scratch, f"replace-{i}") for i, name in enumerate(COMMANDS)}
-    for name, cmd in COMMANDS.items():  # warm the page cache; leave outputs to replace
+    kept = {name: os.path.join(scratch, f"replace-{i}") for i, name in enumerate(commands)}
+    for name, cmd in commands.items():  # warm the page cache; leave outputs to replace
         os.makedirs(kept[name])
         timed(cmd(kept[name]))
-    times = {(mode, name): [] for mode in ("replace", "fresh") for name in COMMANDS}
-    for r in range(ROUNDS):
-        for name, cmd in COMMANDS.items():
+    times = {(mode, name): [] for mode in ("replace", "fresh") for name in commands}
+    for r in range(args.rounds):
+        for i, (name, cmd) in enumerate(commands.items()):
             times[("replace", name)].append(timed(cmd(kept[name])))
-            fresh = os.path.join(scratch, f"fresh-{r}-{len(times)}-{name.replace(' ', '_')}")
+            fresh = os.path.join(scratch, f"fresh-{r}-{i}")
             os.makedirs(fresh)
             times[("fresh", name)].append(timed(cmd(fresh)))
     shutil.rmtree(scratch, ignore_errors=True)
-    print(f"{os.path.relpath(SHADER, ROOT)}, median wall time of {ROUNDS} interleaved rounds")
-    print(f"{'outputs':<8} {'command':<24} {'median ms':>10} {'/ naga':>8}")
+    if len(args.effectc) > 1:
+        for i, binary in enumerate(args.effectc):
+            print(f"effectc[{i}] = {binary}")
+    print(f"{os.path.relpath(shader, ROOT)}, median wall time of {args.rounds} interleaved rounds")
+    print(f"{'outputs':<8} {'command':<27} {'median ms':>10} {'/ naga':>8}")
     for mode in ("replace", "fresh"):
         base = statistics.median(times[(mode, "naga")])
-        for name in COMMANDS:
+        for name in commands:
             m = statistics.median(times[(mode, name)])
-            print(f"{mode:<8} {name:<24} {m * 1000:>10.2f} {m / base:>8.2f}")
+            print(f"{mode:<8} {name:<27} {m * 1000:>10.2f} {m / base:>8.2f}")
 
 
 if __name__ == "__main__":
