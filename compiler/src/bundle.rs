@@ -157,9 +157,10 @@ pub fn vertex_format(ty: &str) -> Option<&'static str> {
     })
 }
 
-/// Writes files into `dir` atomically: each goes to a temporary file in the same folder and is
-/// renamed over the target, so a reader never sees half a file. All temporaries are written
-/// before the first rename, so a write error leaves every earlier output untouched.
+/// Writes files into `dir` atomically: each goes to a temporary file in the same folder, is
+/// synced to the disk and renamed over the target, so a reader never sees half a file and a
+/// crash never leaves one. All temporaries are written and synced before the first rename, so
+/// a write error leaves every earlier output untouched.
 ///
 /// # Errors
 /// The folder cannot be created or a file cannot be written.
@@ -170,6 +171,7 @@ pub fn write_atomically(dir: &Path, files: &[(String, Vec<u8>)]) -> std::io::Res
     std::fs::create_dir_all(dir)?;
     let mut temps = Vec::new();
     let result = (|| {
+        let mut written = Vec::new();
         for (name, bytes) in files {
             // `name` may have a folder (`.effectc-cache/x.ron`): the temporary goes beside its
             // target, so the rename never crosses file systems.
@@ -184,8 +186,11 @@ pub fn write_atomically(dir: &Path, files: &[(String, Vec<u8>)]) -> std::io::Res
             let mut f = std::fs::File::create(&tmp)?;
             temps.push((tmp.clone(), target));
             f.write_all(bytes)?;
-            f.sync_all()?;
+            written.push(f);
         }
+        sync_together(&written)?;
+        // Closed before the renames, as a platform that refuses to rename open files wants.
+        drop(written);
         for (tmp, target) in &temps {
             std::fs::rename(tmp, target)?;
         }
@@ -197,4 +202,32 @@ pub fn write_atomically(dir: &Path, files: &[(String, Vec<u8>)]) -> std::io::Res
         }
     }
     result
+}
+
+/// Syncs every file to the disk, each on a thread of its own: a sync waits for the disk to
+/// flush (milliseconds on a virtual disk), and flushes issued together are served together, so
+/// N files take about the time of one. Where a thread cannot be started, its file is synced on
+/// this one.
+fn sync_together(files: &[std::fs::File]) -> std::io::Result<()> {
+    let Some((first, rest)) = files.split_first() else {
+        return Ok(());
+    };
+    std::thread::scope(|scope| {
+        let mut result = Ok(());
+        let mut threads = Vec::new();
+        for f in rest {
+            match std::thread::Builder::new().spawn_scoped(scope, || f.sync_all()) {
+                Ok(t) => threads.push(t),
+                Err(_) => result = result.and(f.sync_all()),
+            }
+        }
+        result = result.and(first.sync_all());
+        for t in threads {
+            let synced = t
+                .join()
+                .unwrap_or_else(|_| Err(std::io::Error::other("a sync thread panicked")));
+            result = result.and(synced);
+        }
+        result
+    })
 }
