@@ -160,7 +160,12 @@ pub fn vertex_format(ty: &str) -> Option<&'static str> {
 /// Writes files into `dir` atomically: each goes to a temporary file in the same folder, is
 /// synced to the disk and renamed over the target, so a reader never sees half a file and a
 /// crash never leaves one. All temporaries are written and synced before the first rename, so
-/// a write error leaves every earlier output untouched.
+/// a write error leaves every earlier output's bytes untouched.
+///
+/// A target that is already a regular file holding exactly the bytes (a rebuild whose output
+/// did not change) is not written again: it only gets a new modification time, so tools that
+/// compare times see it made now. Replacing it would cost a sync and the freeing of its blocks
+/// for the same bytes. Where the time cannot be set, the file is written as any other.
 ///
 /// # Errors
 /// The folder cannot be created or a file cannot be written.
@@ -176,6 +181,9 @@ pub fn write_atomically(dir: &Path, files: &[(String, Vec<u8>)]) -> std::io::Res
             // `name` may have a folder (`.effectc-cache/x.ron`): the temporary goes beside its
             // target, so the rename never crosses file systems.
             let target = dir.join(name);
+            if holds(&target, bytes) {
+                continue;
+            }
             let parent = target.parent().unwrap_or(dir);
             std::fs::create_dir_all(parent)?;
             let base = target
@@ -202,6 +210,25 @@ pub fn write_atomically(dir: &Path, files: &[(String, Vec<u8>)]) -> std::io::Res
         }
     }
     result
+}
+
+/// Whether `target` is a regular file (not a link) holding exactly `bytes`, its modification
+/// time then set to now; false where it cannot be read or its time cannot be set.
+fn holds(target: &Path, bytes: &[u8]) -> bool {
+    use std::io::Read as _;
+    let Ok(meta) = std::fs::symlink_metadata(target) else {
+        return false;
+    };
+    if !meta.file_type().is_file() || meta.len() != bytes.len() as u64 {
+        return false;
+    }
+    let Ok(f) = std::fs::File::open(target) else {
+        return false;
+    };
+    // One byte more than expected, to notice a file that grew since its length was read.
+    let mut held = Vec::with_capacity(bytes.len() + 1);
+    let read = (&f).take(bytes.len() as u64 + 1).read_to_end(&mut held);
+    read.is_ok() && held == bytes && f.set_modified(std::time::SystemTime::now()).is_ok()
 }
 
 /// Syncs every file to the disk, each on a thread of its own: a sync waits for the disk to

@@ -130,6 +130,61 @@ fn a_changed_input_is_compiled_again() {
     assert!(wgsl.contains("2f"), "the new source was compiled: {wgsl}");
 }
 
+/// A rebuild whose output did not change leaves the file in place with a new modification
+/// time (so make-style tools see it made now); changed bytes, and a link where the file was,
+/// are replaced by a new file.
+#[test]
+fn an_output_that_holds_the_bytes_is_kept_with_a_new_time() {
+    use std::time::{Duration, SystemTime};
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("a.wgsl");
+    let write = |bytes: &[u8]| {
+        effectc_compiler::bundle::write_atomically(
+            dir.path(),
+            &[("a.wgsl".to_string(), bytes.to_vec())],
+        )
+        .expect("write")
+    };
+    write(b"one");
+    let long_ago = SystemTime::UNIX_EPOCH + Duration::from_secs(1_000_000_000);
+    std::fs::File::options()
+        .write(true)
+        .open(&path)
+        .and_then(|f| f.set_modified(long_ago))
+        .expect("set the time");
+    #[cfg(unix)]
+    let inode =
+        |p: &Path| std::os::unix::fs::MetadataExt::ino(&std::fs::metadata(p).expect("meta"));
+    #[cfg(unix)]
+    let before = inode(&path);
+    write(b"one");
+    let modified = std::fs::metadata(&path)
+        .and_then(|m| m.modified())
+        .expect("time");
+    assert!(modified > long_ago, "the kept file has a new time");
+    #[cfg(unix)]
+    assert_eq!(inode(&path), before, "the same file, not a new one");
+
+    write(b"two");
+    assert_eq!(std::fs::read(&path).expect("read"), b"two");
+
+    #[cfg(unix)]
+    {
+        let elsewhere = dir.path().join("elsewhere");
+        std::fs::write(&elsewhere, b"two").expect("write");
+        std::fs::remove_file(&path).expect("remove");
+        std::os::unix::fs::symlink(&elsewhere, &path).expect("symlink");
+        write(b"two");
+        let meta = std::fs::symlink_metadata(&path).expect("meta");
+        assert!(meta.file_type().is_file(), "the link is replaced by a file");
+    }
+    let leftovers: Vec<_> = walk(dir.path())
+        .into_iter()
+        .filter(|p| p.ends_with(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+}
+
 /// Not a test on its own: the body of the child processes of the concurrency test, which run
 /// this test binary with `EFFECTC_CHILD_ARGS` set. Without it, it does nothing.
 #[test]
