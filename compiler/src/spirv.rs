@@ -45,6 +45,7 @@ pub fn read(bytes: &[u8], what: &str) -> Result<Read, Vec<Diagnostic>> {
         )]
     };
     let words = words(bytes).map_err(invalid)?;
+    instructions_fit(&words).map_err(invalid)?;
     let mut module = rspirv::dr::load_words(&words).map_err(|e| invalid(e.to_string()))?;
     let io_names = io_names(&module);
     split_combined(&mut module).map_err(|why| {
@@ -89,6 +90,29 @@ fn words(bytes: &[u8]) -> Result<Vec<u32>, String> {
         Some(m) => Err(format!("the magic number is {m:#010x}, not 0x07230203")),
         None => Err("it is empty".into()),
     }
+}
+
+/// Every instruction's word count is at least 1 and ends within the module. rspirv 0.12's
+/// decoder trusts the count: one that runs past the end makes it index out of its slice (a
+/// panic; found by the `spirv_effect` fuzz target, `tests/bad/fuzz_spirv_word_count`).
+fn instructions_fit(words: &[u32]) -> Result<(), String> {
+    let mut at = 5;
+    while let Some(&first) = words.get(at) {
+        let count = (first >> 16) as usize;
+        if count == 0 {
+            return Err(format!(
+                "the instruction at word {at} has a word count of 0"
+            ));
+        }
+        if at + count > words.len() {
+            return Err(format!(
+                "the instruction at word {at} is {count} words long, past the module's end at word {}",
+                words.len()
+            ));
+        }
+        at += count;
+    }
+    Ok(())
 }
 
 fn id(op: Option<&Operand>) -> Option<Word> {
