@@ -444,24 +444,26 @@ fn split_value(
 /// The texture half keeps the combined variable's name with `_texture`, its set and binding;
 /// the sampler half is `NAME_sampler` in the same set, at a binding clear of every other.
 fn name_and_bind_halves(m: &mut Module, halves: &BTreeMap<Word, (Combined, Word)>) {
+    // The sampler half of the variable an `op` instruction (OpName, OpDecorate) is about.
+    let half = |i: &Instruction, op: Op| {
+        (i.class.opcode == op)
+            .then(|| {
+                id(i.operands.first())
+                    .and_then(|v| halves.get(&v))
+                    .map(|(_, s)| *s)
+            })
+            .flatten()
+    };
     let mut names = Vec::new();
     for i in &mut m.debug_names {
-        if i.class.opcode != Op::Name {
-            continue;
-        }
-        let Some(var) = id(i.operands.first()) else {
-            continue;
-        };
-        let Some((_, s)) = halves.get(&var) else {
-            continue;
-        };
+        let Some(s) = half(i, Op::Name) else { continue };
         if let Some(Operand::LiteralString(n)) = i.operands.get_mut(1) {
             names.push(Instruction::new(
                 Op::Name,
                 None,
                 None,
                 vec![
-                    Operand::IdRef(*s),
+                    Operand::IdRef(s),
                     Operand::LiteralString(format!("{n}_sampler")),
                 ],
             ));
@@ -471,42 +473,26 @@ fn name_and_bind_halves(m: &mut Module, halves: &BTreeMap<Word, (Combined, Word)
     m.debug_names.extend(names);
     let mut decorations = Vec::new();
     for i in &m.annotations {
-        if i.class.opcode != Op::Decorate {
-            continue;
-        }
-        let Some(var) = id(i.operands.first()) else {
+        let Some(s) = half(i, Op::Decorate) else {
             continue;
         };
-        let Some((_, s)) = halves.get(&var) else {
-            continue;
+        let value = match (i.operands.get(1), i.operands.get(2)) {
+            (Some(Operand::Decoration(d @ Decoration::DescriptorSet)), Some(v)) => (*d, v.clone()),
+            (
+                Some(Operand::Decoration(d @ Decoration::Binding)),
+                Some(Operand::LiteralBit32(b)),
+            ) => (
+                *d,
+                Operand::LiteralBit32(b.saturating_add(SPLIT_SAMPLER_BINDING)),
+            ),
+            _ => continue,
         };
-        match (i.operands.get(1), i.operands.get(2)) {
-            (Some(Operand::Decoration(Decoration::DescriptorSet)), Some(v)) => {
-                decorations.push(Instruction::new(
-                    Op::Decorate,
-                    None,
-                    None,
-                    vec![
-                        Operand::IdRef(*s),
-                        Operand::Decoration(Decoration::DescriptorSet),
-                        v.clone(),
-                    ],
-                ));
-            }
-            (Some(Operand::Decoration(Decoration::Binding)), Some(Operand::LiteralBit32(b))) => {
-                decorations.push(Instruction::new(
-                    Op::Decorate,
-                    None,
-                    None,
-                    vec![
-                        Operand::IdRef(*s),
-                        Operand::Decoration(Decoration::Binding),
-                        Operand::LiteralBit32(b.saturating_add(SPLIT_SAMPLER_BINDING)),
-                    ],
-                ));
-            }
-            _ => {}
-        }
+        decorations.push(Instruction::new(
+            Op::Decorate,
+            None,
+            None,
+            vec![Operand::IdRef(s), Operand::Decoration(value.0), value.1],
+        ));
     }
     m.annotations.extend(decorations);
 }

@@ -85,15 +85,8 @@ fn wgsl_twins_give_the_glsl_bundles() {
     for name in twins {
         let glsl_path = root.join(format!("effects/{name}.ron"));
         let wgsl_path = root.join(format!("effects/wgsl/{name}.ron"));
-        let effect = effectc_compiler::effect::parse(
-            &std::fs::read_to_string(&glsl_path).expect("effect"),
-            0,
-        )
-        .expect("the GLSL effect parses");
-        // Every variant: none, and each feature alone.
-        let mut variants: Vec<Vec<&str>> = vec![Vec::new()];
-        variants.extend(effect.features.keys().map(|f| vec![f.as_str()]));
-        for features in variants {
+        let effect = glsl_effect(&glsl_path);
+        for features in variants(&effect) {
             let mut g = bundle(&glsl_path, &features);
             let mut w = bundle(&wgsl_path, &features);
             if !features.is_empty() {
@@ -130,6 +123,19 @@ fn wgsl_twins_give_the_glsl_bundles() {
             );
         }
     }
+}
+
+/// A library effect file, parsed.
+fn glsl_effect(path: &Path) -> effectc_compiler::effect::Effect {
+    effectc_compiler::effect::parse(&std::fs::read_to_string(path).expect("effect"), 0)
+        .expect("the GLSL effect parses")
+}
+
+/// Every variant of an effect: none, and each feature alone.
+fn variants(effect: &effectc_compiler::effect::Effect) -> Vec<Vec<&str>> {
+    let mut all: Vec<Vec<&str>> = vec![Vec::new()];
+    all.extend(effect.features.keys().map(|f| vec![f.as_str()]));
+    all
 }
 
 fn first_difference(a: &str, b: &str) -> String {
@@ -279,14 +285,8 @@ fn spirv_twins_give_the_glsl_bundles() {
     let twins = wgsl_twins();
     for name in &twins {
         let glsl_path = root.join(format!("effects/{name}.ron"));
-        let effect = effectc_compiler::effect::parse(
-            &std::fs::read_to_string(&glsl_path).expect("effect"),
-            0,
-        )
-        .expect("the GLSL effect parses");
-        let mut variants: Vec<Vec<&str>> = vec![Vec::new()];
-        variants.extend(effect.features.keys().map(|f| vec![f.as_str()]));
-        for features in variants {
+        let effect = glsl_effect(&glsl_path);
+        for features in variants(&effect) {
             // A SPIR-V module is one variant: each is compiled from the GLSL with its defines.
             let dir = scratch
                 .path()
