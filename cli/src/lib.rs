@@ -74,6 +74,11 @@ struct CompileArgs {
     /// Compile every input even where the output folder's cache says it is unchanged.
     #[arg(long)]
     force: bool,
+    /// Sync every output to the disk before renaming it into place, so a power loss leaves the
+    /// old file or the new one (the rename is atomic either way; without --sync a file written
+    /// just before a power loss may come back empty, and the cache compiles it again).
+    #[arg(long)]
+    sync: bool,
 }
 
 #[derive(Subcommand)]
@@ -269,6 +274,11 @@ fn compile_all(
         strict_uniformity: args.strict_uniformity,
         ..Options::default()
     };
+    let durability = if args.sync {
+        compiler::bundle::Durability::Synced
+    } else {
+        compiler::bundle::Durability::Atomic
+    };
     let mut failed = 0;
     let mut unchanged = 0;
     for path in &args.paths {
@@ -288,7 +298,7 @@ fn compile_all(
                     files.push(compiler::cache::manifest(path, &options, &out));
                 }
                 if let Some(dir) = output
-                    && let Err(e) = compiler::bundle::write_atomically(dir, &files)
+                    && let Err(e) = compiler::bundle::write_atomically(dir, &files, durability)
                 {
                     let _ = writeln!(
                         reporter.err,

@@ -196,6 +196,7 @@ fn accuracy(args: &AccuracyArgs, allow_outside: bool) -> effectc_runtime::Result
             ("accuracy.csv".into(), accuracy::csv(&rows).into_bytes()),
             ("accuracy.svg".into(), svg.into_bytes()),
         ],
+        effectc_compiler::bundle::Durability::Atomic,
     )
     .map_err(write_err)?;
     truth.save_png(&args.output.join("reference.png"))?;

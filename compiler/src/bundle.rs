@@ -157,19 +157,35 @@ pub fn vertex_format(ty: &str) -> Option<&'static str> {
     })
 }
 
-/// Writes files into `dir` atomically: each goes to a temporary file in the same folder, is
-/// synced to the disk and renamed over the target, so a reader never sees half a file and a
-/// crash never leaves one. All temporaries are written and synced before the first rename, so
-/// a write error leaves every earlier output's bytes untouched.
+/// How far [`write_atomically`] goes before it renames the files into place.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Durability {
+    /// Renamed into place without waiting for the disk, as cargo, rustc and the naga CLI leave
+    /// their outputs: no reader ever sees half a file. After a power loss a file may be empty or
+    /// old; the compile cache checks every output's hash, so the next build writes it again.
+    #[default]
+    Atomic,
+    /// Every file also synced to the disk before the first rename (`effectc compile --sync`),
+    /// so a power loss leaves the old file or the new one, never an empty one.
+    Synced,
+}
+
+/// Writes files into `dir` atomically: each goes to a temporary file in the same folder and is
+/// renamed over the target, so a reader never sees half a file. All temporaries are written
+/// (and, with [`Durability::Synced`], synced) before the first rename, so a write error leaves
+/// every earlier output's bytes untouched.
 ///
 /// A target that is already a regular file holding exactly the bytes (a rebuild whose output
 /// did not change) is not written again: it only gets a new modification time, so tools that
-/// compare times see it made now. Replacing it would cost a sync and the freeing of its blocks
-/// for the same bytes. Where the time cannot be set, the file is written as any other.
+/// compare times see it made now. Where the time cannot be set, the file is written as any other.
 ///
 /// # Errors
 /// The folder cannot be created or a file cannot be written.
-pub fn write_atomically(dir: &Path, files: &[(String, Vec<u8>)]) -> std::io::Result<()> {
+pub fn write_atomically(
+    dir: &Path,
+    files: &[(String, Vec<u8>)],
+    durability: Durability,
+) -> std::io::Result<()> {
     // Unique per process and per call, so concurrent writers never share a temporary file.
     static CALLS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
     let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
@@ -196,7 +212,9 @@ pub fn write_atomically(dir: &Path, files: &[(String, Vec<u8>)]) -> std::io::Res
             f.write_all(bytes)?;
             written.push(f);
         }
-        sync_together(&written)?;
+        if durability == Durability::Synced {
+            sync_together(&written)?;
+        }
         // Closed before the renames, as a platform that refuses to rename open files wants.
         drop(written);
         for (tmp, target) in &temps {

@@ -88,7 +88,11 @@ impl Frame {
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_else(|| "frame.png".into());
-        effectc_compiler::bundle::write_atomically(dir, &[(name, png)]).map_err(|e| Error::Write {
+        effectc_compiler::bundle::write_atomically(
+            dir,
+            &[(name, png)],
+            effectc_compiler::bundle::Durability::Atomic,
+        ).map_err(|e| Error::Write {
             path: path.to_path_buf(),
             message: e.to_string(),
         })

@@ -142,6 +142,7 @@ fn an_output_that_holds_the_bytes_is_kept_with_a_new_time() {
         effectc_compiler::bundle::write_atomically(
             dir.path(),
             &[("a.wgsl".to_string(), bytes.to_vec())],
+            effectc_compiler::bundle::Durability::Synced,
         )
         .expect("write")
     };
