@@ -103,7 +103,7 @@ fn bench(c: &mut Criterion) {
                         .collect();
                     let refs: Vec<&analyze::StageInfo> = infos.iter().collect();
                     let mut diags = Vec::new();
-                    let plan = plan::plan(
+                    let plan = plan::link(
                         Some((&l.effect, &l.locator)),
                         &refs,
                         &BTreeSet::new(),

@@ -1,7 +1,9 @@
 //! The pipeline: an effect (or one shader) in, an [`Output`] or a [`Failure`] out. Stages are
-//! loaded ([`crate::load`]), GLSL stages analyzed and planned together ([`crate::plan`]), each
-//! stage legalized and compiled by naga ([`crate::backend`]), linted and reflected on the IR, and
-//! the files and the bundle assembled.
+//! loaded ([`crate::load`]) and described (a GLSL stage from its declarations, a WGSL or SPIR-V
+//! stage from its naga module); what they share is decided ([`plan::link`]); each GLSL stage is
+//! legalized, read by naga and described from its module ([`layer::legalized`]); the effect rules
+//! judge every stage's IR description ([`plan::check`]); then each stage is written
+//! ([`crate::backend`]), linted and reflected on the IR, and the files and the bundle assembled.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -46,6 +48,18 @@ struct IrStage {
     /// Its entry point's name.
     entry: String,
     file: diag::FileId,
+}
+
+/// A stage naga has read and validated, waiting for the effect rules before it is written.
+struct Validated {
+    stage: Stage,
+    entry: String,
+    module: naga::Module,
+    info: naga::valid::ModuleInfo,
+    /// A GLSL stage's legalized text.
+    legalized: Option<crate::glsl::show::Printed>,
+    file: diag::FileId,
+    renames: crate::glsl::rewrite::Renames,
 }
 
 /// A stage's inputs and outputs named by location: (is an output, location) → name.
@@ -100,13 +114,7 @@ fn describe_ir(
         |m| backend::validate(m, None, file),
     )?;
     let Some(mut facts) = layer::facts::StageFacts::read(&module, &info, 0) else {
-        return Err(vec![Diagnostic::error(
-            Code::Internal,
-            format!(
-                "internal error: the {} stage lost its entry point",
-                stage.name()
-            ),
-        )]);
+        return Err(vec![lost_entry(stage)]);
     };
     facts.name_io(io_names);
     let text = layer::bind::Text {
@@ -420,7 +428,7 @@ fn compile_stages(
         });
     }
     let info_refs: Vec<&StageInfo> = infos.iter().collect();
-    let mut plan = plan::plan(effect, &info_refs, features, &mut diags);
+    let mut plan = plan::link(effect, &info_refs, features, &mut diags);
     let glsl_vertex = described
         .iter()
         .any(|d| matches!(d, Described::Glsl(Stage::Vertex, _)));
@@ -439,19 +447,23 @@ fn compile_stages(
         });
     }
 
-    // Legalize and compile each GLSL stage; move each other stage onto the binding model.
+    // Each GLSL stage legalized, read by naga and validated; every stage then described from its
+    // module for the effect rules, and each other stage moved onto the binding model.
     let base_level_only = |g: &naga::GlobalVariable| base_level_texture(g, effect, Some(&plan));
-    let mut compiled: Vec<CompiledStage> = Vec::new();
+    let mut ready: Vec<Validated> = Vec::new();
+    let mut on_ir: Vec<StageInfo> = Vec::new();
+    // The GLSL stages' uniformity warnings follow the effect rules' diagnostics.
+    let mut uniformity_diags = Vec::new();
     for d in described {
         match d {
             Described::Glsl(stage, parsed) => {
                 for (p, t) in &parsed.inputs {
                     hash_inputs.push((relative(p, dir), t.clone().into_bytes(), Some(p.clone())));
                 }
-                let Some(info) = infos.iter().find(|i| i.stage == stage) else {
+                let Some(written) = infos.iter().find(|i| i.stage == stage) else {
                     continue;
                 };
-                let (printed, renames) = match glsl::rewrite::rewrite(parsed, info, &plan) {
+                let (printed, renames) = match glsl::rewrite::rewrite(parsed, written, &plan) {
                     Ok(r) => r,
                     Err(mut e) => {
                         diags.append(&mut e);
@@ -471,23 +483,40 @@ fn compile_stages(
                         base_level_only: &base_level_only,
                         locate: &locate,
                     };
-                    diags.extend(uniformity::apply(&mut m, &policy));
+                    uniformity_diags.extend(uniformity::apply(&mut m, &policy));
                     if options.affine_varyings {
                         layer::interpolation::affine(&mut m, stage);
                     }
-                    backend::compile(m, stage, options.targets, Some(&printed), file)
+                    let info = backend::validate(&m, Some(&printed), file)?;
+                    Ok((m, info))
                 });
-                match result {
-                    Ok(out) => compiled.push(CompiledStage {
-                        stage,
-                        entry: "main".into(),
-                        out,
-                        legalized: Some(printed),
-                        file,
-                        renames: Some(renames),
-                    }),
-                    Err(mut e) => diags.append(&mut e),
+                let (module, info) = match result {
+                    Ok(r) => r,
+                    Err(mut e) => {
+                        diags.append(&mut e);
+                        continue;
+                    }
+                };
+                let record = layer::legalized::Record {
+                    written,
+                    renames: &renames,
+                };
+                let variant = (effect.map(|(e, _)| e), features);
+                let described =
+                    layer::legalized::describe(&module, &info, record, &plan, variant, &mut diags);
+                match described {
+                    Some(d) => on_ir.push(d),
+                    None => diags.push(lost_entry(stage)),
                 }
+                ready.push(Validated {
+                    stage,
+                    entry: "main".into(),
+                    module,
+                    info,
+                    legalized: Some(printed),
+                    file,
+                    renames,
+                });
             }
             Described::Ir(ir) => {
                 let IrStage {
@@ -498,22 +527,58 @@ fn compile_stages(
                     entry,
                     file,
                 } = *ir;
+                if let Some(i) = infos.iter().find(|i| i.stage == stage) {
+                    on_ir.push(i.clone());
+                }
                 if effect.is_none_or(|(e, _)| e.bindings == effect::Bindings::Model) {
                     layer::bind::remap(&mut module, &claimed, &plan.units);
                 }
                 let renames = claimed.renames(&module);
-                match backend::emit_located(module, info, stage, options.targets, None, file) {
-                    Ok(out) => compiled.push(CompiledStage {
-                        stage,
-                        entry,
-                        out,
-                        legalized: None,
-                        file,
-                        renames: Some(renames),
-                    }),
-                    Err(mut e) => diags.append(&mut e),
-                }
+                ready.push(Validated {
+                    stage,
+                    entry,
+                    module,
+                    info,
+                    legalized: None,
+                    file,
+                    renames,
+                });
             }
+        }
+    }
+    if !diags.iter().any(Diagnostic::is_error) {
+        let on_ir_refs: Vec<&StageInfo> = on_ir.iter().collect();
+        plan::check(effect, &on_ir_refs, features, &mut diags);
+    }
+    diags.append(&mut uniformity_diags);
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(Failure {
+            diagnostics: diags,
+            sources,
+        });
+    }
+    let infos = on_ir;
+
+    let mut compiled: Vec<CompiledStage> = Vec::new();
+    for v in ready {
+        let result = backend::emit_located(
+            v.module,
+            v.info,
+            v.stage,
+            options.targets,
+            v.legalized.as_ref(),
+            v.file,
+        );
+        match result {
+            Ok(out) => compiled.push(CompiledStage {
+                stage: v.stage,
+                entry: v.entry,
+                out,
+                legalized: v.legalized,
+                file: v.file,
+                renames: Some(v.renames),
+            }),
+            Err(mut e) => diags.append(&mut e),
         }
     }
     if diags.iter().any(Diagnostic::is_error) {
@@ -685,6 +750,17 @@ fn base_level_texture(
         .get(&name)
         .filter(|t| t.reads_base_level_only())
         .map(|_| name)
+}
+
+/// The internal error of a stage whose module has no vertex or fragment entry point left.
+fn lost_entry(stage: Stage) -> Diagnostic {
+    Diagnostic::error(
+        Code::Internal,
+        format!(
+            "internal error: the {} stage lost its entry point",
+            stage.name()
+        ),
+    )
 }
 
 /// The span of a stage's entry (`fragment: Spirv("x.spv")`) in the effect file.

@@ -1,10 +1,14 @@
-//! Effect-level decisions and validation, before any rewriting: which unit each sampler is on,
-//! the members of the shared uniform block, the location of every attribute and varying — and
-//! every rule that needs the effect file and both stages at once (units, kinds, sampler state,
-//! the stage interface, attribute semantics, and the texture-mapping lints).
+//! The effect's decisions and rules, in two steps.
 //!
-//! Consumes the effect (or nothing, for a shader compiled alone) and each stage's [`StageInfo`];
-//! produces a [`Plan`] and diagnostics.
+//! [`link`] decides, from each stage's declarations, what the stages share: which unit each
+//! texture is on, the members of the shared uniform block, the location of every attribute and
+//! varying. The GLSL legalizer writes the stages with these decisions; WGSL and SPIR-V stages are
+//! moved onto them. Its errors are the ones that stop the stages from being written together
+//! (one uniform with two types, too many uniforms or units).
+//!
+//! [`check`] then judges the effect against the stages as naga compiled them, described in the
+//! same terms whatever their language ([`crate::layer`]): units, kinds, sampler state, the stage
+//! interface, attribute semantics and the texture-mapping lints.
 
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -12,7 +16,7 @@ use crate::Stage;
 use crate::binding::location_count;
 use crate::diag::{Code, Diagnostic};
 use crate::effect::{Effect, Locator, TextureKind, ViewMode, WrapMode};
-use crate::glsl::analyze::{StageInfo, UniformDecl};
+use crate::glsl::analyze::{SeparateDecl, StageInfo, UniformDecl};
 use crate::limits::{MAX_UNIFORMS, MAX_UNITS};
 
 /// Decisions shared by the stages of one effect.
@@ -39,8 +43,8 @@ pub struct Plan {
     pub separate: BTreeMap<String, (u32, u32)>,
 }
 
-/// Builds the plan; errors and warnings go to `diags`.
-pub fn plan(
+/// Decides what the stages share; errors go to `diags`.
+pub fn link(
     effect: Option<(&Effect, &Locator)>,
     stages: &[&StageInfo],
     features: &BTreeSet<String>,
@@ -52,7 +56,7 @@ pub fn plan(
 
     // Texture units.
     match effect {
-        Some((e, loc)) => units_from_effect(e, loc, stages, features, &mut plan, diags),
+        Some((e, _)) => units_from_effect(e, stages, features, &mut plan),
         None => {
             let mut next = 0;
             for s in stages.iter().flat_map(|s| &s.samplers) {
@@ -144,7 +148,32 @@ pub fn plan(
     }
     // Varyings: numbered from the vertex outputs; a fragment shader alone numbers its inputs.
     match (vertex, fragment) {
-        (Some(v), _) => assign(&v.outputs, &mut plan.varyings),
+        (Some(v), Some(f)) => {
+            let mut list = v.outputs.clone();
+            if f.links_by_location && !v.links_by_location {
+                // A GLSL vertex stage before a WGSL or SPIR-V one, which links by location as
+                // WebGPU does: each output without a location of its own takes the location of
+                // the fragment input of its name.
+                for o in list.iter_mut().filter(|o| o.location.is_none()) {
+                    o.location = f
+                        .inputs
+                        .iter()
+                        .find(|i| i.name == o.name)
+                        .and_then(|i| i.location);
+                }
+            }
+            if !f.links_by_location {
+                // A GLSL fragment input no vertex output has gets a location of its own, so the
+                // stage can be written and `check` can say so.
+                let unmatched = f
+                    .inputs
+                    .iter()
+                    .filter(|i| !v.outputs.iter().any(|o| o.name == i.name));
+                list.extend(unmatched.cloned());
+            }
+            assign(&list, &mut plan.varyings);
+        }
+        (Some(v), None) => assign(&v.outputs, &mut plan.varyings),
         (None, Some(f)) => assign(&f.inputs, &mut plan.varyings),
         _ => {}
     }
@@ -152,6 +181,21 @@ pub fn plan(
         assign(&f.outputs, &mut plan.frag_outputs);
     }
 
+    plan
+}
+
+/// Every rule that needs the effect and the stages, on the stages as naga compiled them.
+pub fn check(
+    effect: Option<(&Effect, &Locator)>,
+    stages: &[&StageInfo],
+    features: &BTreeSet<String>,
+    diags: &mut Vec<Diagnostic>,
+) {
+    let vertex = stages.iter().find(|s| s.stage == Stage::Vertex);
+    let fragment = stages.iter().find(|s| s.stage == Stage::Fragment);
+    if let Some((e, loc)) = effect {
+        check_units(e, loc, stages, features, diags);
+    }
     if let (Some(v), Some(f)) = (vertex, fragment) {
         interface(v, f, diags);
     }
@@ -159,7 +203,6 @@ pub fn plan(
         attributes(e, loc, vertex.copied(), diags);
         lints(e, loc, stages, features, diags);
     }
-    plan
 }
 
 fn type_text(ty: &str, array: Option<u32>) -> String {
@@ -196,22 +239,104 @@ fn assign(list: &[crate::glsl::analyze::Varying], out: &mut BTreeMap<String, u32
     }
 }
 
+/// The effect's textures in the order they are written, so "already taken" points at the
+/// earlier entry.
+fn in_written_order<'e>(
+    e: &'e Effect,
+    loc: Option<&Locator>,
+) -> Vec<(&'e String, &'e crate::effect::TextureDecl)> {
+    let mut ordered: Vec<_> = e.textures.iter().collect();
+    if let Some(loc) = loc {
+        ordered.sort_by_key(|(n, _)| {
+            loc.key(&format!("textures/{n}"))
+                .map_or(usize::MAX, |s| s.range.start)
+        });
+    }
+    ordered
+}
+
+/// Each texture of the variant on its unit; a Vulkan-GLSL texture on a unit moves to the unit's
+/// texture binding, and the sampler it is sampled with to the unit's sampler binding (the first
+/// such texture's, where a sampler samples several: `check` reports that). A sampler the effect
+/// has no texture for, and the second texture on a unit, get a unit past the last (`check`
+/// reports both), so the stages can still be written and compiled.
 fn units_from_effect(
+    e: &Effect,
+    stages: &[&StageInfo],
+    features: &BTreeSet<String>,
+    plan: &mut Plan,
+) {
+    use crate::binding::{TEXTURE_GROUP, sampler_binding, texture_binding};
+    // Units past every unit the effect names, for what has none of its own.
+    let mut next = e
+        .textures
+        .values()
+        .map(|t| t.unit.saturating_add(1))
+        .fold(MAX_UNITS, u32::max);
+    let mut taken = BTreeSet::new();
+    for (name, t) in in_written_order(e, None) {
+        if !crate::effect::feature_active(&t.feature, features) {
+            continue;
+        }
+        if taken.insert(t.unit) {
+            plan.units.insert(name.clone(), t.unit);
+        } else {
+            // Two textures on one unit: `check` reports it; the second is written elsewhere.
+            plan.units.insert(name.clone(), next);
+            next = next.saturating_add(1);
+        }
+        if separate_texture(name, stages).is_none() {
+            continue;
+        }
+        plan.separate
+            .insert(name.clone(), (TEXTURE_GROUP, texture_binding(t.unit)));
+        for smp in separate_samplers(name, stages) {
+            plan.separate
+                .entry(smp.clone())
+                .or_insert((TEXTURE_GROUP, sampler_binding(t.unit)));
+        }
+    }
+    // A sampler of a texture this variant leaves out is reported where the stage is described
+    // (`layer::legalized`), one with no texture by `check`.
+    for s in stages.iter().flat_map(|s| &s.samplers) {
+        if !plan.units.contains_key(&s.name) {
+            plan.units.insert(s.name.clone(), next);
+            next = next.saturating_add(1);
+        }
+    }
+}
+
+/// The Vulkan-GLSL texture (not a combined sampler) called `name`, if a stage declares one.
+fn separate_texture<'s>(name: &str, stages: &[&'s StageInfo]) -> Option<&'s SeparateDecl> {
+    stages
+        .iter()
+        .flat_map(|s| &s.separate)
+        .find(|d| d.name == name && d.texture.is_some())
+}
+
+/// The samplers a separate texture is sampled with, in any stage.
+fn separate_samplers<'s>(name: &str, stages: &[&'s StageInfo]) -> BTreeSet<&'s String> {
+    stages
+        .iter()
+        .flat_map(|s| &s.pairs)
+        .filter(|(tex, _)| tex == name)
+        .map(|(_, smp)| smp)
+        .collect()
+}
+
+/// The rules of the effect's textures: each texture's declaration and sampler state, then the
+/// stages' use of it (kinds, samplers shared between units), then samplers with no texture.
+fn check_units(
     e: &Effect,
     loc: &Locator,
     stages: &[&StageInfo],
     features: &BTreeSet<String>,
-    plan: &mut Plan,
     diags: &mut Vec<Diagnostic>,
 ) {
     let mut by_unit: BTreeMap<u32, &str> = BTreeMap::new();
-    // In the order they are written, so "already taken" points at the earlier entry.
-    let mut ordered: Vec<(&String, &crate::effect::TextureDecl)> = e.textures.iter().collect();
-    ordered.sort_by_key(|(n, _)| {
-        loc.key(&format!("textures/{n}"))
-            .map_or(usize::MAX, |s| s.range.start)
-    });
-    for (name, t) in ordered {
+    // The slot each separate sampler took, to tell one that samples textures on two units.
+    let mut sampler_units: BTreeMap<&String, u32> = BTreeMap::new();
+    for (name, t) in in_written_order(e, Some(loc)) {
         let key = format!("textures/{name}");
         let at = loc.key(&key);
         if let Some(f) = &t.feature
@@ -225,7 +350,6 @@ fn units_from_effect(
                 .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
             );
         }
-        let active = crate::effect::feature_active(&t.feature, features);
         if t.unit >= MAX_UNITS {
             diags.push(
                 Diagnostic::error(
@@ -321,7 +445,7 @@ fn units_from_effect(
                 .with_note("WebGPU needs 0 <= min <= max"),
             );
         }
-        if !active {
+        if !crate::effect::feature_active(&t.feature, features) {
             continue;
         }
         let declared: Vec<_> = stages
@@ -329,8 +453,8 @@ fn units_from_effect(
             .flat_map(|st| st.samplers.iter().map(move |s| (st.stage, s)))
             .filter(|(_, s)| &s.name == name)
             .collect();
-        if separate_on_unit(name, t, stages, plan, diags) {
-            plan.units.insert(name.clone(), t.unit);
+        if let Some(decl) = separate_texture(name, stages) {
+            separate_rules(name, t, decl, stages, &mut sampler_units, diags);
             continue;
         }
         if declared.is_empty() {
@@ -379,7 +503,6 @@ fn units_from_effect(
                 );
             }
         }
-        plan.units.insert(name.clone(), t.unit);
     }
     for s in stages.iter().flat_map(|s| &s.samplers) {
         if !e.textures.contains_key(&s.name) {
@@ -402,32 +525,25 @@ fn units_from_effect(
     }
 }
 
-/// A Vulkan-GLSL texture the effect puts on a unit: it moves to the unit's texture binding and
-/// the sampler it is sampled with to the unit's sampler binding. Returns whether `name` is such
-/// a texture.
-fn separate_on_unit(
+/// A Vulkan-GLSL texture the effect puts on a unit: its kind, and each sampler it is sampled
+/// with serving this unit alone.
+fn separate_rules<'s>(
     name: &str,
     t: &crate::effect::TextureDecl,
-    stages: &[&StageInfo],
-    plan: &mut Plan,
+    decl: &SeparateDecl,
+    stages: &[&'s StageInfo],
+    sampler_units: &mut BTreeMap<&'s String, u32>,
     diags: &mut Vec<Diagnostic>,
-) -> bool {
-    use crate::binding::{TEXTURE_GROUP, sampler_binding, texture_binding};
-    let Some(decl) = stages
-        .iter()
-        .flat_map(|s| &s.separate)
-        .find(|d| d.name == name && d.texture.is_some())
-    else {
-        return false;
-    };
-    // A separate texture's kind, without its sampler: depth textures pair with samplerShadow.
+) {
+    // A separate texture's kind, without its sampler: depth textures pair with samplerShadow
+    // (naga makes a texture sampled with one a depth texture).
     let base = |k: TextureKind| match k {
         TextureKind::Depth2D => TextureKind::Tex2D,
         TextureKind::DepthCube => TextureKind::Cube,
         TextureKind::Depth2DArray => TextureKind::Tex2DArray,
         k => k,
     };
-    if decl.texture.map(|t| t.kind()) != Some(base(t.kind)) {
+    if decl.texture.map(|t| base(t.kind())) != Some(base(t.kind)) {
         diags.push(
             Diagnostic::error(
                 Code::KindMismatch,
@@ -439,18 +555,9 @@ fn separate_on_unit(
             .with_primary(decl.span.clone(), "declared here"),
         );
     }
-    plan.separate
-        .insert(name.to_string(), (TEXTURE_GROUP, texture_binding(t.unit)));
-    let samplers: BTreeSet<&String> = stages
-        .iter()
-        .flat_map(|s| &s.pairs)
-        .filter(|(tex, _)| tex == name)
-        .map(|(_, smp)| smp)
-        .collect();
-    for smp in samplers {
-        let slot = (TEXTURE_GROUP, sampler_binding(t.unit));
-        match plan.separate.get(smp.as_str()) {
-            Some(other) if *other != slot => {
+    for smp in separate_samplers(name, stages) {
+        match sampler_units.get(smp) {
+            Some(other) if *other != t.unit => {
                 let span = stages
                     .iter()
                     .flat_map(|s| &s.separate)
@@ -468,16 +575,17 @@ fn separate_on_unit(
                 );
             }
             _ => {
-                plan.separate.insert(smp.clone(), slot);
+                sampler_units.insert(smp, t.unit);
             }
         }
     }
-    true
 }
 
 fn interface(v: &StageInfo, f: &StageInfo, diags: &mut Vec<Diagnostic>) {
-    // GLSL links varyings by name; WGSL and SPIR-V by location.
-    let by_location = v.links_by_location && f.links_by_location;
+    // GLSL links varyings by name; WGSL and SPIR-V by location, as WebGPU does, so a pair
+    // with one of them is checked by location (a GLSL stage's varyings are where `link` put
+    // them).
+    let by_location = v.links_by_location || f.links_by_location;
     for input in &f.inputs {
         let out = v.outputs.iter().find(|o| {
             if by_location {

@@ -92,7 +92,8 @@ impl Frame {
             dir,
             &[(name, png)],
             effectc_compiler::bundle::Durability::Atomic,
-        ).map_err(|e| Error::Write {
+        )
+        .map_err(|e| Error::Write {
             path: path.to_path_buf(),
             message: e.to_string(),
         })

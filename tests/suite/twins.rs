@@ -450,6 +450,61 @@ fn mixed_language_effects_give_the_glsl_bundles() {
     }
 }
 
+/// A classic GLSL vertex stage (no locations) before a WGSL fragment stage links by name: each
+/// varying goes to the location of the WGSL input of its name, whatever the declaration order,
+/// since WebGPU matches the stages by location.
+#[test]
+fn a_glsl_vertex_stage_takes_the_wgsl_fragment_stages_locations() {
+    let dir = tempfile::tempdir().expect("scratch");
+    let write =
+        |name: &str, text: &str| std::fs::write(dir.path().join(name), text).expect("write");
+    write(
+        "mixed.ron",
+        r#"Effect(name: "mixed", vertex: File("v.vert"), fragment: File("f.wgsl"), attributes: { "position": Position })"#,
+    );
+    write(
+        "v.vert",
+        "#version 120\nattribute vec3 position;\nvarying vec2 uv;\nvarying vec3 tint;\nvoid main() { uv = position.xy; tint = position; gl_Position = vec4(position, 1.0); }\n",
+    );
+    write(
+        "f.wgsl",
+        "@fragment fn fs_main(@location(0) tint: vec3<f32>, @location(1) uv: vec2<f32>) -> @location(0) vec4<f32> { return vec4(tint, uv.x); }\n",
+    );
+    let out = compile_effect(&dir.path().join("mixed.ron"), &Options::default())
+        .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
+    let at: Vec<(String, u32)> = out
+        .bundle
+        .varyings
+        .iter()
+        .map(|v| (v.name.clone(), v.location))
+        .collect();
+    assert_eq!(at, [("tint".to_string(), 0), ("uv".to_string(), 1)]);
+    let vertex = &out.legalized[0].1;
+    assert!(
+        vertex.contains("layout(location = 1) out vec2 uv;"),
+        "{vertex}"
+    );
+
+    // The same WGSL stage reading `uv` as a vec3 is the mismatch WebGPU would refuse.
+    write(
+        "f.wgsl",
+        "@fragment fn fs_main(@location(0) tint: vec3<f32>, @location(1) uv: vec3<f32>) -> @location(0) vec4<f32> { return vec4(tint, uv.x); }\n",
+    );
+    let failure = compile_effect(&dir.path().join("mixed.ron"), &Options::default())
+        .expect_err("a type mismatch");
+    let codes: Vec<&str> = failure
+        .diagnostics
+        .iter()
+        .map(|d| d.code.as_str())
+        .collect();
+    assert_eq!(
+        codes,
+        ["E0121"],
+        "{}",
+        failure.sources.render(&failure.diagnostics, false)
+    );
+}
+
 /// `bindings: AsWritten` keeps a WGSL stage's own `@group`/`@binding`s: the bundle lists them,
 /// the runtime builds its bind groups from them, and the frame is the one the binding model
 /// gives.

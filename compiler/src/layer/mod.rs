@@ -6,6 +6,8 @@
 //!   read from the module and its validation info;
 //! - [`bind`]: a non-GLSL stage's textures and samplers matched to the effect's units (by the
 //!   names the effect gives, or `NAME_texture`/`NAME_sampler`) and moved onto the binding model;
+//! - [`legalized`]: a legalized GLSL stage described from its module in the user's names, for
+//!   the same effect rules;
 //! - [`features`]: the effect's features as the stage's `override` constants, the branches they
 //!   turn off dropped;
 //! - [`interpolation`]: varyings interpolated without perspective correction (the accuracy
@@ -16,3 +18,4 @@ pub mod entry;
 pub mod facts;
 pub mod features;
 pub mod interpolation;
+pub mod legalized;

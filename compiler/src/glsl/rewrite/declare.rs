@@ -232,7 +232,8 @@ pub(super) fn global_list(
     }
 }
 
-pub(super) fn location_for(stage: Stage, is_input: bool, name: &str, plan: &Plan) -> Option<u32> {
+/// The location the plan gives a stage input or output.
+pub fn location_for(stage: Stage, is_input: bool, name: &str, plan: &Plan) -> Option<u32> {
     match (stage, is_input) {
         (Stage::Vertex, true) => plan.attributes.get(name).copied(),
         (Stage::Fragment, false) => plan.frag_outputs.get(name).copied(),

@@ -34,6 +34,7 @@ use crate::plan::Plan;
 mod declare;
 mod expr;
 
+pub use declare::location_for;
 use declare::*;
 use expr::*;
 
