@@ -53,6 +53,9 @@ pub fn link(
     let mut plan = Plan::default();
     let vertex = stages.iter().find(|s| s.stage == Stage::Vertex);
     let fragment = stages.iter().find(|s| s.stage == Stage::Fragment);
+    if let Some((e, loc)) = effect {
+        effect_rules(e, loc, diags);
+    }
 
     // Texture units.
     match effect {
@@ -324,21 +327,12 @@ fn separate_samplers<'s>(name: &str, stages: &[&'s StageInfo]) -> BTreeSet<&'s S
         .collect()
 }
 
-/// The rules of the effect's textures: each texture's declaration and sampler state, then the
-/// stages' use of it (kinds, samplers shared between units), then samplers with no texture.
-fn check_units(
-    e: &Effect,
-    loc: &Locator,
-    stages: &[&StageInfo],
-    features: &BTreeSet<String>,
-    diags: &mut Vec<Diagnostic>,
-) {
+/// The rules of the effect file alone, before any stage is written: each texture's unit and
+/// sampler state, and the features textures and uniforms name.
+fn effect_rules(e: &Effect, loc: &Locator, diags: &mut Vec<Diagnostic>) {
     let mut by_unit: BTreeMap<u32, &str> = BTreeMap::new();
-    // The slot each separate sampler took, to tell one that samples textures on two units.
-    let mut sampler_units: BTreeMap<&String, u32> = BTreeMap::new();
     for (name, t) in in_written_order(e, Some(loc)) {
         let key = format!("textures/{name}");
-        let at = loc.key(&key);
         if let Some(f) = &t.feature
             && !e.features.contains_key(crate::effect::feature_name(f))
         {
@@ -445,6 +439,37 @@ fn check_units(
                 .with_note("WebGPU needs 0 <= min <= max"),
             );
         }
+    }
+    for (name, u) in &e.uniforms {
+        let key = format!("uniforms/{name}");
+        if let Some(f) = &u.feature
+            && !e.features.contains_key(crate::effect::feature_name(f))
+        {
+            diags.push(
+                Diagnostic::error(
+                    Code::UnknownFeature,
+                    format!("uniform `{name}` names the unknown feature `{f}`"),
+                )
+                .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
+            );
+        }
+    }
+}
+
+/// The stages' use of the effect's textures: kinds, samplers shared between units, textures no
+/// stage samples, samplers with no texture.
+fn check_units(
+    e: &Effect,
+    loc: &Locator,
+    stages: &[&StageInfo],
+    features: &BTreeSet<String>,
+    diags: &mut Vec<Diagnostic>,
+) {
+    // The slot each separate sampler took, to tell one that samples textures on two units.
+    let mut sampler_units: BTreeMap<&String, u32> = BTreeMap::new();
+    for (name, t) in in_written_order(e, Some(loc)) {
+        let key = format!("textures/{name}");
+        let at = loc.key(&key);
         if !crate::effect::feature_active(&t.feature, features) {
             continue;
         }
@@ -773,17 +798,6 @@ fn lints(
     // Uniform declarations that no stage has.
     for (name, u) in &e.uniforms {
         let key = format!("uniforms/{name}");
-        if let Some(f) = &u.feature
-            && !e.features.contains_key(crate::effect::feature_name(f))
-        {
-            diags.push(
-                Diagnostic::error(
-                    Code::UnknownFeature,
-                    format!("uniform `{name}` names the unknown feature `{f}`"),
-                )
-                .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
-            );
-        }
         let found = stages
             .iter()
             .flat_map(|s| &s.uniforms)
