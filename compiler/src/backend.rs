@@ -72,7 +72,7 @@ pub struct Compiled {
     /// Empty unless [`Targets::spirv`].
     pub spirv: Vec<u32>,
     /// Extra targets: (file extension, text).
-    pub extra: Vec<(&'static str, String)>,
+    pub extra: Vec<Extra>,
 }
 
 /// One compiled stage: what the lints, reflection and the output files need of it.
@@ -328,8 +328,49 @@ pub fn emit(
                     internal("WGSL", &e)
                 }
             })?;
-    // Round trip: the WGSL must itself parse and validate.
-    match naga::front::wgsl::parse_str(&wgsl) {
+    // The round trip (the WGSL must itself parse and validate) runs beside the other writers, on
+    // a thread of its own where one can start: it is the longest of them.
+    let (checked, written) = std::thread::scope(|scope| {
+        let spawned = std::thread::Builder::new()
+            .stack_size(ROUND_TRIP_STACK)
+            .spawn_scoped(scope, || round_trip(&wgsl, stage));
+        let written = other_targets(&module, &info, stage, targets, &internal, &unsupported);
+        let checked = match spawned {
+            Ok(t) => t.join().unwrap_or_else(|_| {
+                Err(vec![Diagnostic::error(
+                    Code::Internal,
+                    format!(
+                        "internal error: naga panicked reading back the WGSL written for the {} stage",
+                        stage.short()
+                    ),
+                )])
+            }),
+            Err(_) => round_trip(&wgsl, stage),
+        };
+        (checked, written)
+    });
+    checked?;
+    let (spirv, extra) = written?;
+
+    Ok(Compiled {
+        module,
+        info,
+        wgsl,
+        spirv,
+        extra,
+    })
+}
+
+/// An extra target's text, with its file extension (`metal`, `hlsl`, `330.glsl`).
+pub type Extra = (&'static str, String);
+
+/// Stack of the thread that reads the written WGSL back: naga's WGSL parser stops at 200 levels
+/// of nesting, far inside it.
+const ROUND_TRIP_STACK: usize = 64 << 20;
+
+/// The written WGSL parsed and validated again, as wgpu and browsers will read it.
+fn round_trip(wgsl: &str, stage: Stage) -> Result<(), Vec<Diagnostic>> {
+    match naga::front::wgsl::parse_str(wgsl) {
         Ok(m) => {
             if let Err(e) = validator().validate(&m) {
                 return Err(vec![Diagnostic::error(
@@ -342,7 +383,7 @@ pub fn emit(
                 )]);
             }
         }
-        Err(e) if e.emit_to_string(&wgsl).contains("recursion limit") => {
+        Err(e) if e.emit_to_string(wgsl).contains("recursion limit") => {
             // Not a compiler bug: wgpu's own WGSL parser would refuse the shader the same way.
             return Err(vec![
                 Diagnostic::error(
@@ -367,6 +408,22 @@ pub fn emit(
         }
     }
 
+    Ok(())
+}
+
+/// What a writer's failure becomes: an internal error, or a target the user chose that naga's
+/// writer cannot express.
+type WriterError<'a> = dyn Fn(&str, &dyn std::fmt::Display) -> Vec<Diagnostic> + Sync + 'a;
+
+/// SPIR-V and the extra targets asked for.
+fn other_targets(
+    module: &Module,
+    info: &ModuleInfo,
+    stage: Stage,
+    targets: Targets,
+    internal: &WriterError,
+    unsupported: &WriterError,
+) -> Result<(Vec<u32>, Vec<Extra>), Vec<Diagnostic>> {
     // The stage's entry point (`main` for GLSL; a WGSL or SPIR-V stage keeps its own name).
     let entry = module
         .entry_points
@@ -379,7 +436,7 @@ pub fn emit(
             shader_stage: stage.naga(),
             entry_point: entry.clone(),
         };
-        naga::back::spv::write_vec(&module, &info, &spirv_options(), Some(&pipeline))
+        naga::back::spv::write_vec(module, info, &spirv_options(), Some(&pipeline))
             .map_err(|e| internal("SPIR-V", &e))?
     } else {
         Vec::new()
@@ -409,8 +466,8 @@ pub fn emit(
             };
             let mut w = naga::back::glsl::Writer::new(
                 &mut out,
-                &module,
-                &info,
+                module,
+                info,
                 &options,
                 &pipeline,
                 naga::proc::BoundsCheckPolicies::default(),
@@ -426,8 +483,8 @@ pub fn emit(
             ..Default::default()
         };
         let (text, _) = naga::back::msl::write_string(
-            &module,
-            &info,
+            module,
+            info,
             // Metal 2.1 (macOS 10.14, iOS 12): what every device WebGPU runs on has, and what
             // instance ids and the like need (naga's default, 1.0, lacks them).
             &naga::back::msl::Options {
@@ -446,18 +503,12 @@ pub fn emit(
             entry_point: Some((stage.naga(), entry.clone())),
         };
         let mut w = naga::back::hlsl::Writer::new(&mut out, &options, &pipeline);
-        w.write(&module, &info, None)
+        w.write(module, info, None)
             .map_err(|e| unsupported("HLSL", &e))?;
         extra.push(("hlsl", out));
     }
 
-    Ok(Compiled {
-        module,
-        info,
-        wgsl,
-        spirv,
-        extra,
-    })
+    Ok((spirv, extra))
 }
 
 /// The module's `diagnostic(…);` directives (naga 30's WGSL writer drops them; its WGSL frontend
