@@ -93,9 +93,21 @@ fn an_unchanged_library_is_not_compiled_again() {
         let (_, err) = compile_into(dir.path(), &[]);
         assert!(err.contains("(11 unchanged"), "{err}");
     }
-    // --force compiles everything.
+    // --force compiles everything; --sync writes the same files, synced.
     let (_, err) = compile_into(dir.path(), &["--force"]);
     assert!(err.contains("12 of 12 compiled\n"), "{err}");
+    let listing = |d: &Path| {
+        let mut names: Vec<_> = std::fs::read_dir(d)
+            .expect("list")
+            .map(|e| e.expect("entry").file_name())
+            .collect();
+        names.sort();
+        names
+    };
+    let before = listing(dir.path());
+    let (_, err) = compile_into(dir.path(), &["--force", "--sync"]);
+    assert!(err.contains("12 of 12 compiled\n"), "{err}");
+    assert_eq!(listing(dir.path()), before);
 }
 
 #[test]
