@@ -47,6 +47,7 @@ pub fn read(bytes: &[u8], what: &str) -> Result<Read, Vec<Diagnostic>> {
     let words = words(bytes).map_err(invalid)?;
     instructions_fit(&words).map_err(invalid)?;
     let mut module = rspirv::dr::load_words(&words).map_err(|e| invalid(e.to_string()))?;
+    calls_resolve(&module).map_err(invalid)?;
     let io_names = io_names(&module);
     split_combined(&mut module).map_err(|why| {
         vec![Diagnostic::error(
@@ -111,6 +112,39 @@ fn instructions_fit(words: &[u32]) -> Result<(), String> {
             ));
         }
         at += count;
+    }
+    Ok(())
+}
+
+/// Every function call and entry point names a function the module defines. naga 30's frontend
+/// unwraps its lookup of a call's target (`front/spv/mod.rs:1826`, a panic; found by the
+/// `spirv_effect` fuzz target, `tests/bad/fuzz_spirv_call_undefined`).
+fn calls_resolve(module: &Module) -> Result<(), String> {
+    let defined: BTreeSet<Word> = module
+        .functions
+        .iter()
+        .filter_map(|f| f.def.as_ref()?.result_id)
+        .collect();
+    let undefined = |target: Option<Word>| target.filter(|t| !defined.contains(t));
+    for e in &module.entry_points {
+        if let Some(t) = undefined(id(e.operands.get(1))) {
+            return Err(format!(
+                "an entry point names %{t}, which is no function of the module"
+            ));
+        }
+    }
+    for i in module
+        .functions
+        .iter()
+        .flat_map(|f| &f.blocks)
+        .flat_map(|b| &b.instructions)
+        .filter(|i| i.class.opcode == Op::FunctionCall)
+    {
+        if let Some(t) = undefined(id(i.operands.first())) {
+            return Err(format!(
+                "a function call names %{t}, which is no function of the module"
+            ));
+        }
     }
     Ok(())
 }
