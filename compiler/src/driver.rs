@@ -366,8 +366,13 @@ fn compile_stages(
                 ir_stages.push((stage, file, true, read.map(|m| (m, BTreeMap::new()))));
             }
             StageInput::Spirv { bytes, file, path } => {
-                let read = crate::spirv::read(&bytes, &format!("the {} stage", stage.name()))
-                    .map(|r| (r.module, r.io_names));
+                // A shader compiled alone is named by its file: its messages have no span.
+                let what = if single {
+                    format!("`{name}` (the {} stage)", stage.name())
+                } else {
+                    format!("the {} stage", stage.name())
+                };
+                let read = crate::spirv::read(&bytes, &what).map(|r| (r.module, r.io_names));
                 hash_inputs.push((relative(&path, dir), bytes, Some(path)));
                 ir_stages.push((stage, file, false, read));
             }

@@ -48,6 +48,7 @@ pub fn read(bytes: &[u8], what: &str) -> Result<Read, Vec<Diagnostic>> {
     instructions_fit(&words).map_err(invalid)?;
     let mut module = rspirv::dr::load_words(&words).map_err(|e| invalid(e.to_string()))?;
     calls_resolve(&module).map_err(invalid)?;
+    types_fit(&module).map_err(invalid)?;
     let io_names = io_names(&module);
     split_combined(&mut module).map_err(|why| {
         vec![Diagnostic::error(
@@ -145,6 +146,61 @@ fn calls_resolve(module: &Module) -> Result<(), String> {
                 "a function call names %{t}, which is no function of the module"
             ));
         }
+    }
+    Ok(())
+}
+
+/// No type is larger than naga's layouter can hold (4 GiB): naga 30's frontend unwraps the
+/// layouter's result when it meets a struct (`front/spv/mod.rs:2528`, a panic on a huge array;
+/// found by the `spirv_effect` fuzz target, `tests/bad/fuzz_spirv_type_too_large`). The sizes
+/// here are upper bounds (each element, member and column counted at twice its size, which
+/// covers any alignment padding).
+fn types_fit(module: &Module) -> Result<(), String> {
+    let mut size: BTreeMap<Word, u64> = BTreeMap::new();
+    let mut constant: BTreeMap<Word, u64> = BTreeMap::new();
+    let of = |size: &BTreeMap<Word, u64>, op: Option<&Operand>| {
+        id(op).and_then(|i| size.get(&i).copied()).unwrap_or(8)
+    };
+    for i in &module.types_global_values {
+        let Some(result) = i.result_id else { continue };
+        let bound = match i.class.opcode {
+            Op::Constant => {
+                if let Some(Operand::LiteralBit32(v)) = i.operands.first() {
+                    constant.insert(result, u64::from(*v));
+                }
+                continue;
+            }
+            Op::TypeVector | Op::TypeMatrix => {
+                let count = match i.operands.get(1) {
+                    Some(Operand::LiteralBit32(n)) => u64::from(*n),
+                    _ => 4,
+                };
+                of(&size, i.operands.first())
+                    .saturating_mul(2)
+                    .saturating_mul(count)
+            }
+            Op::TypeArray => {
+                let len = id(i.operands.get(1))
+                    .and_then(|c| constant.get(&c).copied())
+                    .unwrap_or(1);
+                of(&size, i.operands.first())
+                    .saturating_mul(2)
+                    .saturating_mul(len)
+            }
+            Op::TypeRuntimeArray => of(&size, i.operands.first()).saturating_mul(2),
+            Op::TypeStruct => i
+                .operands
+                .iter()
+                .map(|m| of(&size, Some(m)).saturating_mul(2))
+                .fold(0u64, u64::saturating_add),
+            _ => 8,
+        };
+        if bound > u64::from(u32::MAX) {
+            return Err(format!(
+                "the type %{result} takes more than 4 GiB, more than naga lays out"
+            ));
+        }
+        size.insert(result, bound);
     }
     Ok(())
 }
