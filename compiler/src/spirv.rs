@@ -150,9 +150,10 @@ fn calls_resolve(module: &Module) -> Result<(), String> {
     Ok(())
 }
 
-/// No type is larger than naga's layouter can hold (4 GiB): naga 30's frontend unwraps the
-/// layouter's result when it meets a struct (`front/spv/mod.rs:2528`, a panic on a huge array;
-/// found by the `spirv_effect` fuzz target, `tests/bad/fuzz_spirv_type_too_large`). The sizes
+/// Every type is one naga's layouter can lay out: scalars 8 to 64 bits wide, nothing larger
+/// than 4 GiB. naga 30's frontend unwraps the layouter's result when it meets a struct
+/// (`front/spv/mod.rs:2528`, a panic; found by the `spirv_effect` fuzz target,
+/// `tests/bad/fuzz_spirv_type_too_large` and `fuzz_spirv_scalar_width`). The sizes
 /// here are upper bounds (each element, member and column counted at twice its size, which
 /// covers any alignment padding).
 fn types_fit(module: &Module) -> Result<(), String> {
@@ -188,6 +189,13 @@ fn types_fit(module: &Module) -> Result<(), String> {
                     .saturating_mul(len)
             }
             Op::TypeRuntimeArray => of(&size, i.operands.first()).saturating_mul(2),
+            Op::TypeInt | Op::TypeFloat => match i.operands.first() {
+                Some(Operand::LiteralBit32(w)) if [8, 16, 32, 64].contains(w) => u64::from(*w / 8),
+                Some(Operand::LiteralBit32(w)) => {
+                    return Err(format!("the scalar type %{result} is {w} bits wide"));
+                }
+                _ => 8,
+            },
             Op::TypeStruct => i
                 .operands
                 .iter()
