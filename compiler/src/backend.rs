@@ -328,29 +328,9 @@ pub fn emit(
                     internal("WGSL", &e)
                 }
             })?;
-    // The round trip (the WGSL must itself parse and validate) runs beside the other writers, on
-    // a thread of its own where one can start: it is the longest of them.
-    let (checked, written) = std::thread::scope(|scope| {
-        let spawned = std::thread::Builder::new()
-            .stack_size(ROUND_TRIP_STACK)
-            .spawn_scoped(scope, || round_trip(&wgsl, stage));
-        let written = other_targets(&module, &info, stage, targets, &internal, &unsupported);
-        let checked = match spawned {
-            Ok(t) => t.join().unwrap_or_else(|_| {
-                Err(vec![Diagnostic::error(
-                    Code::Internal,
-                    format!(
-                        "internal error: naga panicked reading back the WGSL written for the {} stage",
-                        stage.short()
-                    ),
-                )])
-            }),
-            Err(_) => round_trip(&wgsl, stage),
-        };
-        (checked, written)
-    });
-    checked?;
-    let (spirv, extra) = written?;
+    // The WGSL must itself parse and validate, as wgpu and browsers will read it.
+    round_trip(&wgsl, stage)?;
+    let (spirv, extra) = other_targets(&module, &info, stage, targets, &internal, &unsupported)?;
 
     Ok(Compiled {
         module,
@@ -363,10 +343,6 @@ pub fn emit(
 
 /// An extra target's text, with its file extension (`metal`, `hlsl`, `330.glsl`).
 pub type Extra = (&'static str, String);
-
-/// Stack of the thread that reads the written WGSL back: naga's WGSL parser stops at 200 levels
-/// of nesting, far inside it.
-const ROUND_TRIP_STACK: usize = 64 << 20;
 
 /// The written WGSL parsed and validated again, as wgpu and browsers will read it.
 fn round_trip(wgsl: &str, stage: Stage) -> Result<(), Vec<Diagnostic>> {
@@ -413,7 +389,7 @@ fn round_trip(wgsl: &str, stage: Stage) -> Result<(), Vec<Diagnostic>> {
 
 /// What a writer's failure becomes: an internal error, or a target the user chose that naga's
 /// writer cannot express.
-type WriterError<'a> = dyn Fn(&str, &dyn std::fmt::Display) -> Vec<Diagnostic> + Sync + 'a;
+type WriterError<'a> = dyn Fn(&str, &dyn std::fmt::Display) -> Vec<Diagnostic> + 'a;
 
 /// SPIR-V and the extra targets asked for.
 fn other_targets(
