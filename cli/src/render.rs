@@ -116,9 +116,21 @@ fn render(
             )
         })
         .collect();
+    // `2 passes: left cube map 6 × 128², right cube map 6 × 128² (4 drawn for this frame)`.
+    let passes = if r.passes.is_empty() {
+        String::new()
+    } else {
+        format!(
+            "\n{} pass{}: {} ({} drawn for this frame)",
+            r.passes.len(),
+            if r.passes.len() == 1 { "" } else { "es" },
+            r.passes.join(", "),
+            scene.passes_drawn().len()
+        )
+    };
     Ok((
         format!(
-            "rendered {} to {} ({}×{}, {} via {})\n{} of {} effects loaded: {}\n{}",
+            "rendered {} to {} ({}×{}, {} via {})\n{} of {} effects loaded: {}\n{}{passes}",
             args.scene.display(),
             args.output.display(),
             frame.width,

@@ -14,6 +14,7 @@ mod confine;
 mod effects;
 mod hostile;
 mod legalizer;
+mod passes;
 mod ports;
 mod property;
 mod render;

@@ -20,7 +20,7 @@ mod samplers;
 mod target;
 
 pub use draw::{Draw, GpuMesh};
-pub use pass::{GL_FROM_WEBGPU_DEPTH, render};
+pub use pass::{GL_FROM_WEBGPU_DEPTH, render, render_into};
 pub use pipeline::Pipeline;
 pub use samplers::Samplers;
 pub use target::{Attachments, ColorFormat, Target};

@@ -34,23 +34,7 @@ pub fn render(
     frame_state: &uniforms::Frame,
 ) -> Result<Frame> {
     let target = attachments.target;
-    for d in draws.iter_mut() {
-        let mut state = *frame_state;
-        state.model_to_world = d.model_to_world;
-        state.material = d.material;
-        if d.pipeline.effect.bundle.view == effectc_compiler::effect::ViewMode::RotationOnly {
-            state.world_to_view.w_axis = glam::Vec4::W;
-        }
-        if d.pipeline.effect.bundle.clip_depth == effectc_compiler::effect::ClipDepth::Gl {
-            // z_gl = 2 z − w: the GL-style projection a ported program would build; the vertex
-            // stage maps it back to WebGPU's range.
-            state.view_to_clip = GL_FROM_WEBGPU_DEPTH * state.view_to_clip;
-        }
-        d.uniforms.fill_semantics(&state);
-        if let Some(buf) = &d.uniform_buffer {
-            gpu.queue.write_buffer(buf, 0, d.uniforms.bytes());
-        }
-    }
+    upload_uniforms(gpu, draws, frame_state);
     let frame = gpu.scoped("(frame)", "the frame", || {
         let color_view = attachments.color.create_view(&Default::default());
         let resolve_view = attachments
@@ -98,19 +82,7 @@ pub fn render(
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            for d in draws.iter() {
-                pass.set_pipeline(&d.pipeline.pipeline);
-                for (g, group) in (0u32..).zip(&d.groups) {
-                    pass.set_bind_group(g, group, &[]);
-                }
-                for (slot, semantic) in d.pipeline.inputs.iter().enumerate() {
-                    if let Some(buf) = d.mesh.streams.get(semantic) {
-                        pass.set_vertex_buffer(slot as u32, buf.slice(..));
-                    }
-                }
-                pass.set_index_buffer(d.mesh.index.slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..d.mesh.index_count, 0, 0..1);
-            }
+            record(&mut pass, draws);
         }
         let source = attachments.resolve.as_ref().unwrap_or(&attachments.color);
         encoder.copy_texture_to_buffer(
@@ -138,6 +110,101 @@ pub fn render(
     // A pipeline built for another target shows up here as a validation error.
     frame?;
     read_back(gpu, attachments)
+}
+
+/// Fills each draw's uniforms from the frame state (its own model matrix and material, a
+/// rotation-only view for a sky box, GL's clip depth where its vertex stage expects it) and
+/// queues their upload, which the next submission sees.
+pub(crate) fn upload_uniforms(gpu: &Gpu, draws: &mut [Draw], frame_state: &uniforms::Frame) {
+    for d in draws.iter_mut() {
+        let mut state = *frame_state;
+        state.model_to_world = d.model_to_world;
+        state.material = d.material;
+        if d.pipeline.effect.bundle.view == effectc_compiler::effect::ViewMode::RotationOnly {
+            state.world_to_view.w_axis = glam::Vec4::W;
+        }
+        if d.pipeline.effect.bundle.clip_depth == effectc_compiler::effect::ClipDepth::Gl {
+            // z_gl = 2 z − w: the GL-style projection a ported program would build; the vertex
+            // stage maps it back to WebGPU's range.
+            state.view_to_clip = GL_FROM_WEBGPU_DEPTH * state.view_to_clip;
+        }
+        d.uniforms.fill_semantics(&state);
+        if let Some(buf) = &d.uniform_buffer {
+            gpu.queue.write_buffer(buf, 0, d.uniforms.bytes());
+        }
+    }
+}
+
+/// Records the draws, in order, into a render pass.
+fn record(pass: &mut wgpu::RenderPass<'_>, draws: &[Draw]) {
+    for d in draws.iter() {
+        pass.set_pipeline(&d.pipeline.pipeline);
+        for (g, group) in (0u32..).zip(&d.groups) {
+            pass.set_bind_group(g, group, &[]);
+        }
+        for (slot, semantic) in d.pipeline.inputs.iter().enumerate() {
+            if let Some(buf) = d.mesh.streams.get(semantic) {
+                pass.set_vertex_buffer(slot as u32, buf.slice(..));
+            }
+        }
+        pass.set_index_buffer(d.mesh.index.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..d.mesh.index_count, 0, 0..1);
+    }
+}
+
+/// Renders the draws into one colour view (a face of a rendered texture) with a depth buffer of
+/// its size, cleared to `clear`; nothing is read back.
+///
+/// # Errors
+/// wgpu reported an error, or the device was lost.
+pub fn render_into(
+    gpu: &Gpu,
+    color: &wgpu::TextureView,
+    depth: &wgpu::TextureView,
+    clear: [f64; 4],
+    draws: &mut [Draw],
+    frame_state: &uniforms::Frame,
+) -> Result<()> {
+    upload_uniforms(gpu, draws, frame_state);
+    gpu.scoped("(rendered texture)", "a rendered texture", || {
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("effectc rendered texture"),
+            });
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("effectc rendered texture"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: color,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color {
+                            r: clear[0],
+                            g: clear[1],
+                            b: clear[2],
+                            a: clear[3],
+                        }),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            record(&mut pass, draws);
+        }
+        gpu.queue.submit([encoder.finish()]);
+    })
 }
 
 fn read_back(gpu: &Gpu, a: &Attachments) -> Result<Frame> {

@@ -54,6 +54,22 @@ impl Pipeline {
     /// A vertex input has no semantic, wgpu rejects a shader or the pipeline, or the target
     /// cannot hold what the effect asks (blending into RGBA32F).
     pub fn new(gpu: &Gpu, effect: Arc<Effect>, via: Via, target: &Target) -> Result<Pipeline> {
+        Pipeline::viewed(gpu, effect, via, target, false)
+    }
+
+    /// As [`Pipeline::new`], for a view that is `mirrored` (a cube-map face: GL's face
+    /// orientations are left-handed), where each triangle's winding, and so which side is its
+    /// front, is reversed.
+    ///
+    /// # Errors
+    /// As [`Pipeline::new`].
+    pub fn viewed(
+        gpu: &Gpu,
+        effect: Arc<Effect>,
+        via: Via,
+        target: &Target,
+        mirrored: bool,
+    ) -> Result<Pipeline> {
         target.check()?;
         let b = &effect.bundle;
         let name = b.name.clone();
@@ -238,7 +254,11 @@ impl Pipeline {
                 },
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::TriangleList,
-                    front_face: wgpu::FrontFace::Ccw,
+                    front_face: if mirrored {
+                        wgpu::FrontFace::Cw
+                    } else {
+                        wgpu::FrontFace::Ccw
+                    },
                     cull_mode: match r.cull {
                         CullMode::None => None,
                         CullMode::Front => Some(wgpu::Face::Front),

@@ -163,7 +163,35 @@ pub enum TextureSource {
     /// A depth texture (for `sampler2DShadow` and the other shadow samplers): the red channel
     /// of a 2D, cube or array source, 0 to 1.
     Depth(Box<TextureSource>),
+    /// A texture the runtime draws every frame that needs it, before the objects that sample
+    /// it (a render target).
+    Rendered(Rendered),
 }
+
+/// What a [`TextureSource::Rendered`] texture holds.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum Rendered {
+    /// A dynamic environment map: the six faces of a cube map (`size`² each) rendered from
+    /// `object`'s centre, with the sky box and the scene's other objects (and `object` itself
+    /// unless `exclude_self`), in GL's cube-face orientations. Mirrors that see each other form
+    /// a cycle: each frame their maps are drawn `depth + 1` times in turn (bounces), each time
+    /// seeing the others' maps of the bounce before; at depth 0 a mirror seen in another one
+    /// shows the scene's clear colour.
+    CubeFrom {
+        object: String,
+        size: u32,
+        #[serde(default = "yes")]
+        exclude_self: bool,
+        #[serde(default)]
+        depth: u32,
+    },
+}
+
+/// Largest side of a rendered texture.
+pub const MAX_RENDERED_SIZE: u32 = 4096;
+/// Most bounces a cycle of dynamic environment maps takes.
+pub const MAX_DEPTH: u32 = 8;
 
 impl Skybox {
     /// The files it names, as written: its effect and its texture's files.
@@ -197,6 +225,7 @@ impl TextureSource {
             TextureSource::Procedural(_) => Vec::new(),
             TextureSource::Layers(layers) => layers.iter().flat_map(|l| l.files()).collect(),
             TextureSource::Depth(source) => source.files(),
+            TextureSource::Rendered(_) => Vec::new(),
         }
     }
 
@@ -230,6 +259,11 @@ impl TextureSource {
                 Texels::new_array(loaded, dir)?
             }
             TextureSource::Depth(source) => source.load(dir)?.into_depth(),
+            TextureSource::Rendered(_) => {
+                return Err(Error::Invalid {
+                    message: "a rendered texture is drawn on the GPU; the reference renderer does not trace dynamic maps yet".into(),
+                });
+            }
         })
     }
 }
@@ -368,8 +402,50 @@ impl SceneFile {
             let t = &o.transform;
             let all = [v3(t.translation), v3(t.rotation), v3(t.scale)].concat();
             finite(&format!("the transform of object `{}`", o.name), &all)?;
+            for (unit, source) in &o.textures {
+                if let TextureSource::Rendered(r) = source {
+                    self.check_rendered(r)
+                        .map_err(|e| format!("object `{}`, unit {unit}: {e}", o.name))?;
+                }
+            }
         }
         Ok(())
+    }
+
+    fn check_rendered(&self, r: &Rendered) -> std::result::Result<(), String> {
+        match r {
+            Rendered::CubeFrom {
+                object,
+                size,
+                exclude_self,
+                depth,
+            } => {
+                let Some(from) = self.objects.iter().find(|o| &o.name == object) else {
+                    return Err(format!(
+                        "`CubeFrom` names the object `{object}`, which the scene does not have"
+                    ));
+                };
+                if !(1..=MAX_RENDERED_SIZE).contains(size) {
+                    return Err(format!(
+                        "a cube map of {size}² faces; sizes are 1 to {MAX_RENDERED_SIZE}"
+                    ));
+                }
+                if *depth > MAX_DEPTH {
+                    return Err(format!("depth {depth}; at most {MAX_DEPTH} bounces"));
+                }
+                if !exclude_self
+                    && from
+                        .textures
+                        .values()
+                        .any(|t| t == &TextureSource::Rendered(r.clone()))
+                {
+                    return Err(format!(
+                        "`{object}` samples the cube map rendered from it while it is drawn into it: set `exclude_self: true`"
+                    ));
+                }
+                Ok(())
+            }
+        }
     }
 
     /// Parses a scene file.

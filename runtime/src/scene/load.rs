@@ -5,7 +5,7 @@
 //!
 //! Consumes a [`SceneFile`] and [`Options`]; produces a [`Scene`] and its [`LoadReport`].
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -13,7 +13,8 @@ use effectc_compiler::confine::{Access, Folder, read_file};
 use effectc_compiler::effect::{MagFilter, MinFilter};
 
 use super::Scene;
-use super::file::{Object, SceneFile, TextureSource, Transform};
+use super::file::{Object, Rendered, SceneFile, TextureSource, Transform};
+use super::passes::{Pass, RenderTarget, Sphere};
 use crate::Gpu;
 use crate::effect::Effect;
 use crate::error::{Error, Result};
@@ -92,6 +93,9 @@ pub struct LoadReport {
     pub samplers: usize,
     /// Objects left out of a lenient load, with why.
     pub failed: Vec<(String, String)>,
+    /// The rendered textures the scene has, each a pass of its own (`ball cube map 6 × 256²`);
+    /// a frame draws those it needs ([`Scene::passes_drawn`]).
+    pub passes: Vec<String>,
 }
 
 impl LoadReport {
@@ -160,25 +164,35 @@ impl Scene {
             via: options.via,
             filter: options.filter,
             affine: options.affine,
-            target,
             pipelines: HashMap::new(),
             textures: HashMap::new(),
             meshes: HashMap::new(),
             samplers: Samplers::default(),
+            targets: Vec::new(),
             report: LoadReport::default(),
         };
         let mut draws = Vec::new();
+        let mut kept: Vec<&Object> = Vec::new();
         let mut failed = Vec::new();
         for o in &objects {
-            match loader.object(o) {
-                Ok(d) => draws.push(d),
+            match loader.object(o, target, false) {
+                Ok(d) => {
+                    draws.push(d);
+                    kept.push(o);
+                }
                 // The device itself failing is never one object's problem.
                 Err(e @ (Error::DeviceLost { .. } | Error::Timeout { .. })) => return Err(e),
                 Err(e) if options.lenient => failed.push((o.name.clone(), e.to_string())),
                 Err(e) => return Err(e.in_object(&o.name)),
             }
         }
+        let rendered = loader.passes(&kept, &draws)?;
         let mut report = loader.report;
+        report.passes = rendered
+            .passes
+            .iter()
+            .map(|p| p.target.describe())
+            .collect();
         report.failed = failed;
         report.samplers = loader.samplers.len();
         report.effects.sort();
@@ -208,6 +222,8 @@ impl Scene {
             report,
             draws,
             attachments,
+            rendered,
+            passes_drawn: Vec::new(),
         })
     }
 }
@@ -285,20 +301,24 @@ struct Loader<'a> {
     via: Via,
     filter: Option<(MinFilter, MagFilter, u32)>,
     affine: bool,
-    target: Target,
-    pipelines: HashMap<(PathBuf, Vec<String>), Arc<Pipeline>>,
+    /// By (effect, features, target, mirrored view).
+    pipelines: HashMap<(PathBuf, Vec<String>, Target, bool), Arc<Pipeline>>,
     textures: HashMap<(String, bool), Arc<Texture>>,
-    meshes: HashMap<String, Arc<GpuMesh>>,
+    /// Each mesh, with the radius of its bounding sphere about its origin.
+    meshes: HashMap<String, (Arc<GpuMesh>, f32)>,
     samplers: Samplers,
+    /// The rendered textures made so far, one pass each.
+    targets: Vec<RenderTarget>,
     report: LoadReport,
 }
 
 impl Loader<'_> {
-    fn object(&mut self, o: &Object) -> Result<Draw> {
+    /// An object's draw into `target` (`mirrored`: a cube-map face).
+    fn object(&mut self, o: &Object, target: Target, mirrored: bool) -> Result<Draw> {
         confine_object(self.folder, o)?;
         let mut features = o.features.clone();
         features.extend(implied_features(&self.folder.dir.join(&o.effect), o));
-        let pipeline = self.pipeline(&o.effect, &features)?;
+        let pipeline = self.pipeline(&o.effect, &features, target, mirrored)?;
         let effect = pipeline.effect.clone();
         let name = effect.name().to_string();
 
@@ -320,7 +340,7 @@ impl Loader<'_> {
             uniforms.set(uniform, value)?;
         }
         let model = o.transform.matrix();
-        let mesh = self.mesh(o)?;
+        let (mesh, _) = self.mesh(o)?;
         let mut draw = Draw::new(
             self.gpu,
             &self.samplers,
@@ -335,14 +355,33 @@ impl Loader<'_> {
         Ok(draw)
     }
 
-    fn pipeline(&mut self, effect: &str, features: &[String]) -> Result<Arc<Pipeline>> {
+    fn pipeline(
+        &mut self,
+        effect: &str,
+        features: &[String],
+        target: Target,
+        mirrored: bool,
+    ) -> Result<Arc<Pipeline>> {
         let path = self.folder.dir.join(effect);
         let mut features = features.to_vec();
         features.sort();
         features.dedup();
-        let key = (path.clone(), features.clone());
+        let key = (path.clone(), features.clone(), target, mirrored);
         if let Some(p) = self.pipelines.get(&key) {
             return Ok(p.clone());
+        }
+        // One compile per variant, whatever targets it is drawn into.
+        let compiled_already = self
+            .pipelines
+            .iter()
+            .find(|((p, f, _, _), _)| *p == path && *f == features)
+            .map(|(_, p)| p.effect.clone());
+        if let Some(effect) = compiled_already {
+            let p = Arc::new(Pipeline::viewed(
+                self.gpu, effect, self.via, &target, mirrored,
+            )?);
+            self.pipelines.insert(key, p.clone());
+            return Ok(p);
         }
         let options = effectc_compiler::Options {
             features: features.clone(),
@@ -361,7 +400,9 @@ impl Loader<'_> {
         }
         let compiled = Arc::new(compiled);
         let name = compiled.name().to_string();
-        let pipeline = Arc::new(Pipeline::new(self.gpu, compiled, self.via, &self.target)?);
+        let pipeline = Arc::new(Pipeline::viewed(
+            self.gpu, compiled, self.via, &target, mirrored,
+        )?);
         self.report.variants.push(if features.is_empty() {
             name.clone()
         } else {
@@ -373,6 +414,9 @@ impl Loader<'_> {
     }
 
     fn texture(&mut self, source: &TextureSource, mipmaps: bool) -> Result<Arc<Texture>> {
+        if let TextureSource::Rendered(r) = source {
+            return self.rendered(r).map(|i| self.targets[i].texture.clone());
+        }
         let key = (format!("{source:?}"), mipmaps);
         if let Some(t) = self.textures.get(&key) {
             return Ok(t.clone());
@@ -389,6 +433,7 @@ impl Loader<'_> {
             TextureSource::Procedural(p) => format!("{p:?}"),
             TextureSource::Layers(l) => format!("{} layers", l.len()),
             TextureSource::Depth(_) => "depth".into(),
+            TextureSource::Rendered(_) => "rendered".into(),
         };
         let t = Arc::new(Texture::upload(self.gpu, &texels, &label)?);
         self.report.textures += 1;
@@ -398,7 +443,8 @@ impl Loader<'_> {
         Ok(t)
     }
 
-    fn mesh(&mut self, o: &Object) -> Result<Arc<GpuMesh>> {
+    /// An object's mesh on the GPU, and the radius of its bounding sphere about its origin.
+    fn mesh(&mut self, o: &Object) -> Result<(Arc<GpuMesh>, f32)> {
         let key = format!(
             "{:?} {:?} {} {}",
             o.mesh, o.texgen, o.seam_fix, o.reduce_texcoords
@@ -413,8 +459,115 @@ impl Loader<'_> {
         if o.reduce_texcoords {
             mesh.reduce_texcoords();
         }
+        let radius = mesh
+            .positions
+            .iter()
+            .map(|p| p.length())
+            .fold(0.0, f32::max);
         let m = Arc::new(GpuMesh::upload(self.gpu, &mesh, &o.name)?);
-        self.meshes.insert(key, m.clone());
-        Ok(m)
+        self.meshes.insert(key, (m.clone(), radius));
+        Ok((m, radius))
+    }
+
+    /// The index of the pass drawing a rendered texture, made on first use.
+    fn rendered(&mut self, r: &Rendered) -> Result<usize> {
+        if let Some(i) = self.targets.iter().position(|t| &t.source == r) {
+            return Ok(i);
+        }
+        let t = RenderTarget::new(self.gpu, r)?;
+        self.report.textures += 1;
+        self.report.texture_bytes += t.texture.bytes;
+        self.report.texture_base_bytes += t.texture.bytes;
+        self.targets.push(t);
+        Ok(self.targets.len() - 1)
+    }
+
+    /// The scene's passes, once every object is loaded: for each rendered texture, the draws
+    /// of the objects it shows (all but the one it is rendered from, where `exclude_self`),
+    /// with pipelines for its faces; and what the frame needs to decide which passes to draw.
+    fn passes(&mut self, kept: &[&Object], draws: &[Draw]) -> Result<super::RenderedTextures> {
+        let samples_of = |o: &Object, targets: &[RenderTarget]| -> BTreeSet<usize> {
+            o.textures
+                .values()
+                .filter_map(|t| match t {
+                    TextureSource::Rendered(r) => targets.iter().position(|x| &x.source == r),
+                    _ => None,
+                })
+                .collect()
+        };
+        let samples: Vec<BTreeSet<usize>> =
+            kept.iter().map(|o| samples_of(o, &self.targets)).collect();
+        let mut spheres: Vec<Option<Sphere>> = Vec::new();
+        let mut centres = Vec::new();
+        for (o, d) in kept.iter().zip(draws) {
+            let centre = d.model_to_world.transform_point3(glam::Vec3::ZERO);
+            centres.push(centre);
+            // A rotation-only draw (a sky box) is at infinity: always in view.
+            let sky = d.effect().bundle.view == effectc_compiler::effect::ViewMode::RotationOnly;
+            let (_, radius) = self.mesh(o)?;
+            let (scale, _, _) = d.model_to_world.to_scale_rotation_translation();
+            spheres.push((!sky).then_some((centre, radius * scale.abs().max_element())));
+        }
+        let mut passes = Vec::new();
+        let mut pass_draws = Vec::new();
+        // The objects drawn into a map sample the same rendered textures as in the frame.
+        let sources: Vec<Rendered> = self.targets.iter().map(|t| t.source.clone()).collect();
+        let mut made = Vec::new();
+        for source in &sources {
+            let Rendered::CubeFrom {
+                object,
+                size,
+                exclude_self,
+                ..
+            } = source;
+            let Some(from) = kept.iter().position(|o| &o.name == object) else {
+                return Err(Error::Invalid {
+                    message: format!(
+                        "the cube map rendered from `{object}` has no centre: `{object}` was left out"
+                    ),
+                });
+            };
+            let face = Target {
+                width: *size,
+                height: *size,
+                format: ColorFormat::Srgb8,
+                msaa: 1,
+            };
+            let mut shown = Vec::new();
+            let mut these = Vec::new();
+            let mut reads = BTreeSet::new();
+            for (i, o) in kept.iter().enumerate() {
+                if i == from && *exclude_self {
+                    continue;
+                }
+                let mut d = self
+                    .object(o, face, true)
+                    .map_err(|e| e.in_object(&o.name))?;
+                d.model_to_world = draws[i].model_to_world;
+                these.push(d);
+                shown.push(i);
+                reads.extend(samples[i].iter().copied());
+            }
+            pass_draws.push(shown);
+            made.push((from, reads, these));
+        }
+        if self.targets.len() != sources.len() {
+            return Err(Error::Invalid {
+                message: "a rendered texture is sampled only by objects drawn into another one"
+                    .into(),
+            });
+        }
+        for ((from, reads, these), target) in
+            made.into_iter().zip(std::mem::take(&mut self.targets))
+        {
+            passes.push(Pass::new(target, from, reads, these));
+        }
+        Ok(super::RenderedTextures {
+            passes,
+            samples,
+            spheres,
+            centres,
+            pass_draws,
+        })
     }
 }

@@ -12,6 +12,7 @@
 
 mod file;
 mod load;
+mod passes;
 
 use std::path::PathBuf;
 
@@ -24,8 +25,8 @@ use crate::render::{self, Attachments, Draw, Target};
 use crate::uniforms;
 
 pub use file::{
-    Camera, Light, MAX_ARRAY_LAYERS, MAX_OBJECTS, MAX_SCENE_BYTES, Object, Output, SceneFile,
-    Skybox, TextureSource, Transform,
+    Camera, Light, MAX_ARRAY_LAYERS, MAX_DEPTH, MAX_OBJECTS, MAX_RENDERED_SIZE, MAX_SCENE_BYTES,
+    Object, Output, Rendered, SceneFile, Skybox, TextureSource, Transform,
 };
 pub use load::{LoadReport, Options, confine_files, confine_object};
 
@@ -36,6 +37,22 @@ pub struct Scene {
     pub report: LoadReport,
     draws: Vec<Draw>,
     attachments: Attachments,
+    rendered: RenderedTextures,
+    /// What the last frame drew before the frame itself.
+    passes_drawn: Vec<String>,
+}
+
+/// The scene's rendered textures and what decides which a frame draws.
+struct RenderedTextures {
+    passes: Vec<passes::Pass>,
+    /// Per frame draw: the passes whose textures it samples.
+    samples: Vec<std::collections::BTreeSet<usize>>,
+    /// Per frame draw: its bounding sphere in the world; `None` for a sky box (always seen).
+    spheres: Vec<Option<passes::Sphere>>,
+    /// Per frame draw: its origin in the world, where a map rendered from it is seen from.
+    centres: Vec<Vec3>,
+    /// Per pass: the frame draws it shows.
+    pass_draws: Vec<Vec<usize>>,
 }
 
 impl Scene {
@@ -70,13 +87,39 @@ impl Scene {
     pub fn render(&mut self, gpu: &Gpu) -> Result<Frame> {
         let state = self.frame_state();
         let c = self.file.clear;
-        render::render(
-            gpu,
-            &self.attachments,
-            [c.0, c.1, c.2, c.3].map(f64::from),
-            &mut self.draws,
-            &state,
-        )
+        let clear = [c.0, c.1, c.2, c.3].map(f64::from);
+        let r = &mut self.rendered;
+        if !r.passes.is_empty() {
+            let world_to_clip = state.view_to_clip * state.world_to_view;
+            let visible: Vec<bool> = r
+                .spheres
+                .iter()
+                .map(|s| s.is_none_or(|s| passes::in_view(world_to_clip, s)))
+                .collect();
+            let needed = passes::needed(&r.samples, &visible, &r.pass_draws);
+            let cam = &self.file.camera;
+            let drawn = passes::render(
+                gpu,
+                &mut r.passes,
+                &needed,
+                &r.centres,
+                &state,
+                clear,
+                (cam.near, cam.far),
+            )?;
+            self.passes_drawn = drawn
+                .iter()
+                .map(|p| r.passes[*p].target.describe())
+                .collect();
+        }
+        render::render(gpu, &self.attachments, clear, &mut self.draws, &state)
+    }
+
+    /// The passes the last frame drew before the frame itself, in order (a pass of a cycle once
+    /// per bounce): `["ball cube map 6 × 256²"]`. A map no visible object samples, or one whose
+    /// inputs did not change since it was drawn, is not among them.
+    pub fn passes_drawn(&self) -> &[String] {
+        &self.passes_drawn
     }
 
     /// Points the camera elsewhere (for tests and tools that look around a loaded scene).

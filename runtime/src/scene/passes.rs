@@ -1,0 +1,424 @@
+//! Rendered textures and the passes that draw them: a dynamic environment map
+//! ([`Rendered::CubeFrom`]) is a cube texture whose six faces are drawn from an object's
+//! centre, with the sky box and the scene's other objects, before the objects that sample it.
+//!
+//! Only what the frame calls for is drawn: a map no visible object samples (an object outside
+//! the camera's view, or seen only in maps that are themselves not drawn) gets no pass; a map
+//! whose inputs did not change since it was last drawn is kept, not drawn again. Passes run in
+//! the order of their dependencies (a map before the maps and the frame that show an object
+//! sampling it); maps that see each other form a cycle, drawn `depth + 1` times in turn.
+//!
+//! Consumes the loaded draws; produces the rendered textures' contents each frame, and says
+//! which passes it drew.
+
+use std::collections::BTreeSet;
+use std::sync::Arc;
+
+use glam::{DVec3, Mat4, Vec3, Vec4};
+
+use super::file::Rendered;
+use crate::Gpu;
+use crate::error::Result;
+use crate::render::{self, Draw};
+use crate::texture::Texture;
+use crate::uniforms;
+
+/// A rendered texture on the GPU: the texture the objects sample, a view of each face to draw
+/// into, and a depth buffer of the face size.
+pub struct RenderTarget {
+    pub source: Rendered,
+    pub texture: Arc<Texture>,
+    faces: Vec<wgpu::TextureView>,
+    depth: wgpu::TextureView,
+}
+
+impl RenderTarget {
+    /// Makes the texture of a rendered source: an sRGB cube map of `size`² faces, one level.
+    ///
+    /// # Errors
+    /// wgpu rejected the texture (too large for the device).
+    pub fn new(gpu: &Gpu, source: &Rendered) -> Result<RenderTarget> {
+        let Rendered::CubeFrom { object, size, .. } = source;
+        let label = format!("{object} cube map");
+        gpu.scoped(&label, "a rendered texture", || {
+            let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(&label),
+                size: wgpu::Extent3d {
+                    width: *size,
+                    height: *size,
+                    depth_or_array_layers: 6,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: wgpu::TextureFormat::Rgba8UnormSrgb,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING
+                    | wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            });
+            let faces = (0..6)
+                .map(|layer| {
+                    texture.create_view(&wgpu::TextureViewDescriptor {
+                        dimension: Some(wgpu::TextureViewDimension::D2),
+                        base_array_layer: layer,
+                        array_layer_count: Some(1),
+                        ..Default::default()
+                    })
+                })
+                .collect();
+            let view = texture.create_view(&wgpu::TextureViewDescriptor {
+                dimension: Some(wgpu::TextureViewDimension::Cube),
+                ..Default::default()
+            });
+            let depth = gpu
+                .device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some(&label),
+                    size: wgpu::Extent3d {
+                        width: *size,
+                        height: *size,
+                        depth_or_array_layers: 1,
+                    },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: wgpu::TextureFormat::Depth32Float,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    view_formats: &[],
+                })
+                .create_view(&Default::default());
+            RenderTarget {
+                source: source.clone(),
+                texture: Arc::new(Texture {
+                    kind: effectc_compiler::effect::TextureKind::Cube,
+                    width: *size,
+                    height: *size,
+                    mip_levels: 1,
+                    bytes: *size as usize * *size as usize * 4 * 6,
+                    texture,
+                    view,
+                }),
+                faces,
+                depth,
+            }
+        })
+    }
+
+    /// `ball cube map 6 × 256²`.
+    pub fn describe(&self) -> String {
+        let Rendered::CubeFrom { object, size, .. } = &self.source;
+        format!("{object} cube map 6 × {size}²")
+    }
+}
+
+/// One rendered texture's pass: its target, where it is seen from, and the scene's objects
+/// drawn into it (with pipelines for its faces).
+pub struct Pass {
+    pub target: RenderTarget,
+    /// The object the map is rendered from (its index among the scene's draws).
+    pub from: usize,
+    /// The passes whose textures the draws here sample.
+    pub reads: BTreeSet<usize>,
+    pub draws: Vec<Draw>,
+    /// The inputs it was last drawn with; `None` before it is first drawn.
+    drawn_with: Option<Vec<u8>>,
+}
+
+impl Pass {
+    pub fn new(
+        target: RenderTarget,
+        from: usize,
+        reads: BTreeSet<usize>,
+        draws: Vec<Draw>,
+    ) -> Pass {
+        Pass {
+            target,
+            from,
+            reads,
+            draws,
+            drawn_with: None,
+        }
+    }
+
+    fn depth(&self) -> u32 {
+        let Rendered::CubeFrom { depth, .. } = self.target.source;
+        depth
+    }
+}
+
+/// A world-space bounding sphere: (centre, radius).
+pub type Sphere = (Vec3, f32);
+
+/// Whether a sphere is at least partly inside the frustum of `world_to_clip` (WebGPU's depth
+/// range), by the six planes read off the matrix (Gribb and Hartmann).
+pub fn in_view(world_to_clip: Mat4, (centre, radius): Sphere) -> bool {
+    let m = world_to_clip.transpose();
+    let (r0, r1, r2, r3) = (m.x_axis, m.y_axis, m.z_axis, m.w_axis);
+    let planes = [r3 + r0, r3 - r0, r3 + r1, r3 - r1, r2, r3 - r2];
+    let p = centre.extend(1.0);
+    planes.iter().all(|plane: &Vec4| {
+        let n = plane.truncate().length();
+        n == 0.0 || plane.dot(p) >= -radius * n
+    })
+}
+
+/// The passes a frame needs: those whose maps a visible draw samples, and then those whose maps
+/// an object drawn in a needed pass samples (a cube map sees every direction). `samples[i]` are
+/// the passes draw `i` of the frame samples; `visible[i]` whether it is in the camera's view;
+/// `pass_draws[p]` the frame draws pass `p` draws.
+pub fn needed(
+    samples: &[BTreeSet<usize>],
+    visible: &[bool],
+    pass_draws: &[Vec<usize>],
+) -> BTreeSet<usize> {
+    let mut needed: BTreeSet<usize> = samples
+        .iter()
+        .zip(visible)
+        .filter(|(_, v)| **v)
+        .flat_map(|(s, _)| s.iter().copied())
+        .collect();
+    loop {
+        let more: BTreeSet<usize> = needed
+            .iter()
+            .flat_map(|p| pass_draws.get(*p).into_iter().flatten())
+            .flat_map(|d| samples.get(*d).into_iter().flatten().copied())
+            .filter(|p| !needed.contains(p))
+            .collect();
+        if more.is_empty() {
+            return needed;
+        }
+        needed.extend(more);
+    }
+}
+
+/// The order to draw the passes in: each after the passes it reads, where it can be (Kahn's
+/// algorithm over `reads`); passes on a cycle follow, in their order, and are the ones
+/// [`render`] draws in bounces.
+pub fn order(reads: &[BTreeSet<usize>], of: &BTreeSet<usize>) -> (Vec<usize>, BTreeSet<usize>) {
+    let mut done: Vec<usize> = Vec::new();
+    let mut left: Vec<usize> = of.iter().copied().collect();
+    loop {
+        let ready: Vec<usize> = left
+            .iter()
+            .copied()
+            .filter(|p| {
+                reads[*p]
+                    .iter()
+                    .all(|r| !of.contains(r) || done.contains(r) || r == p)
+            })
+            .collect();
+        if ready.is_empty() {
+            break;
+        }
+        left.retain(|p| !ready.contains(p));
+        done.extend(ready);
+    }
+    let cyclic: BTreeSet<usize> = left.iter().copied().collect();
+    done.extend(left);
+    (done, cyclic)
+}
+
+/// The camera of cube face `face` (GL's order +X −X +Y −Y +Z −Z) at `centre`: world to view,
+/// such that view direction (x, y) on the face is its (s, t) as [`crate::cube::face_coords`]
+/// reads it, row t = 0 first. The view is mirrored (GL's cube faces are left-handed).
+pub fn face_view(face: usize, centre: Vec3) -> Mat4 {
+    let f = crate::cube::face_direction(face, 0.5, 0.5).normalize();
+    let right = (crate::cube::face_direction(face, 1.0, 0.5) - f).normalize();
+    // WebGPU's first row is at the top of the view (y = +1); t = 0 is the face's first row.
+    let up = (crate::cube::face_direction(face, 0.5, 0.0) - f).normalize();
+    let c = centre.as_dvec3();
+    let row = |v: DVec3| v.as_vec3();
+    let (r, u, b) = (row(right), row(up), row(-f));
+    Mat4::from_cols(
+        Vec4::new(r.x, u.x, b.x, 0.0),
+        Vec4::new(r.y, u.y, b.y, 0.0),
+        Vec4::new(r.z, u.z, b.z, 0.0),
+        Vec4::new(
+            -right.dot(c) as f32,
+            -up.dot(c) as f32,
+            f.dot(c) as f32,
+            1.0,
+        ),
+    )
+}
+
+/// What a pass was drawn with: the frame state that reaches its draws (lights, time, the
+/// clear colour), its centre and each draw's transform, material and uniform values.
+fn inputs(pass: &Pass, centre: Vec3, state: &uniforms::Frame, clear: [f64; 4]) -> Vec<u8> {
+    let mut out = Vec::new();
+    let put = |out: &mut Vec<u8>, v: &[f32]| out.extend(v.iter().flat_map(|x| x.to_le_bytes()));
+    for (p, c) in &state.lights {
+        put(&mut out, &p.to_array());
+        put(&mut out, &c.to_array());
+    }
+    put(&mut out, &[state.time]);
+    put(&mut out, &clear.map(|c| c as f32));
+    put(&mut out, &centre.to_array());
+    for d in &pass.draws {
+        put(&mut out, &d.model_to_world.to_cols_array());
+        let m = &d.material;
+        for c in [m.ambient, m.diffuse, m.specular, m.emission] {
+            put(&mut out, &[c.0, c.1, c.2, c.3]);
+        }
+        put(&mut out, &[m.shininess]);
+        out.extend_from_slice(d.uniforms.bytes());
+    }
+    out
+}
+
+/// Draws the passes of `needed` that the frame calls for, in order; a pass on a cycle is
+/// drawn once per bounce (its `depth + 1` times), each bounce seeing the others' maps of the
+/// bounce before. A pass whose inputs (and whose maps it reads) are unchanged since it was last
+/// drawn is kept. Returns the passes drawn, in the order drawn (a bounce counts once per pass).
+///
+/// # Errors
+/// wgpu reported an error, or the device was lost.
+pub fn render(
+    gpu: &Gpu,
+    passes: &mut [Pass],
+    needed: &BTreeSet<usize>,
+    centres: &[Vec3],
+    state: &uniforms::Frame,
+    clear: [f64; 4],
+    near_far: (f32, f32),
+) -> Result<Vec<usize>> {
+    let reads: Vec<BTreeSet<usize>> = passes.iter().map(|p| p.reads.clone()).collect();
+    let (order, cyclic) = order(&reads, needed);
+    let mut drawn: Vec<usize> = Vec::new();
+    let mut changed: BTreeSet<usize> = BTreeSet::new();
+    let stale = |p: usize, passes: &[Pass], changed: &BTreeSet<usize>| {
+        let pass = &passes[p];
+        let now = inputs(pass, centres[pass.from], state, clear);
+        (
+            pass.drawn_with.as_ref() != Some(&now)
+                || pass.reads.iter().any(|r| changed.contains(r)),
+            now,
+        )
+    };
+    // Passes off any cycle: once, in order.
+    for &p in order.iter().filter(|p| !cyclic.contains(p)) {
+        let (is_stale, now) = stale(p, passes, &changed);
+        if is_stale {
+            draw(gpu, &mut passes[p], centres, state, clear, near_far)?;
+            passes[p].drawn_with = Some(now);
+            changed.insert(p);
+            drawn.push(p);
+        }
+    }
+    // A cycle: all of it again when any of it is stale, from cleared maps.
+    let cycle: Vec<usize> = order
+        .iter()
+        .copied()
+        .filter(|p| cyclic.contains(p))
+        .collect();
+    let any_stale = cycle.iter().any(|p| stale(*p, passes, &changed).0);
+    if any_stale {
+        for &p in &cycle {
+            clear_faces(gpu, &passes[p], clear, state)?;
+        }
+        let bounces = cycle.iter().map(|p| passes[*p].depth()).max().unwrap_or(0);
+        for bounce in 0..=bounces {
+            for &p in &cycle {
+                if passes[p].depth() >= bounce {
+                    draw(gpu, &mut passes[p], centres, state, clear, near_far)?;
+                    drawn.push(p);
+                }
+            }
+        }
+        for &p in &cycle {
+            passes[p].drawn_with = Some(stale(p, passes, &BTreeSet::new()).1);
+        }
+    }
+    Ok(drawn)
+}
+
+/// The six faces of a pass's map, each from its centre with a 90° square view.
+fn draw(
+    gpu: &Gpu,
+    pass: &mut Pass,
+    centres: &[Vec3],
+    state: &uniforms::Frame,
+    clear: [f64; 4],
+    (near, far): (f32, f32),
+) -> Result<()> {
+    let centre = centres[pass.from];
+    let Rendered::CubeFrom { size, .. } = pass.target.source;
+    for face in 0..6 {
+        let mut face_state = *state;
+        face_state.world_to_view = face_view(face, centre);
+        face_state.view_to_clip = Mat4::perspective_rh(std::f32::consts::FRAC_PI_2, 1.0, near, far);
+        face_state.camera_position = centre;
+        face_state.viewport = (size as f32, size as f32);
+        render::render_into(
+            gpu,
+            &pass.target.faces[face],
+            &pass.target.depth,
+            clear,
+            &mut pass.draws,
+            &face_state,
+        )?;
+    }
+    Ok(())
+}
+
+/// Clears a map's faces to the clear colour (a cycle's maps before their first bounce).
+fn clear_faces(gpu: &Gpu, pass: &Pass, clear: [f64; 4], state: &uniforms::Frame) -> Result<()> {
+    for face in &pass.target.faces {
+        render::render_into(gpu, face, &pass.target.depth, clear, &mut [], state)?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn face_views_see_what_face_coords_reads() {
+        for face in 0..6 {
+            let view = face_view(face, Vec3::new(1.0, 2.0, 3.0));
+            let proj = Mat4::perspective_rh(std::f32::consts::FRAC_PI_2, 1.0, 0.1, 100.0);
+            for (s, t) in [(0.25, 0.25), (0.8, 0.3), (0.5, 0.9)] {
+                let d = crate::cube::face_direction(face, s, t).as_vec3();
+                let clip = proj * view * (Vec3::new(1.0, 2.0, 3.0) + d * 5.0).extend(1.0);
+                let ndc = clip.truncate() / clip.w;
+                let (x, y) = (ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
+                assert!(
+                    (x - s as f32).abs() < 1e-4 && (y - t as f32).abs() < 1e-4,
+                    "face {face}: ({s}, {t}) lands at ({x}, {y})"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn passes_are_ordered_by_what_they_read_and_cycles_found() {
+        // 0 reads 1, 1 reads nothing, 2 and 3 read each other.
+        let reads = vec![
+            BTreeSet::from([1]),
+            BTreeSet::new(),
+            BTreeSet::from([3]),
+            BTreeSet::from([2]),
+        ];
+        let (order, cyclic) = order(&reads, &BTreeSet::from([0, 1, 2, 3]));
+        assert_eq!(order, [1, 0, 2, 3]);
+        assert_eq!(cyclic, BTreeSet::from([2, 3]));
+    }
+
+    #[test]
+    fn only_maps_a_visible_draw_reaches_are_needed() {
+        // Draw 0 (visible) samples pass 0, whose map shows draw 1, which samples pass 1; draw 2
+        // is out of view and samples pass 2.
+        let samples = vec![
+            BTreeSet::from([0]),
+            BTreeSet::from([1]),
+            BTreeSet::from([2]),
+        ];
+        let visible = [true, false, false];
+        let pass_draws = vec![vec![1], vec![0], vec![0, 1]];
+        assert_eq!(
+            needed(&samples, &visible, &pass_draws),
+            BTreeSet::from([0, 1])
+        );
+    }
+}

@@ -1,0 +1,204 @@
+//! Rendered textures (issue 14): dynamic cube maps drawn before the frame, in the order of what
+//! they show, in bounces where mirrors see each other, and only when the frame needs them.
+
+use std::path::{Path, PathBuf};
+
+use effectc_runtime::{Frame, Gpu, Scene, Via, scene};
+
+use crate::common::at_root;
+use crate::render::gpu;
+
+fn passes_scene(name: &str) -> PathBuf {
+    at_root().join(format!("effects/scenes/passes/{name}.ron"))
+}
+
+fn load(gpu: &Gpu, path: &Path, options: &scene::Options) -> Scene {
+    Scene::load(gpu, path, options).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// `mirror_balls.ron` with `edit` applied, written where its effects still resolve.
+fn variant(dir: &Path, edit: impl Fn(&str) -> String) -> PathBuf {
+    let text = std::fs::read_to_string(passes_scene("mirror_balls")).expect("scene");
+    let effects = at_root().join("effects");
+    let text = edit(&text).replace("\"../../", &format!("\"{}/", effects.display()));
+    let path = dir.join("variant.ron");
+    std::fs::write(&path, text).expect("write");
+    path
+}
+
+fn outside() -> scene::Options {
+    scene::Options {
+        allow_outside: true,
+        ..Default::default()
+    }
+}
+
+/// Pixels where any channel differs by more than `levels` (of 255).
+fn differing_by(a: &Frame, b: &Frame, levels: u8) -> usize {
+    a.to_rgba8()
+        .chunks(4)
+        .zip(b.to_rgba8().chunks(4))
+        .filter(|(x, y)| x.iter().zip(*y).any(|(p, q)| p.abs_diff(*q) > levels))
+        .count()
+}
+
+fn differing(a: &Frame, b: &Frame) -> usize {
+    differing_by(a, b, 8)
+}
+
+#[test]
+fn mirror_balls_draw_their_maps_in_bounces_and_keep_them_while_nothing_moves() {
+    let Some(gpu) = gpu() else { return };
+    let mut s = load(gpu, &passes_scene("mirror_balls"), &Default::default());
+    assert_eq!(
+        s.report.passes,
+        ["left cube map 6 × 128²", "right cube map 6 × 128²"]
+    );
+    let first = s.render(gpu).expect("frame");
+    // The balls see each other: at depth 1 each map is drawn twice, in turn.
+    assert_eq!(
+        s.passes_drawn(),
+        [
+            "left cube map 6 × 128²",
+            "right cube map 6 × 128²",
+            "left cube map 6 × 128²",
+            "right cube map 6 × 128²"
+        ]
+    );
+    // Nothing moved: the maps are kept, and the frame is the same.
+    let second = s.render(gpu).expect("frame");
+    assert!(s.passes_drawn().is_empty(), "{:?}", s.passes_drawn());
+    assert_eq!(first.to_rgba8(), second.to_rgba8());
+    // The camera is no input of a map rendered from an object.
+    let mut camera = s.file.camera;
+    camera.position = (0.5, 1.5, 4.5);
+    s.set_camera(camera);
+    s.render(gpu).expect("frame");
+    assert!(s.passes_drawn().is_empty(), "{:?}", s.passes_drawn());
+}
+
+#[test]
+fn a_map_no_visible_object_samples_is_not_drawn() {
+    let Some(gpu) = gpu() else { return };
+    let mut s = load(gpu, &passes_scene("unseen_map"), &Default::default());
+    assert_eq!(s.report.passes, ["ball cube map 6 × 64²"]);
+    s.render(gpu).expect("frame");
+    assert!(s.passes_drawn().is_empty(), "{:?}", s.passes_drawn());
+    // Turned to face the ball, the frame needs its map.
+    let mut camera = s.file.camera;
+    camera.target = (0.0, 0.0, 8.0);
+    camera.position = (0.0, 0.5, 3.0);
+    s.set_camera(camera);
+    s.render(gpu).expect("frame");
+    assert_eq!(s.passes_drawn(), ["ball cube map 6 × 64²"]);
+}
+
+#[test]
+fn a_dynamic_map_shows_the_other_objects_and_each_bounce_adds_a_reflection() {
+    let Some(gpu) = gpu() else { return };
+    let dir = tempfile::tempdir().expect("temp dir");
+    let frame = |edit: &dyn Fn(&str) -> String| {
+        let path = variant(dir.path(), edit);
+        load(gpu, &path, &outside()).render(gpu).expect("frame")
+    };
+    let dynamic = frame(&|t| t.to_string());
+    // Static sky maps instead: the balls no longer show the box and each other.
+    let sky = frame(&|t| {
+        t.replace(
+            "Rendered(CubeFrom(object: \"left\", size: 128, depth: 1))",
+            "Procedural(Sky(size: 128))",
+        )
+        .replace(
+            "Rendered(CubeFrom(object: \"right\", size: 128, depth: 1))",
+            "Procedural(Sky(size: 128))",
+        )
+    });
+    assert!(
+        differing(&dynamic, &sky) > 500,
+        "{} pixels differ",
+        differing(&dynamic, &sky)
+    );
+    // Depth 0: the ball seen in the other one shows the clear colour, a disc of black.
+    let depth0 = frame(&|t| t.replace("depth: 1", "depth: 0"));
+    let d = differing(&dynamic, &depth0);
+    assert!(d > 20, "depth 0 and 1 differ in {d} pixels");
+    let depth2 = frame(&|t| t.replace("depth: 1", "depth: 2"));
+    assert!(
+        differing(&dynamic, &depth2) < d,
+        "a third bounce changes less than the second"
+    );
+}
+
+/// With nothing but the sky around it, a ball's dynamic map is the sky box seen from its centre:
+/// the frame is the one a static map of the same sky gives (faces in GL's orientations, the
+/// right way up: a flipped or rotated face shows the ground in the sky).
+#[test]
+fn a_dynamic_map_of_the_sky_alone_gives_the_static_maps_frame() {
+    let Some(gpu) = gpu() else { return };
+    let dir = tempfile::tempdir().expect("temp dir");
+    let effects = at_root().join("effects");
+    let frame = |texture: &str| {
+        let text = format!(
+            r#"Scene(
+                output: (width: 128, height: 128),
+                camera: (position: (0.0, 0.6, 3.0), target: (0.0, 0.0, 0.0)),
+                skybox: (effect: "{e}/skybox.ron", texture: Procedural(Sky(size: 128))),
+                objects: [(name: "ball", mesh: Sphere(radius: 1.0, segments: 48, rings: 24),
+                           effect: "{e}/cube_envmap_perpixel.ron", textures: {{ 0: {texture} }})],
+            )"#,
+            e = effects.display()
+        );
+        let path = dir.path().join("sky.ron");
+        std::fs::write(&path, text).expect("write");
+        load(gpu, &path, &outside()).render(gpu).expect("frame")
+    };
+    let dynamic = frame("Rendered(CubeFrom(object: \"ball\", size: 128))");
+    let fixed = frame("Procedural(Sky(size: 128))");
+    // The map is the sky resampled once more, without its mip chain: the horizon's and the
+    // checker's edges differ by some levels (eprintln'd below), never by much.
+    eprintln!(
+        "dynamic against static sky map: {} pixels differ by more than 8 levels, {} by more than 48",
+        differing(&dynamic, &fixed),
+        differing_by(&dynamic, &fixed, 48)
+    );
+    let d = differing_by(&dynamic, &fixed, 48);
+    assert!(d < 128 * 128 / 100, "{d} of {} pixels differ by more than 48 levels", 128 * 128);
+}
+
+#[test]
+fn dynamic_maps_give_the_same_frame_via_wgsl_and_spirv() {
+    let Some(gpu) = gpu() else { return };
+    let path = passes_scene("mirror_balls");
+    let wgsl = load(gpu, &path, &Default::default())
+        .render(gpu)
+        .expect("frame");
+    let spirv_options = scene::Options {
+        via: Via::Spirv,
+        ..Default::default()
+    };
+    let spirv = load(gpu, &path, &spirv_options).render(gpu).expect("frame");
+    assert_eq!(differing(&wgsl, &spirv), 0);
+}
+
+#[test]
+fn a_cube_map_of_an_unknown_object_or_of_itself_is_refused() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let refused = |edit: &dyn Fn(&str) -> String| -> String {
+        let path = variant(dir.path(), edit);
+        match scene::SceneFile::read(&path) {
+            Ok(_) => panic!("accepted"),
+            Err(e) => e.to_string(),
+        }
+    };
+    let e = refused(&|t| t.replace("CubeFrom(object: \"left\"", "CubeFrom(object: \"nobody\""));
+    assert!(e.contains("`nobody`, which the scene does not have"), "{e}");
+    let e = refused(&|t| {
+        t.replace(
+            "size: 128, depth: 1))",
+            "size: 128, depth: 1, exclude_self: false))",
+        )
+    });
+    assert!(e.contains("set `exclude_self: true`"), "{e}");
+    let e = refused(&|t| t.replace("size: 128, depth: 1", "size: 0, depth: 1"));
+    assert!(e.contains("sizes are 1 to 4096"), "{e}");
+}
