@@ -162,7 +162,52 @@ fn a_dynamic_map_of_the_sky_alone_gives_the_static_maps_frame() {
         differing_by(&dynamic, &fixed, 48)
     );
     let d = differing_by(&dynamic, &fixed, 48);
-    assert!(d < 128 * 128 / 100, "{d} of {} pixels differ by more than 48 levels", 128 * 128);
+    assert!(
+        d < 128 * 128 / 100,
+        "{d} of {} pixels differ by more than 48 levels",
+        128 * 128
+    );
+}
+
+/// A view's texture maps like a 2D image (v = 0 at the bottom): a monitor facing the camera,
+/// showing a view that looks along the horizon, has the sky at its top and the ground at its
+/// bottom. Turned away from the monitor, the frame draws no pass.
+#[test]
+fn a_view_is_drawn_the_right_way_up_and_only_while_seen() {
+    let Some(gpu) = gpu() else { return };
+    let dir = tempfile::tempdir().expect("temp dir");
+    let effects = at_root().join("effects");
+    let text = format!(
+        r#"Scene(
+            output: (width: 64, height: 64),
+            camera: (position: (0.0, 0.0, 2.5), target: (0.0, 0.0, 0.0)),
+            skybox: (effect: "{e}/skybox.ron", texture: Procedural(Sky(size: 64))),
+            objects: [(name: "monitor", mesh: Plane(size: 2.0, repeat: 1.0), effect: "{e}/texture.ron",
+                       textures: {{ 0: Rendered(View(camera: (position: (0.0, 1.0, 10.0), target: (0.0, 1.0, 0.0)),
+                                                     size: (64, 64))) }})],
+        )"#,
+        e = effects.display()
+    );
+    let path = dir.path().join("monitor.ron");
+    std::fs::write(&path, text).expect("write");
+    let mut s = load(gpu, &path, &outside());
+    let frame = s.render(gpu).expect("frame");
+    assert_eq!(s.passes_drawn(), ["view 64×64"]);
+    let at = |x: u32, y: u32| frame.linear(x, y).expect("pixel");
+    let (top, bottom) = (at(32, 16), at(32, 48));
+    assert!(
+        top[2] > top[0] && top[2] > top[1],
+        "the monitor's top is not sky: {top:?}"
+    );
+    assert!(
+        bottom[2] < bottom[1],
+        "the monitor's bottom is not ground: {bottom:?}"
+    );
+    let mut camera = s.file.camera;
+    camera.target = (0.0, 0.0, 10.0);
+    s.set_camera(camera);
+    s.render(gpu).expect("frame");
+    assert!(s.passes_drawn().is_empty(), "{:?}", s.passes_drawn());
 }
 
 #[test]

@@ -186,6 +186,10 @@ pub enum Rendered {
         #[serde(default)]
         depth: u32,
     },
+    /// A 2D render target: the scene as `camera` sees it, `size` (width, height) texels (a
+    /// security camera's screen, a planar mirror's view). The objects that sample it are left
+    /// out of it (they would read the texture being drawn).
+    View { camera: Camera, size: (u32, u32) },
 }
 
 /// Largest side of a rendered texture.
@@ -444,6 +448,22 @@ impl SceneFile {
                     ));
                 }
                 Ok(())
+            }
+            Rendered::View { camera, size } => {
+                let (w, h) = *size;
+                let sizes = 1..=MAX_RENDERED_SIZE;
+                if !sizes.contains(&w) || !sizes.contains(&h) {
+                    return Err(format!(
+                        "a view of {w}×{h}; sizes are 1 to {MAX_RENDERED_SIZE}"
+                    ));
+                }
+                // The rules of the scene's own camera.
+                let probe = SceneFile {
+                    camera: *camera,
+                    objects: Vec::new(),
+                    ..self.clone()
+                };
+                probe.validate().map_err(|e| format!("the view's {e}"))
             }
         }
     }

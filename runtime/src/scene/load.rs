@@ -513,35 +513,37 @@ impl Loader<'_> {
         // The objects drawn into a map sample the same rendered textures as in the frame.
         let sources: Vec<Rendered> = self.targets.iter().map(|t| t.source.clone()).collect();
         let mut made = Vec::new();
-        for source in &sources {
-            let Rendered::CubeFrom {
-                object,
-                size,
-                exclude_self,
-                ..
-            } = source;
-            let Some(from) = kept.iter().position(|o| &o.name == object) else {
-                return Err(Error::Invalid {
-                    message: format!(
-                        "the cube map rendered from `{object}` has no centre: `{object}` was left out"
-                    ),
-                });
+        for (index, source) in sources.iter().enumerate() {
+            // A cube map shows all but the object it is rendered from (with `exclude_self`); a
+            // view all but the objects that sample it.
+            let (from, face, mirrored) = match source {
+                Rendered::CubeFrom { object, size, .. } => {
+                    let Some(from) = kept.iter().position(|o| &o.name == object) else {
+                        return Err(Error::Invalid {
+                            message: format!(
+                                "the cube map rendered from `{object}` has no centre: `{object}` was left out"
+                            ),
+                        });
+                    };
+                    (Some(from), Target::new(*size, *size), true)
+                }
+                // Both mirrored: GL's cube faces are left-handed, and a view is drawn upside
+                // down (GL's rows).
+                Rendered::View { size, .. } => (None, Target::new(size.0, size.1), true),
             };
-            let face = Target {
-                width: *size,
-                height: *size,
-                format: ColorFormat::Srgb8,
-                msaa: 1,
+            let shown_in = |i: usize| match source {
+                Rendered::CubeFrom { exclude_self, .. } => !(*exclude_self && Some(i) == from),
+                Rendered::View { .. } => !samples[i].contains(&index),
             };
             let mut shown = Vec::new();
             let mut these = Vec::new();
             let mut reads = BTreeSet::new();
             for (i, o) in kept.iter().enumerate() {
-                if i == from && *exclude_self {
+                if !shown_in(i) {
                     continue;
                 }
                 let mut d = self
-                    .object(o, face, true)
+                    .object(o, face, mirrored)
                     .map_err(|e| e.in_object(&o.name))?;
                 d.model_to_world = draws[i].model_to_world;
                 these.push(d);

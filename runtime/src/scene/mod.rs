@@ -96,7 +96,21 @@ impl Scene {
                 .iter()
                 .map(|s| s.is_none_or(|s| passes::in_view(world_to_clip, s)))
                 .collect();
-            let needed = passes::needed(&r.samples, &visible, &r.pass_draws);
+            // What each pass sees: a cube map every direction, a view what is in its frustum.
+            let seen: Vec<Vec<usize>> = r
+                .passes
+                .iter()
+                .zip(&r.pass_draws)
+                .map(|(p, shown)| match p.world_to_clip() {
+                    None => shown.clone(),
+                    Some(m) => shown
+                        .iter()
+                        .copied()
+                        .filter(|d| r.spheres[*d].is_none_or(|s| passes::in_view(m, s)))
+                        .collect(),
+                })
+                .collect();
+            let needed = passes::needed(&r.samples, &visible, &seen);
             let cam = &self.file.camera;
             let drawn = passes::render(
                 gpu,

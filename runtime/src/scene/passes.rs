@@ -1,6 +1,7 @@
 //! Rendered textures and the passes that draw them: a dynamic environment map
 //! ([`Rendered::CubeFrom`]) is a cube texture whose six faces are drawn from an object's
-//! centre, with the sky box and the scene's other objects, before the objects that sample it.
+//! centre, with the sky box and the scene's other objects, before the objects that sample it; a
+//! view ([`Rendered::View`]) is a 2D texture drawn by a camera of its own.
 //!
 //! Only what the frame calls for is drawn: a map no visible object samples (an object outside
 //! the camera's view, or seen only in maps that are themselves not drawn) gets no pass; a map
@@ -38,15 +39,23 @@ impl RenderTarget {
     /// # Errors
     /// wgpu rejected the texture (too large for the device).
     pub fn new(gpu: &Gpu, source: &Rendered) -> Result<RenderTarget> {
-        let Rendered::CubeFrom { object, size, .. } = source;
-        let label = format!("{object} cube map");
+        let (width, height, layers) = match source {
+            Rendered::CubeFrom { size, .. } => (*size, *size, 6),
+            Rendered::View { size, .. } => (size.0, size.1, 1),
+        };
+        let kind = if layers == 6 {
+            effectc_compiler::effect::TextureKind::Cube
+        } else {
+            effectc_compiler::effect::TextureKind::Tex2D
+        };
+        let label = source_label(source);
         gpu.scoped(&label, "a rendered texture", || {
             let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(&label),
                 size: wgpu::Extent3d {
-                    width: *size,
-                    height: *size,
-                    depth_or_array_layers: 6,
+                    width,
+                    height,
+                    depth_or_array_layers: layers,
                 },
                 mip_level_count: 1,
                 sample_count: 1,
@@ -56,7 +65,7 @@ impl RenderTarget {
                     | wgpu::TextureUsages::RENDER_ATTACHMENT,
                 view_formats: &[],
             });
-            let faces = (0..6)
+            let faces = (0..layers)
                 .map(|layer| {
                     texture.create_view(&wgpu::TextureViewDescriptor {
                         dimension: Some(wgpu::TextureViewDimension::D2),
@@ -67,7 +76,11 @@ impl RenderTarget {
                 })
                 .collect();
             let view = texture.create_view(&wgpu::TextureViewDescriptor {
-                dimension: Some(wgpu::TextureViewDimension::Cube),
+                dimension: Some(if layers == 6 {
+                    wgpu::TextureViewDimension::Cube
+                } else {
+                    wgpu::TextureViewDimension::D2
+                }),
                 ..Default::default()
             });
             let depth = gpu
@@ -75,8 +88,8 @@ impl RenderTarget {
                 .create_texture(&wgpu::TextureDescriptor {
                     label: Some(&label),
                     size: wgpu::Extent3d {
-                        width: *size,
-                        height: *size,
+                        width,
+                        height,
                         depth_or_array_layers: 1,
                     },
                     mip_level_count: 1,
@@ -90,11 +103,11 @@ impl RenderTarget {
             RenderTarget {
                 source: source.clone(),
                 texture: Arc::new(Texture {
-                    kind: effectc_compiler::effect::TextureKind::Cube,
-                    width: *size,
-                    height: *size,
+                    kind,
+                    width,
+                    height,
                     mip_levels: 1,
-                    bytes: *size as usize * *size as usize * 4 * 6,
+                    bytes: width as usize * height as usize * 4 * layers as usize,
                     texture,
                     view,
                 }),
@@ -104,10 +117,19 @@ impl RenderTarget {
         })
     }
 
-    /// `ball cube map 6 × 256²`.
+    /// `ball cube map 6 × 256²`, `view 320×240`.
     pub fn describe(&self) -> String {
-        let Rendered::CubeFrom { object, size, .. } = &self.source;
-        format!("{object} cube map 6 × {size}²")
+        match &self.source {
+            Rendered::CubeFrom { object, size, .. } => format!("{object} cube map 6 × {size}²"),
+            Rendered::View { size, .. } => format!("view {}×{}", size.0, size.1),
+        }
+    }
+}
+
+fn source_label(source: &Rendered) -> String {
+    match source {
+        Rendered::CubeFrom { object, .. } => format!("{object} cube map"),
+        Rendered::View { .. } => "view".into(),
     }
 }
 
@@ -115,8 +137,8 @@ impl RenderTarget {
 /// drawn into it (with pipelines for its faces).
 pub struct Pass {
     pub target: RenderTarget,
-    /// The object the map is rendered from (its index among the scene's draws).
-    pub from: usize,
+    /// The object a cube map is rendered from (its index among the scene's draws).
+    pub from: Option<usize>,
     /// The passes whose textures the draws here sample.
     pub reads: BTreeSet<usize>,
     pub draws: Vec<Draw>,
@@ -127,7 +149,7 @@ pub struct Pass {
 impl Pass {
     pub fn new(
         target: RenderTarget,
-        from: usize,
+        from: Option<usize>,
         reads: BTreeSet<usize>,
         draws: Vec<Draw>,
     ) -> Pass {
@@ -141,8 +163,21 @@ impl Pass {
     }
 
     fn depth(&self) -> u32 {
-        let Rendered::CubeFrom { depth, .. } = self.target.source;
-        depth
+        match self.target.source {
+            Rendered::CubeFrom { depth, .. } => depth,
+            Rendered::View { .. } => 0,
+        }
+    }
+
+    /// A view's world to clip, for which objects it sees; `None` for a cube map, which sees
+    /// every direction.
+    pub fn world_to_clip(&self) -> Option<Mat4> {
+        match &self.target.source {
+            Rendered::CubeFrom { .. } => None,
+            Rendered::View { camera, size } => {
+                Some(camera.view_to_clip(size.0 as f32 / size.1 as f32) * camera.world_to_view())
+            }
+        }
     }
 }
 
@@ -244,7 +279,7 @@ pub fn face_view(face: usize, centre: Vec3) -> Mat4 {
 
 /// What a pass was drawn with: the frame state that reaches its draws (lights, time, the
 /// clear colour), its centre and each draw's transform, material and uniform values.
-fn inputs(pass: &Pass, centre: Vec3, state: &uniforms::Frame, clear: [f64; 4]) -> Vec<u8> {
+fn inputs(pass: &Pass, centre: Option<Vec3>, state: &uniforms::Frame, clear: [f64; 4]) -> Vec<u8> {
     let mut out = Vec::new();
     let put = |out: &mut Vec<u8>, v: &[f32]| out.extend(v.iter().flat_map(|x| x.to_le_bytes()));
     for (p, c) in &state.lights {
@@ -253,7 +288,9 @@ fn inputs(pass: &Pass, centre: Vec3, state: &uniforms::Frame, clear: [f64; 4]) -
     }
     put(&mut out, &[state.time]);
     put(&mut out, &clear.map(|c| c as f32));
-    put(&mut out, &centre.to_array());
+    if let Some(c) = centre {
+        put(&mut out, &c.to_array());
+    }
     for d in &pass.draws {
         put(&mut out, &d.model_to_world.to_cols_array());
         let m = &d.material;
@@ -288,7 +325,7 @@ pub fn render(
     let mut changed: BTreeSet<usize> = BTreeSet::new();
     let stale = |p: usize, passes: &[Pass], changed: &BTreeSet<usize>| {
         let pass = &passes[p];
-        let now = inputs(pass, centres[pass.from], state, clear);
+        let now = inputs(pass, pass.from.map(|f| centres[f]), state, clear);
         (
             pass.drawn_with.as_ref() != Some(&now)
                 || pass.reads.iter().any(|r| changed.contains(r)),
@@ -332,7 +369,8 @@ pub fn render(
     Ok(drawn)
 }
 
-/// The six faces of a pass's map, each from its centre with a 90° square view.
+/// A pass's faces: a cube map's six, each from its centre with a 90° square view; a view's
+/// one, by its camera.
 fn draw(
     gpu: &Gpu,
     pass: &mut Pass,
@@ -341,14 +379,30 @@ fn draw(
     clear: [f64; 4],
     (near, far): (f32, f32),
 ) -> Result<()> {
-    let centre = centres[pass.from];
-    let Rendered::CubeFrom { size, .. } = pass.target.source;
-    for face in 0..6 {
+    let views: Vec<(Mat4, Mat4, Vec3, (u32, u32))> = match &pass.target.source {
+        Rendered::CubeFrom { size, .. } => {
+            let centre = pass.from.map_or(Vec3::ZERO, |f| centres[f]);
+            let proj = Mat4::perspective_rh(std::f32::consts::FRAC_PI_2, 1.0, near, far);
+            (0..6)
+                .map(|face| (face_view(face, centre), proj, centre, (*size, *size)))
+                .collect()
+        }
+        // Drawn upside down, as GL's framebuffer rows run: the texture's first row is the
+        // bottom of the view, where a 2D image's is (v = 0 at the bottom).
+        Rendered::View { camera, size } => vec![(
+            camera.world_to_view(),
+            Mat4::from_scale(Vec3::new(1.0, -1.0, 1.0))
+                * camera.view_to_clip(size.0 as f32 / size.1 as f32),
+            camera.position.into(),
+            *size,
+        )],
+    };
+    for (face, (world_to_view, view_to_clip, eye, size)) in views.into_iter().enumerate() {
         let mut face_state = *state;
-        face_state.world_to_view = face_view(face, centre);
-        face_state.view_to_clip = Mat4::perspective_rh(std::f32::consts::FRAC_PI_2, 1.0, near, far);
-        face_state.camera_position = centre;
-        face_state.viewport = (size as f32, size as f32);
+        face_state.world_to_view = world_to_view;
+        face_state.view_to_clip = view_to_clip;
+        face_state.camera_position = eye;
+        face_state.viewport = (size.0 as f32, size.1 as f32);
         render::render_into(
             gpu,
             &pass.target.faces[face],
