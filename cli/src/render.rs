@@ -37,7 +37,17 @@ pub struct RenderArgs {
     /// The reference's samples per pixel are N × N.
     #[arg(long, default_value_t = 8)]
     samples: u32,
+    /// Frames to render, at times 0, T/N, 2T/N, … seconds: with N > 1 the PNG is a sprite
+    /// sheet, the frames left to right.
+    #[arg(long, default_value_t = 1)]
+    frames: u32,
+    /// Seconds the frames span (T).
+    #[arg(long, default_value_t = 1.0)]
+    time: f32,
 }
+
+/// Most frames one sprite sheet takes.
+const MAX_FRAMES: u32 = 64;
 
 pub fn run(args: &RenderArgs, allow_outside: bool, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
     finish(render(args, allow_outside), out, err)
@@ -103,8 +113,23 @@ fn render(
         allow_outside,
         ..Default::default()
     };
+    if !(1..=MAX_FRAMES).contains(&args.frames) || !args.time.is_finite() {
+        return Err(effectc_runtime::Error::Invalid {
+            message: format!(
+                "--frames {} --time {}: 1 to {MAX_FRAMES} frames over a finite time",
+                args.frames, args.time
+            ),
+        });
+    }
     let mut scene = Scene::load(&gpu, &args.scene, &options)?;
-    let frame = scene.render(&gpu)?;
+    let mut frames = Vec::new();
+    let mut drawn = Vec::new();
+    for i in 0..args.frames {
+        scene.set_time(args.time * i as f32 / args.frames as f32);
+        frames.push(scene.render(&gpu)?);
+        drawn.push(scene.passes_drawn().len());
+    }
+    let frame = sprite_sheet(&frames);
     frame.save_png(&args.output)?;
     let r = &scene.report;
     let warnings = r
@@ -116,16 +141,26 @@ fn render(
             )
         })
         .collect();
-    // `2 passes: left cube map 6 × 128², right cube map 6 × 128² (4 drawn for this frame)`.
+    // `2 passes: left cube map 6 × 128², right cube map 6 × 128² (4 drawn for this frame)`;
+    // over several frames, how many each frame drew (a kept map draws none).
     let passes = if r.passes.is_empty() {
         String::new()
     } else {
+        let per_frame = match drawn.as_slice() {
+            [one] => format!("{one} drawn for this frame"),
+            many => format!(
+                "drawn per frame: {}",
+                many.iter()
+                    .map(|n| n.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            ),
+        };
         format!(
-            "\n{} pass{}: {} ({} drawn for this frame)",
+            "\n{} pass{}: {} ({per_frame})",
             r.passes.len(),
             if r.passes.len() == 1 { "" } else { "es" },
             r.passes.join(", "),
-            scene.passes_drawn().len()
         )
     };
     Ok((
@@ -147,6 +182,35 @@ fn render(
         ),
         warnings,
     ))
+}
+
+/// Frames of one size side by side, left to right (one frame: itself).
+fn sprite_sheet(frames: &[effectc_runtime::Frame]) -> effectc_runtime::Frame {
+    let Some(first) = frames.first() else {
+        return effectc_runtime::Frame {
+            width: 0,
+            height: 0,
+            pixels: effectc_runtime::Pixels::Rgba8(Vec::new()),
+            gpu_ms: None,
+        };
+    };
+    if frames.len() == 1 {
+        return first.clone();
+    }
+    let (w, h) = (first.width as usize, first.height as usize);
+    let rows: Vec<Vec<u8>> = frames.iter().map(|f| f.to_rgba8()).collect();
+    let mut pixels = Vec::with_capacity(w * h * 4 * frames.len());
+    for y in 0..h {
+        for f in &rows {
+            pixels.extend_from_slice(&f[y * w * 4..(y + 1) * w * 4]);
+        }
+    }
+    effectc_runtime::Frame {
+        width: first.width * frames.len() as u32,
+        height: first.height,
+        pixels: effectc_runtime::Pixels::Rgba8(pixels),
+        gpu_ms: None,
+    }
 }
 
 #[derive(clap::Args)]

@@ -31,7 +31,7 @@ pub mod units;
 
 pub use effect::Effect;
 pub use error::{Error, Result};
-pub use frame::Frame;
+pub use frame::{Frame, Pixels};
 pub use gpu::{Backend, Gpu};
 pub use render::{ColorFormat, Target, Via};
 pub use scene::Scene;

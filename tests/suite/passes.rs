@@ -77,6 +77,33 @@ fn mirror_balls_draw_their_maps_in_bounces_and_keep_them_while_nothing_moves() {
     assert!(s.passes_drawn().is_empty(), "{:?}", s.passes_drawn());
 }
 
+/// Over a sequence of frames, maps that show a moving object are drawn again every frame;
+/// maps of a scene where nothing moves are drawn for the first frame only.
+#[test]
+fn moving_objects_redraw_the_maps_that_show_them_and_still_scenes_keep_theirs() {
+    let Some(gpu) = gpu() else { return };
+    let per_frame = |name: &str| -> (Vec<usize>, Vec<Frame>) {
+        let mut s = load(gpu, &passes_scene(name), &Default::default());
+        let mut counts = Vec::new();
+        let mut frames = Vec::new();
+        for i in 0..3 {
+            s.set_time(i as f32);
+            frames.push(s.render(gpu).expect("frame"));
+            counts.push(s.passes_drawn().len());
+        }
+        (counts, frames)
+    };
+    let (moving, frames) = per_frame("mirror_balls_moving");
+    assert_eq!(moving, [4, 4, 4]);
+    assert!(
+        differing(&frames[0], &frames[1]) > 100,
+        "the cube did not move"
+    );
+    let (still, frames) = per_frame("mirror_balls");
+    assert_eq!(still, [4, 0, 0]);
+    assert_eq!(frames[0].to_rgba8(), frames[2].to_rgba8());
+}
+
 #[test]
 fn a_map_no_visible_object_samples_is_not_drawn() {
     let Some(gpu) = gpu() else { return };
@@ -193,6 +220,8 @@ fn a_view_is_drawn_the_right_way_up_and_only_while_seen() {
     let mut s = load(gpu, &path, &outside());
     let frame = s.render(gpu).expect("frame");
     assert_eq!(s.passes_drawn(), ["view 64×64"]);
+    s.render(gpu).expect("frame");
+    assert!(s.passes_drawn().is_empty(), "kept: {:?}", s.passes_drawn());
     let at = |x: u32, y: u32| frame.linear(x, y).expect("pixel");
     let (top, bottom) = (at(32, 16), at(32, 48));
     assert!(

@@ -304,10 +304,73 @@ pub struct Object {
     /// GL's fixed-function material, read by `gl_FrontMaterial` and the light products.
     #[serde(default)]
     pub material: crate::uniforms::Material,
+    /// How the object moves with the scene's time (`effectc render --frames N --time T`);
+    /// applied after `transform`.
+    #[serde(default)]
+    pub motion: Option<Motion>,
 }
 
 fn yes() -> bool {
     true
+}
+
+/// An object's movement over time, in seconds: a turn about an axis through a point, once per
+/// `period` (negative: the other way).
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum Motion {
+    /// About the world axis through `centre`: the object travels round it.
+    Orbit {
+        centre: (f32, f32, f32),
+        axis: (f32, f32, f32),
+        period: f32,
+    },
+    /// About an axis through the object's own origin.
+    Spin { axis: (f32, f32, f32), period: f32 },
+}
+
+impl Motion {
+    fn numbers(&self) -> Vec<f32> {
+        match *self {
+            Motion::Orbit {
+                centre,
+                axis,
+                period,
+            } => vec![centre.0, centre.1, centre.2, axis.0, axis.1, axis.2, period],
+            Motion::Spin { axis, period } => vec![axis.0, axis.1, axis.2, period],
+        }
+    }
+}
+
+impl Object {
+    /// Model to world at time `t` (seconds): its transform, then its motion.
+    pub fn model_at(&self, t: f32) -> Mat4 {
+        let m = self.transform.matrix();
+        let turn = |axis: (f32, f32, f32), period: f32| {
+            let axis = glam::Vec3::from(axis).normalize_or(glam::Vec3::Y);
+            // In f64 so that a long sequence does not lose the angle's precision.
+            let angle = (f64::from(t) / f64::from(period)).fract() * std::f64::consts::TAU;
+            Mat4::from_axis_angle(axis, angle as f32)
+        };
+        match self.motion {
+            None => m,
+            Some(Motion::Orbit {
+                centre,
+                axis,
+                period,
+            }) => {
+                let c = glam::Vec3::from(centre);
+                Mat4::from_translation(c) * turn(axis, period) * Mat4::from_translation(-c) * m
+            }
+            Some(Motion::Spin { axis, period }) => {
+                let origin = m.transform_point3(glam::Vec3::ZERO);
+                Mat4::from_translation(origin)
+                    * turn(axis, period)
+                    * Mat4::from_translation(-origin)
+                    * m
+            }
+        }
+    }
 }
 
 /// Model to world: scale, then rotate (Euler angles in degrees, x then y then z), then
@@ -406,6 +469,16 @@ impl SceneFile {
             let t = &o.transform;
             let all = [v3(t.translation), v3(t.rotation), v3(t.scale)].concat();
             finite(&format!("the transform of object `{}`", o.name), &all)?;
+            if let Some(m) = &o.motion {
+                let n = m.numbers();
+                finite(&format!("the motion of object `{}`", o.name), &n)?;
+                if n.last().is_some_and(|p| *p == 0.0) {
+                    return Err(format!(
+                        "the motion of object `{}` has a period of 0",
+                        o.name
+                    ));
+                }
+            }
             for (unit, source) in &o.textures {
                 if let TextureSource::Rendered(r) = source {
                     self.check_rendered(r)

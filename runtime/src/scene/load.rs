@@ -153,6 +153,7 @@ impl Scene {
                 seam_fix: true,
                 reduce_texcoords: false,
                 material: Default::default(),
+                motion: None,
             });
         }
         objects.extend(file.objects.iter().cloned());
@@ -216,6 +217,7 @@ impl Scene {
             .map(|d| count_effect_files(d))
             .sum::<usize>()
             .max(report.effects.len());
+        let objects: Vec<Object> = kept.into_iter().cloned().collect();
         Ok(Scene {
             file,
             path: path.to_path_buf(),
@@ -224,6 +226,8 @@ impl Scene {
             attachments,
             rendered,
             passes_drawn: Vec::new(),
+            objects,
+            time: 0.0,
         })
     }
 }
@@ -339,7 +343,7 @@ impl Loader<'_> {
         for (uniform, value) in &o.uniforms {
             uniforms.set(uniform, value)?;
         }
-        let model = o.transform.matrix();
+        let model = o.model_at(0.0);
         let (mesh, _) = self.mesh(o)?;
         let mut draw = Draw::new(
             self.gpu,

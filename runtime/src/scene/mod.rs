@@ -26,7 +26,7 @@ use crate::uniforms;
 
 pub use file::{
     Camera, Light, MAX_ARRAY_LAYERS, MAX_DEPTH, MAX_OBJECTS, MAX_RENDERED_SIZE, MAX_SCENE_BYTES,
-    Object, Output, Rendered, SceneFile, Skybox, TextureSource, Transform,
+    Motion, Object, Output, Rendered, SceneFile, Skybox, TextureSource, Transform,
 };
 pub use load::{LoadReport, Options, confine_files, confine_object};
 
@@ -40,6 +40,10 @@ pub struct Scene {
     rendered: RenderedTextures,
     /// What the last frame drew before the frame itself.
     passes_drawn: Vec<String>,
+    /// The objects drawn (the sky box first), one per draw, for their motion.
+    objects: Vec<Object>,
+    /// The scene's time, in seconds ([`Scene::set_time`]).
+    time: f32,
 }
 
 /// The scene's rendered textures and what decides which a frame draws.
@@ -74,7 +78,7 @@ impl Scene {
             view_to_clip: cam.view_to_clip(t.width as f32 / t.height as f32),
             camera_position: cam.position.into(),
             lights,
-            time: 0.0,
+            time: self.time,
             viewport: (t.width as f32, t.height as f32),
             material: Default::default(),
         }
@@ -134,6 +138,34 @@ impl Scene {
     /// inputs did not change since it was drawn, is not among them.
     pub fn passes_drawn(&self) -> &[String] {
         &self.passes_drawn
+    }
+
+    /// Moves the scene to time `t` (seconds): each object with a `motion` to where it is then,
+    /// in the frame and in every rendered texture; the `Time` semantic reads it.
+    pub fn set_time(&mut self, t: f32) {
+        self.time = t;
+        let r = &mut self.rendered;
+        for (i, o) in self.objects.iter().enumerate() {
+            if o.motion.is_none() {
+                continue;
+            }
+            let m = o.model_at(t);
+            if let Some(d) = self.draws.get_mut(i) {
+                d.model_to_world = m;
+            }
+            let centre = m.transform_point3(Vec3::ZERO);
+            if let Some(c) = r.centres.get_mut(i) {
+                *c = centre;
+            }
+            if let Some(Some(sphere)) = r.spheres.get_mut(i) {
+                sphere.0 = centre;
+            }
+            for (pass, shown) in r.passes.iter_mut().zip(&r.pass_draws) {
+                if let Some(k) = shown.iter().position(|d| *d == i) {
+                    pass.draws[k].model_to_world = m;
+                }
+            }
+        }
     }
 
     /// Points the camera elsewhere (for tests and tools that look around a loaded scene).

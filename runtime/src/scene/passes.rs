@@ -277,8 +277,9 @@ pub fn face_view(face: usize, centre: Vec3) -> Mat4 {
     )
 }
 
-/// What a pass was drawn with: the frame state that reaches its draws (lights, time, the
-/// clear colour), its centre and each draw's transform, material and uniform values.
+/// What a pass was drawn with: the frame state that reaches its draws (lights, the clear
+/// colour, the time where an effect reads it), its centre and each draw's transform, material
+/// and uniform values.
 fn inputs(pass: &Pass, centre: Option<Vec3>, state: &uniforms::Frame, clear: [f64; 4]) -> Vec<u8> {
     let mut out = Vec::new();
     let put = |out: &mut Vec<u8>, v: &[f32]| out.extend(v.iter().flat_map(|x| x.to_le_bytes()));
@@ -286,7 +287,17 @@ fn inputs(pass: &Pass, centre: Option<Vec3>, state: &uniforms::Frame, clear: [f6
         put(&mut out, &p.to_array());
         put(&mut out, &c.to_array());
     }
-    put(&mut out, &[state.time]);
+    let reads_time = pass.draws.iter().any(|d| {
+        d.effect()
+            .bundle
+            .uniform_block
+            .iter()
+            .flat_map(|b| &b.members)
+            .any(|m| m.semantic == Some(effectc_compiler::effect::UniformSemantic::Time))
+    });
+    if reads_time {
+        put(&mut out, &[state.time]);
+    }
     put(&mut out, &clear.map(|c| c as f32));
     if let Some(c) = centre {
         put(&mut out, &c.to_array());
@@ -334,10 +345,10 @@ pub fn render(
     };
     // Passes off any cycle: once, in order.
     for &p in order.iter().filter(|p| !cyclic.contains(p)) {
-        let (is_stale, now) = stale(p, passes, &changed);
-        if is_stale {
+        if stale(p, passes, &changed).0 {
             draw(gpu, &mut passes[p], centres, state, clear, near_far)?;
-            passes[p].drawn_with = Some(now);
+            // Read after drawing: the uniform values are the ones just written.
+            passes[p].drawn_with = Some(stale(p, passes, &BTreeSet::new()).1);
             changed.insert(p);
             drawn.push(p);
         }
@@ -443,6 +454,32 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn an_orbit_turns_about_its_centre_and_a_spin_about_the_origin() {
+        let text = r#"(name: "o", mesh: Cube(size: 1.0), effect: "e.ron",
+            transform: (translation: (2.0, 0.0, 0.0)),
+            motion: Some(Orbit(centre: (1.0, 0.0, 0.0), axis: (0.0, 1.0, 0.0), period: 4.0)))"#;
+        let parsed: Result<super::super::Object, _> = ron::from_str(text);
+        assert!(parsed.is_ok(), "{parsed:?}");
+        let Ok(mut o) = parsed else { return };
+        let at = |o: &super::super::Object, t: f32| o.model_at(t).transform_point3(Vec3::ZERO);
+        // A quarter turn about +y takes (1, 0, 0) from the centre to (0, 0, −1).
+        assert!(
+            (at(&o, 1.0) - Vec3::new(1.0, 0.0, -1.0)).length() < 1e-5,
+            "{}",
+            at(&o, 1.0)
+        );
+        assert!((at(&o, 4.0) - Vec3::new(2.0, 0.0, 0.0)).length() < 1e-5);
+        o.motion = Some(super::super::Motion::Spin {
+            axis: (0.0, 1.0, 0.0),
+            period: 4.0,
+        });
+        // A spin keeps the origin where it is and turns the object.
+        assert!((at(&o, 1.0) - Vec3::new(2.0, 0.0, 0.0)).length() < 1e-5);
+        let x = o.model_at(1.0).transform_vector3(Vec3::X);
+        assert!((x - Vec3::new(0.0, 0.0, -1.0)).length() < 1e-5, "{x}");
     }
 
     #[test]
