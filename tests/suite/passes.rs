@@ -276,3 +276,143 @@ fn a_cube_map_of_an_unknown_object_or_of_itself_is_refused() {
     let e = refused(&|t| t.replace("size: 128, depth: 1", "size: 0, depth: 1"));
     assert!(e.contains("sizes are 1 to 4096"), "{e}");
 }
+
+/// Hard case: two mirrors facing each other exactly, at every depth up to the limit. Each
+/// frame stays finite (an RGBA32F frame, where a NaN would show), the passes drawn are bounded
+/// by the depth (two maps, depth + 1 bounces), and the bounces converge: each adds less than
+/// the one before, and the last adds next to nothing.
+#[test]
+fn stability_facing_mirrors_converge_and_stay_finite_at_every_depth() {
+    let Some(gpu) = gpu() else { return };
+    let dir = tempfile::tempdir().expect("temp dir");
+    let float = scene::Options {
+        allow_outside: true,
+        format: effectc_runtime::ColorFormat::Float32,
+        ..Default::default()
+    };
+    let mut frames = Vec::new();
+    for depth in 0..=effectc_runtime::scene::MAX_DEPTH {
+        let path = variant(dir.path(), |t| {
+            t.replace("depth: 1", &format!("depth: {depth}"))
+        });
+        let mut s = load(gpu, &path, &float);
+        let frame = s.render(gpu).expect("frame");
+        assert_eq!(
+            s.passes_drawn().len() as u32,
+            2 * (depth + 1),
+            "depth {depth}"
+        );
+        let effectc_runtime::Pixels::Rgba32F(p) = &frame.pixels else {
+            panic!("a float frame")
+        };
+        assert!(
+            p.iter().all(|v| v.is_finite()),
+            "depth {depth}: a pixel is not finite"
+        );
+        frames.push(frame);
+    }
+    let change: Vec<usize> = frames
+        .windows(2)
+        .map(|w| differing_by(&w[0], &w[1], 2))
+        .collect();
+    eprintln!("pixels each bounce changes (depth 0→1, 1→2, …): {change:?}");
+    assert!(change[0] > 0, "the first bounce changes nothing");
+    assert!(
+        change.windows(2).all(|w| w[1] <= w[0]),
+        "a bounce changes more than the one before: {change:?}"
+    );
+    assert!(
+        change[change.len() - 1] <= 2,
+        "the last bounce still changes: {change:?}"
+    );
+}
+
+/// Hard case: an object exactly on the edge and on the corner of a dynamic cube map's faces
+/// (the directions (1, 1, 0) and (1, 1, 1) from its centre) is drawn into each face it
+/// touches: the ball's reflection has no hole of the clear colour at the seams, and no seam
+/// between faces shows the clear colour either.
+#[test]
+fn stability_an_object_on_a_cube_face_edge_and_corner_leaves_no_hole() {
+    let Some(gpu) = gpu() else { return };
+    let dir = tempfile::tempdir().expect("temp dir");
+    let effects = at_root().join("effects");
+    for at in ["(1.2, 1.2, 0.0)", "(1.0, 1.0, 1.0)"] {
+        let text = format!(
+            r#"Scene(
+                output: (width: 128, height: 128),
+                clear: (1.0, 0.0, 1.0, 1.0),
+                camera: (position: (1.5, 1.5, 3.0), target: (0.0, 0.0, 0.0)),
+                skybox: (effect: "{e}/skybox.ron", texture: Procedural(Sky(size: 64))),
+                objects: [
+                    (name: "ball", mesh: Sphere(radius: 0.8, segments: 48, rings: 24),
+                     effect: "{e}/cube_envmap_perpixel.ron",
+                     textures: {{ 0: Rendered(CubeFrom(object: "ball", size: 64)) }}),
+                    (name: "box", mesh: Cube(size: 0.5), effect: "{e}/texture.ron",
+                     textures: {{ 0: Procedural(UvTest(size: 64, cells: 4)) }},
+                     transform: (translation: {at})),
+                ],
+            )"#,
+            e = effects.display()
+        );
+        let path = dir.path().join("edge.ron");
+        std::fs::write(&path, text).expect("write");
+        let frame = load(gpu, &path, &outside()).render(gpu).expect("frame");
+        // The clear colour is magenta, which neither the sky nor the box has.
+        let holes = frame
+            .to_rgba8()
+            .chunks(4)
+            .filter(|p| p[0] > 200 && p[1] < 40 && p[2] > 200)
+            .count();
+        assert_eq!(
+            holes, 0,
+            "the box at {at}: {holes} pixels show the clear colour"
+        );
+    }
+}
+
+/// Hard case: an object nearer a dynamic map's centre than the map's near plane (the scene
+/// camera's `near`) is clipped in the map, not drawn wrong: the frame renders, finite, and
+/// equals the frame without that object (all of it is inside the near plane).
+#[test]
+fn stability_an_object_inside_a_maps_near_plane_is_clipped() {
+    let Some(gpu) = gpu() else { return };
+    let dir = tempfile::tempdir().expect("temp dir");
+    let effects = at_root().join("effects");
+    let frame = |extra: &str| {
+        let text = format!(
+            r#"Scene(
+                output: (width: 96, height: 96),
+                camera: (position: (0.0, 0.5, 3.0), target: (0.0, 0.0, 0.0), near: 0.1),
+                skybox: (effect: "{e}/skybox.ron", texture: Procedural(Sky(size: 64))),
+                objects: [
+                    (name: "ball", mesh: Sphere(radius: 0.8, segments: 32, rings: 16),
+                     effect: "{e}/cube_envmap_perpixel.ron",
+                     textures: {{ 0: Rendered(CubeFrom(object: "ball", size: 64)) }}),
+                    {extra}
+                ],
+            )"#,
+            e = effects.display()
+        );
+        let path = dir.path().join("near.ron");
+        std::fs::write(&path, text).expect("write");
+        let float = scene::Options {
+            allow_outside: true,
+            format: effectc_runtime::ColorFormat::Float32,
+            ..Default::default()
+        };
+        load(gpu, &path, &float).render(gpu).expect("frame")
+    };
+    // A box of 0.04 around the centre: inside the ball (hidden in the frame) and inside the
+    // map's near plane at 0.1 (clipped out of every face).
+    let with = frame(&format!(
+        r#"(name: "speck", mesh: Cube(size: 0.04), effect: "{}/texture.ron",
+            textures: {{ 0: Procedural(UvTest(size: 16, cells: 2)) }})"#,
+        effects.display()
+    ));
+    let without = frame("");
+    let effectc_runtime::Pixels::Rgba32F(p) = &with.pixels else {
+        panic!("a float frame")
+    };
+    assert!(p.iter().all(|v| v.is_finite()));
+    assert_eq!(differing_by(&with, &without, 0), 0);
+}
