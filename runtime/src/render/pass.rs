@@ -48,40 +48,23 @@ pub fn render(
                 label: Some("effectc frame"),
             });
         {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("effectc frame"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &color_view,
-                    depth_slice: None,
-                    resolve_target: resolve_view.as_ref(),
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color {
-                            r: clear[0],
-                            g: clear[1],
-                            b: clear[2],
-                            a: clear[3],
-                        }),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &depth_view,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Discard,
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: attachments.timestamps.as_ref().map(|t| {
-                    wgpu::RenderPassTimestampWrites {
+            let timestamps =
+                attachments
+                    .timestamps
+                    .as_ref()
+                    .map(|t| wgpu::RenderPassTimestampWrites {
                         query_set: &t.queries,
                         beginning_of_pass_write_index: Some(0),
                         end_of_pass_write_index: Some(1),
-                    }
-                }),
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+                    });
+            let mut pass = begin(
+                &mut encoder,
+                "effectc frame",
+                (&color_view, resolve_view.as_ref()),
+                &depth_view,
+                clear,
+                timestamps,
+            );
             record(&mut pass, draws);
         }
         let source = attachments.resolve.as_ref().unwrap_or(&attachments.color);
@@ -135,6 +118,46 @@ pub(crate) fn upload_uniforms(gpu: &Gpu, draws: &mut [Draw], frame_state: &unifo
     }
 }
 
+/// A render pass into `color` (resolved into the second view, for MSAA) and `depth`, both
+/// cleared (colour to `clear`, linear RGBA; depth to 1), the depth discarded at the end.
+fn begin<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    label: &str,
+    (color, resolve): (&wgpu::TextureView, Option<&wgpu::TextureView>),
+    depth: &wgpu::TextureView,
+    clear: [f64; 4],
+    timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+) -> wgpu::RenderPass<'e> {
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: color,
+            depth_slice: None,
+            resolve_target: resolve,
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Clear(wgpu::Color {
+                    r: clear[0],
+                    g: clear[1],
+                    b: clear[2],
+                    a: clear[3],
+                }),
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+            view: depth,
+            depth_ops: Some(wgpu::Operations {
+                load: wgpu::LoadOp::Clear(1.0),
+                store: wgpu::StoreOp::Discard,
+            }),
+            stencil_ops: None,
+        }),
+        timestamp_writes: timestamps,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
+}
+
 /// Records the draws, in order, into a render pass.
 fn record(pass: &mut wgpu::RenderPass<'_>, draws: &[Draw]) {
     for d in draws.iter() {
@@ -173,34 +196,14 @@ pub fn render_into(
                 label: Some("effectc rendered texture"),
             });
         {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("effectc rendered texture"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: color,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color {
-                            r: clear[0],
-                            g: clear[1],
-                            b: clear[2],
-                            a: clear[3],
-                        }),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: depth,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Discard,
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let mut pass = begin(
+                &mut encoder,
+                "effectc rendered texture",
+                (color, None),
+                depth,
+                clear,
+                None,
+            );
             record(&mut pass, draws);
         }
         gpu.queue.submit([encoder.finish()]);
