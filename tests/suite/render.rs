@@ -48,17 +48,22 @@ pub fn gpu() -> Option<&'static Gpu> {
     gpu_for(Backend::Auto)
 }
 
-/// Every demo scene, by name.
+/// Every demo scene, by name: those of effects/scenes, and those with rendered textures in
+/// effects/scenes/passes (named `passes/NAME`; the reference renderer does not trace them yet,
+/// so they are only here, not in the accuracy loops).
 fn scenes() -> Vec<String> {
-    let dir = at_root().join("effects/scenes");
-    let mut names: Vec<String> = std::fs::read_dir(&dir)
-        .expect("effects/scenes")
-        .filter_map(|e| e.ok())
-        .filter_map(|e| {
-            let n = e.file_name().to_string_lossy().into_owned();
-            n.strip_suffix(".ron").map(str::to_string)
-        })
-        .collect();
+    let in_dir = |dir: &str, prefix: &str| -> Vec<String> {
+        std::fs::read_dir(at_root().join(dir))
+            .expect("a scenes folder")
+            .filter_map(|e| e.ok())
+            .filter_map(|e| {
+                let n = e.file_name().to_string_lossy().into_owned();
+                n.strip_suffix(".ron").map(|n| format!("{prefix}{n}"))
+            })
+            .collect()
+    };
+    let mut names = in_dir("effects/scenes", "");
+    names.extend(in_dir("effects/scenes/passes", "passes/"));
     names.sort();
     names
 }
@@ -83,6 +88,9 @@ fn bounds(scene: &str) -> (f32, f32) {
         // Reflections amplify small differences of interpolated normals, and the sky's
         // checkered ground is minified hard near the horizon.
         "cube_envmap" | "cube_envmap_perpixel" | "sphere_envmap" | "showcase" => (0.02, 0.3),
+        // Dynamic maps are drawn by the same rasterizer and then reflected: the reflection
+        // carries the rasterizer's edge coverage of the objects in the map, once per bounce.
+        s if s.starts_with("passes/") => (0.02, 0.3),
         // The broken sphere's seam streak is a sliver a pixel wide whose coverage differs
         // from rasterizer to rasterizer.
         "texgen_seam" => (0.03, 0.4),
@@ -141,6 +149,9 @@ fn every_demo_scene_matches_its_golden_frame() {
         let rgba = frame.to_rgba8();
         let golden = at_root().join(format!("tests/golden/{name}.png"));
         if update {
+            if let Some(dir) = golden.parent() {
+                std::fs::create_dir_all(dir).expect("the golden folder");
+            }
             save(&golden, &rgba, frame.width, frame.height);
             continue;
         }
@@ -167,7 +178,7 @@ fn every_demo_scene_matches_its_golden_frame() {
         if mean > max_mean || p99 > max_p99 {
             let dir = failure_dir();
             save(
-                &dir.join(format!("{name}.actual.png")),
+                &dir.join(format!("{}.actual.png", name.replace('/', "_"))),
                 &rgba,
                 frame.width,
                 frame.height,
@@ -179,7 +190,7 @@ fn every_demo_scene_matches_its_golden_frame() {
                 .flat_map(|p| [p[0], p[1], p[2], 255])
                 .collect();
             save(
-                &dir.join(format!("{name}.flip.png")),
+                &dir.join(format!("{}.flip.png", name.replace('/', "_"))),
                 &diff_rgba,
                 frame.width,
                 frame.height,
