@@ -787,7 +787,8 @@ fn lints(
                     || s.separate.iter().any(|d| &d.name == name)
             })
             .all(|s| s.stage == Stage::Vertex);
-        if !t.sampler.min.uses_mipmaps() && !vertex_only {
+        // A depth texture is compared, not filtered across levels: a shadow map has none.
+        if !t.sampler.min.uses_mipmaps() && !vertex_only && !t.kind.is_depth() {
             diags.push(
                 Diagnostic::warning(Code::NoMipmaps, format!("texture `{name}` is minified without mipmaps"))
                     .with_primary(loc.first(&[&format!("{key}/sampler/min"), &key]), format!("min: {:?}", t.sampler.min))

@@ -72,6 +72,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             (Vec3::new(-2.0, -3.0, 3.0), Vec3::ONE),
             (Vec3::ZERO, Vec3::ZERO),
         ],
+        light_world_to_clip: [glam::Mat4::IDENTITY; 2],
         time: 0.0,
         material: Default::default(),
         viewport: (256.0, 256.0),

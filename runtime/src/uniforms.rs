@@ -20,6 +20,8 @@ pub struct Frame {
     pub view_to_clip: Mat4,
     pub camera_position: Vec3,
     pub lights: [(Vec3, Vec3); 2],
+    /// World to the clip space of each light's shadow map (`LightWorldToClip(n)`).
+    pub light_world_to_clip: [Mat4; 2],
     pub time: f32,
     pub viewport: (f32, f32),
     /// The drawn object's material, for GL's `gl_FrontMaterial`.
@@ -269,6 +271,13 @@ impl Uniforms {
                 UniformSemantic::LightColor(i) => {
                     Value::Vec3(f.lights.get(i as usize).map_or(Vec3::ZERO, |l| l.1).into())
                 }
+                UniformSemantic::LightWorldToClip(i) => Value::Mat4(
+                    f.light_world_to_clip
+                        .get(i as usize)
+                        .copied()
+                        .unwrap_or(Mat4::IDENTITY)
+                        .to_cols_array(),
+                ),
                 UniformSemantic::Time => Value::Float(f.time),
                 UniformSemantic::Viewport if m.ty == "vec4" => {
                     Value::Vec4((0.0, 0.0, f.viewport.0, f.viewport.1))

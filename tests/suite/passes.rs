@@ -416,3 +416,99 @@ fn stability_an_object_inside_a_maps_near_plane_is_clipped() {
     assert!(p.iter().all(|v| v.is_finite()));
     assert_eq!(differing_by(&with, &without, 0), 0);
 }
+
+/// `shadowed_plane.ron` with the ground's and the box's unit 1 replaced by `unit1`, and the
+/// light at `light`, written where its effects still resolve.
+fn shadow_variant(dir: &Path, unit1: &str, light: &str, box_too: bool) -> PathBuf {
+    let text = std::fs::read_to_string(passes_scene("shadowed_plane")).expect("scene");
+    let here = at_root().join("effects/scenes/passes");
+    let mut text = text
+        .replace(
+            "Rendered(DepthFrom(light: 0, size: 1024, fov_y: 80.0))",
+            unit1,
+        )
+        .replace("(position: (2.5, 5.0, 1.5))", light)
+        .replace(
+            "\"effects/shadowed.ron\"",
+            &format!("\"{}/effects/shadowed.ron\"", here.display()),
+        );
+    if !box_too {
+        let start = text
+            .find("        (\n            name: \"box\"")
+            .expect("the box");
+        let end = text[start..].find("        ),\n").expect("its end") + start + 11;
+        text.replace_range(start..end, "");
+    }
+    let path = dir.join("shadow.ron");
+    std::fs::write(&path, text).expect("write");
+    path
+}
+
+/// A depth texture at the far plane everywhere: nothing in shadow.
+const NO_SHADOW: &str =
+    "Depth(Procedural(Checker(size: 4, squares: 1, a: (1.0, 1.0, 1.0), b: (1.0, 1.0, 1.0))))";
+
+#[test]
+fn a_shadow_map_darkens_the_ground_behind_the_box_and_is_drawn_once() {
+    let Some(gpu) = gpu() else { return };
+    let mut s = load(gpu, &passes_scene("shadowed_plane"), &Default::default());
+    assert_eq!(s.report.passes, ["shadow map 1024²"]);
+    let shadowed = s.render(gpu).expect("frame");
+    assert_eq!(s.passes_drawn(), ["shadow map 1024²"]);
+    s.render(gpu).expect("frame");
+    assert!(s.passes_drawn().is_empty(), "{:?}", s.passes_drawn());
+    let dir = tempfile::tempdir().expect("temp dir");
+    let light = "(position: (2.5, 5.0, 1.5))";
+    let unshadowed = load(
+        gpu,
+        &shadow_variant(dir.path(), NO_SHADOW, light, true),
+        &outside(),
+    )
+    .render(gpu)
+    .expect("frame");
+    // The shadow: ground pixels darker than without the map, and none lighter.
+    let (a, b) = (shadowed.to_rgba8(), unshadowed.to_rgba8());
+    let darker = a
+        .chunks(4)
+        .zip(b.chunks(4))
+        .filter(|(x, y)| u16::from(x[1]) + 30 < u16::from(y[1]))
+        .count();
+    let lighter = a
+        .chunks(4)
+        .zip(b.chunks(4))
+        .filter(|(x, y)| u16::from(x[1]) > u16::from(y[1]) + 2)
+        .count();
+    assert!(darker > 150, "{darker} pixels in shadow");
+    assert_eq!(lighter, 0, "{lighter} pixels lighter with the shadow map");
+}
+
+/// Hard case: shadow bias at a grazing light. A light 0.6 above a flat ground, six away: the
+/// ground alone casts into its own map at a grazing angle, and the bias keeps it from shadowing
+/// itself (acne): the frame is the one without any shadow, to within a few pixels at the far
+/// edge of the map.
+#[test]
+fn stability_a_grazing_light_gives_no_shadow_acne() {
+    let Some(gpu) = gpu() else { return };
+    let dir = tempfile::tempdir().expect("temp dir");
+    let light = "(position: (5.0, 1.2, 0.0))";
+    let map = "Rendered(DepthFrom(light: 0, size: 1024, fov_y: 80.0))";
+    let with_map = load(
+        gpu,
+        &shadow_variant(dir.path(), map, light, false),
+        &outside(),
+    )
+    .render(gpu)
+    .expect("frame");
+    let without = load(
+        gpu,
+        &shadow_variant(dir.path(), NO_SHADOW, light, false),
+        &outside(),
+    )
+    .render(gpu)
+    .expect("frame");
+    let acne = differing_by(&with_map, &without, 12);
+    assert!(
+        acne < 256 * 192 / 200,
+        "{acne} pixels of the ground shadow themselves at a grazing light"
+    );
+}

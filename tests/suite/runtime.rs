@@ -393,6 +393,7 @@ fn uniforms_are_laid_out_as_the_bundle_says_and_checked_by_name_and_type() {
         view_to_clip: glam::Mat4::IDENTITY,
         camera_position: Vec3::new(4.0, 5.0, 6.0),
         lights: [(Vec3::ONE, Vec3::splat(0.5)); 2],
+        light_world_to_clip: [glam::Mat4::IDENTITY; 2],
         time: 0.0,
         material: Default::default(),
         viewport: (1.0, 1.0),

@@ -403,6 +403,10 @@ pub enum UniformSemantic {
     CameraPosition,
     LightPosition(u32),
     LightColor(u32),
+    /// mat4: world to the clip space of light N's shadow map (a scene's
+    /// `Rendered(DepthFrom(light: N, …))`), GL-style depth for a GL-clip-depth effect as
+    /// `ViewToClip` is; identity where the scene has no such map.
+    LightWorldToClip(u32),
     Time,
     Viewport,
 }
@@ -472,9 +476,8 @@ impl UniformSemantic {
             GlFog(FogField::Color) => "vec4",
             GlFog(_) => "float",
             GlMaterial(_) | GlLightModelAmbient | GlLightProduct(_) | GlLightModelProduct => "vec4",
-            ModelToWorld | WorldToView | ViewToClip | ModelToView | ModelToClip | WorldToClip => {
-                "mat4"
-            }
+            ModelToWorld | WorldToView | ViewToClip | ModelToView | ModelToClip | WorldToClip
+            | LightWorldToClip(_) => "mat4",
             NormalMatrix => "mat3",
             CameraPosition | LightPosition(_) | LightColor(_) => "vec3",
             Time => "float",

@@ -9,16 +9,19 @@
 //! - `target.rs`: [`Target`] and [`ColorFormat`], the frame's size and format, and its
 //!   [`Attachments`];
 //! - `draw.rs`: [`GpuMesh`] and [`Draw`], what one object binds;
-//! - `pass.rs`: [`render`], the render pass over the draws and the readback.
+//! - `pass.rs`: [`render`], the render pass over the draws and the readback;
+//! - `depth.rs`: [`DepthPipeline`], depth-only drawing for shadow maps.
 //!
 //! This file holds [`Via`], the shader form wgpu is given.
 
+mod depth;
 mod draw;
 mod pass;
 mod pipeline;
 mod samplers;
 mod target;
 
+pub use depth::{DepthDraw, DepthPipeline, SHADOW_FORMAT};
 pub use draw::{Draw, GpuMesh};
 pub use pass::{GL_FROM_WEBGPU_DEPTH, render, render_into};
 pub use pipeline::Pipeline;

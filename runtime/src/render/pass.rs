@@ -110,6 +110,7 @@ pub(crate) fn upload_uniforms(gpu: &Gpu, draws: &mut [Draw], frame_state: &unifo
             // z_gl = 2 z − w: the GL-style projection a ported program would build; the vertex
             // stage maps it back to WebGPU's range.
             state.view_to_clip = GL_FROM_WEBGPU_DEPTH * state.view_to_clip;
+            state.light_world_to_clip = state.light_world_to_clip.map(|m| GL_FROM_WEBGPU_DEPTH * m);
         }
         d.uniforms.fill_semantics(&state);
         if let Some(buf) = &d.uniform_buffer {

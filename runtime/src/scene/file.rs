@@ -190,6 +190,62 @@ pub enum Rendered {
     /// security camera's screen, a planar mirror's view). The objects that sample it are left
     /// out of it (they would read the texture being drawn).
     View { camera: Camera, size: (u32, u32) },
+    /// A shadow map: the depth of the scene seen from light `light` (its position in `lights`),
+    /// looking at `target` with a `fov_y`° square view, `size`² texels. Every object but the sky
+    /// box is drawn into it, with a depth-only pipeline of the runtime's own (so an object may
+    /// sample the map it casts into). Effects read the light's view as `LightWorldToClip(n)`.
+    DepthFrom {
+        light: u32,
+        size: u32,
+        #[serde(default)]
+        target: (f32, f32, f32),
+        #[serde(default = "shadow_fov")]
+        fov_y: f32,
+        #[serde(default = "near")]
+        near: f32,
+        #[serde(default = "far")]
+        far: f32,
+    },
+}
+
+fn shadow_fov() -> f32 {
+    90.0
+}
+
+impl Rendered {
+    /// The camera a view or a shadow map is drawn with (a cube map has six).
+    pub fn camera(&self, lights: &[Light]) -> Option<Camera> {
+        match self {
+            Rendered::CubeFrom { .. } => None,
+            Rendered::View { camera, .. } => Some(*camera),
+            Rendered::DepthFrom {
+                light,
+                target,
+                fov_y,
+                near,
+                far,
+                ..
+            } => {
+                let position = lights.get(*light as usize)?.position;
+                let along = glam::Vec3::from(*target) - glam::Vec3::from(position);
+                // Straight down (or up) the light looks along y: then z is up.
+                let up = if along.normalize_or_zero().y.abs() > 0.999 {
+                    (0.0, 0.0, 1.0)
+                } else {
+                    (0.0, 1.0, 0.0)
+                };
+                Some(Camera {
+                    position,
+                    target: *target,
+                    direction: None,
+                    up,
+                    fov_y: *fov_y,
+                    near: *near,
+                    far: *far,
+                })
+            }
+        }
+    }
 }
 
 /// Largest side of a rendered texture.
@@ -521,6 +577,30 @@ impl SceneFile {
                     ));
                 }
                 Ok(())
+            }
+            Rendered::DepthFrom { light, size, .. } => {
+                if *light as usize >= self.lights.len() {
+                    return Err(format!(
+                        "`DepthFrom` names light {light}; the scene has {}",
+                        self.lights.len()
+                    ));
+                }
+                if !(1..=MAX_RENDERED_SIZE).contains(size) {
+                    return Err(format!(
+                        "a shadow map of {size}²; sizes are 1 to {MAX_RENDERED_SIZE}"
+                    ));
+                }
+                let Some(camera) = r.camera(&self.lights) else {
+                    return Err("the shadow map's light has no position".into());
+                };
+                let probe = SceneFile {
+                    camera,
+                    objects: Vec::new(),
+                    ..self.clone()
+                };
+                probe
+                    .validate()
+                    .map_err(|e| format!("the shadow map's {e}"))
             }
             Rendered::View { camera, size } => {
                 let (w, h) = *size;

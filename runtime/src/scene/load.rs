@@ -19,7 +19,10 @@ use crate::Gpu;
 use crate::effect::Effect;
 use crate::error::{Error, Result};
 use crate::mesh::MeshSource;
-use crate::render::{Attachments, ColorFormat, Draw, GpuMesh, Pipeline, Samplers, Target, Via};
+use crate::render::{
+    Attachments, ColorFormat, DepthDraw, DepthPipeline, Draw, GpuMesh, Pipeline, Samplers, Target,
+    Via,
+};
 use crate::texture::Texture;
 use crate::uniforms::Uniforms;
 use crate::units::Units;
@@ -170,6 +173,8 @@ impl Scene {
             meshes: HashMap::new(),
             samplers: Samplers::default(),
             targets: Vec::new(),
+            depth_pipeline: None,
+            lights: file.lights.clone(),
             report: LoadReport::default(),
         };
         let mut draws = Vec::new();
@@ -296,6 +301,14 @@ fn is_effect_file(path: &Path) -> bool {
     rest.starts_with("Effect")
 }
 
+/// A pass as `Loader::passes` makes it, before its target joins it.
+enum Made {
+    /// A cube map or a view: the object it is rendered from, the passes it reads, its draws.
+    Scene(Option<usize>, BTreeSet<usize>, Vec<Draw>),
+    /// A shadow map: its light's camera, its casters and the depth-only pipeline.
+    Shadow(super::file::Camera, Vec<DepthDraw>, Arc<DepthPipeline>),
+}
+
 struct Loader<'a> {
     gpu: &'a Gpu,
     /// The scene's folder and root.
@@ -313,6 +326,10 @@ struct Loader<'a> {
     samplers: Samplers,
     /// The rendered textures made so far, one pass each.
     targets: Vec<RenderTarget>,
+    /// The shadow maps' depth-only pipeline, made for the first.
+    depth_pipeline: Option<Arc<DepthPipeline>>,
+    /// The scene's lights, where shadow maps look from.
+    lights: Vec<super::file::Light>,
     report: LoadReport,
 }
 
@@ -520,6 +537,37 @@ impl Loader<'_> {
         for (index, source) in sources.iter().enumerate() {
             // A cube map shows all but the object it is rendered from (with `exclude_self`); a
             // view all but the objects that sample it.
+            if let Rendered::DepthFrom { .. } = source {
+                let Some(camera) = source.camera(&self.lights) else {
+                    return Err(Error::Invalid {
+                        message: "a shadow map names a light the scene does not have".into(),
+                    });
+                };
+                let pipeline = match &self.depth_pipeline {
+                    Some(p) => p.clone(),
+                    None => {
+                        let p = Arc::new(DepthPipeline::new(self.gpu)?);
+                        self.depth_pipeline = Some(p.clone());
+                        p
+                    }
+                };
+                // Every object but a sky box casts.
+                let mut casters = Vec::new();
+                let mut shown = Vec::new();
+                for (i, o) in kept.iter().enumerate() {
+                    if spheres[i].is_none() {
+                        continue;
+                    }
+                    let (mesh, _) = self.mesh(o)?;
+                    let mut c = pipeline.draw(self.gpu, mesh, &o.name)?;
+                    c.model_to_world = draws[i].model_to_world;
+                    casters.push(c);
+                    shown.push(i);
+                }
+                pass_draws.push(shown);
+                made.push(Made::Shadow(camera, casters, pipeline));
+                continue;
+            }
             let (from, face, mirrored) = match source {
                 Rendered::CubeFrom { object, size, .. } => {
                     let Some(from) = kept.iter().position(|o| &o.name == object) else {
@@ -534,10 +582,11 @@ impl Loader<'_> {
                 // Both mirrored: GL's cube faces are left-handed, and a view is drawn upside
                 // down (GL's rows).
                 Rendered::View { size, .. } => (None, Target::new(size.0, size.1), true),
+                Rendered::DepthFrom { .. } => continue,
             };
             let shown_in = |i: usize| match source {
                 Rendered::CubeFrom { exclude_self, .. } => !(*exclude_self && Some(i) == from),
-                Rendered::View { .. } => !samples[i].contains(&index),
+                Rendered::View { .. } | Rendered::DepthFrom { .. } => !samples[i].contains(&index),
             };
             let mut shown = Vec::new();
             let mut these = Vec::new();
@@ -555,7 +604,7 @@ impl Loader<'_> {
                 reads.extend(samples[i].iter().copied());
             }
             pass_draws.push(shown);
-            made.push((from, reads, these));
+            made.push(Made::Scene(from, reads, these));
         }
         if self.targets.len() != sources.len() {
             return Err(Error::Invalid {
@@ -563,10 +612,13 @@ impl Loader<'_> {
                     .into(),
             });
         }
-        for ((from, reads, these), target) in
-            made.into_iter().zip(std::mem::take(&mut self.targets))
-        {
-            passes.push(Pass::new(target, from, reads, these));
+        for (made, target) in made.into_iter().zip(std::mem::take(&mut self.targets)) {
+            passes.push(match made {
+                Made::Scene(from, reads, these) => Pass::new(target, from, reads, these),
+                Made::Shadow(camera, casters, pipeline) => {
+                    Pass::shadow(target, camera, casters, pipeline)
+                }
+            });
         }
         Ok(super::RenderedTextures {
             passes,

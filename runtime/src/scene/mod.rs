@@ -72,12 +72,19 @@ impl Scene {
         for (slot, l) in lights.iter_mut().zip(&self.file.lights) {
             *slot = (l.position.into(), l.color.into());
         }
+        let mut light_world_to_clip = [Mat4::IDENTITY; 2];
+        for (light, m) in self.rendered.passes.iter().filter_map(|p| p.light_view()) {
+            if let Some(slot) = light_world_to_clip.get_mut(light as usize) {
+                *slot = m;
+            }
+        }
         uniforms::Frame {
             model_to_world: Mat4::IDENTITY,
             world_to_view: cam.world_to_view(),
             view_to_clip: cam.view_to_clip(t.width as f32 / t.height as f32),
             camera_position: cam.position.into(),
             lights,
+            light_world_to_clip,
             time: self.time,
             viewport: (t.width as f32, t.height as f32),
             material: Default::default(),
@@ -106,6 +113,8 @@ impl Scene {
                 .iter()
                 .zip(&r.pass_draws)
                 .map(|(p, shown)| match p.world_to_clip() {
+                    // A shadow map's casters are drawn depth-only: they sample nothing there.
+                    _ if p.light_view().is_some() => Vec::new(),
                     None => shown.clone(),
                     Some(m) => shown
                         .iter()
@@ -162,7 +171,7 @@ impl Scene {
             }
             for (pass, shown) in r.passes.iter_mut().zip(&r.pass_draws) {
                 if let Some(k) = shown.iter().position(|d| *d == i) {
-                    pass.draws[k].model_to_world = m;
+                    pass.set_model(k, m);
                 }
             }
         }

@@ -17,10 +17,10 @@ use std::sync::Arc;
 
 use glam::{DVec3, Mat4, Vec3, Vec4};
 
-use super::file::Rendered;
+use super::file::{Camera, Rendered};
 use crate::Gpu;
 use crate::error::Result;
-use crate::render::{self, Draw};
+use crate::render::{self, DepthDraw, DepthPipeline, Draw};
 use crate::texture::Texture;
 use crate::uniforms;
 
@@ -42,6 +42,9 @@ impl RenderTarget {
         let (width, height, layers) = match source {
             Rendered::CubeFrom { size, .. } => (*size, *size, 6),
             Rendered::View { size, .. } => (size.0, size.1, 1),
+            Rendered::DepthFrom { size, .. } => {
+                return RenderTarget::shadow_map(gpu, source, *size);
+            }
         };
         let kind = if layers == 6 {
             effectc_compiler::effect::TextureKind::Cube
@@ -117,11 +120,50 @@ impl RenderTarget {
         })
     }
 
-    /// `ball cube map 6 × 256²`, `view 320×240`.
+    /// A shadow map: a depth texture of `size`², drawn into as the depth attachment and sampled
+    /// with a comparison sampler.
+    fn shadow_map(gpu: &Gpu, source: &Rendered, size: u32) -> Result<RenderTarget> {
+        gpu.scoped("shadow map", "a rendered texture", || {
+            let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("shadow map"),
+                size: wgpu::Extent3d {
+                    width: size,
+                    height: size,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: render::SHADOW_FORMAT,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING
+                    | wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            });
+            let view = texture.create_view(&Default::default());
+            let depth = texture.create_view(&Default::default());
+            RenderTarget {
+                source: source.clone(),
+                texture: Arc::new(Texture {
+                    kind: effectc_compiler::effect::TextureKind::Depth2D,
+                    width: size,
+                    height: size,
+                    mip_levels: 1,
+                    bytes: size as usize * size as usize * 4,
+                    texture,
+                    view,
+                }),
+                faces: Vec::new(),
+                depth,
+            }
+        })
+    }
+
+    /// `ball cube map 6 × 256²`, `view 320×240`, `shadow map 1024²`.
     pub fn describe(&self) -> String {
         match &self.source {
             Rendered::CubeFrom { object, size, .. } => format!("{object} cube map 6 × {size}²"),
             Rendered::View { size, .. } => format!("view {}×{}", size.0, size.1),
+            Rendered::DepthFrom { size, .. } => format!("shadow map {size}²"),
         }
     }
 }
@@ -130,6 +172,7 @@ fn source_label(source: &Rendered) -> String {
     match source {
         Rendered::CubeFrom { object, .. } => format!("{object} cube map"),
         Rendered::View { .. } => "view".into(),
+        Rendered::DepthFrom { .. } => "shadow map".into(),
     }
 }
 
@@ -142,6 +185,11 @@ pub struct Pass {
     /// The passes whose textures the draws here sample.
     pub reads: BTreeSet<usize>,
     pub draws: Vec<Draw>,
+    /// A shadow map's casters, drawn depth-only, and its pipeline.
+    pub casters: Vec<DepthDraw>,
+    pub depth_pipeline: Option<Arc<DepthPipeline>>,
+    /// A view's or a shadow map's camera.
+    pub camera: Option<Camera>,
     /// The inputs it was last drawn with; `None` before it is first drawn.
     drawn_with: Option<Vec<u8>>,
 }
@@ -158,14 +206,51 @@ impl Pass {
             from,
             reads,
             draws,
+            casters: Vec::new(),
+            depth_pipeline: None,
+            camera: None,
             drawn_with: None,
         }
+    }
+
+    /// A shadow map's pass: its casters, drawn depth-only from `camera`.
+    pub fn shadow(
+        target: RenderTarget,
+        camera: Camera,
+        casters: Vec<DepthDraw>,
+        pipeline: Arc<DepthPipeline>,
+    ) -> Pass {
+        Pass {
+            casters,
+            depth_pipeline: Some(pipeline),
+            camera: Some(camera),
+            ..Pass::new(target, None, BTreeSet::new(), Vec::new())
+        }
+    }
+
+    /// Moves the `k`th object it shows (or casts) to `model_to_world`.
+    pub fn set_model(&mut self, k: usize, model_to_world: Mat4) {
+        if let Some(d) = self.draws.get_mut(k) {
+            d.model_to_world = model_to_world;
+        } else if let Some(c) = self.casters.get_mut(k) {
+            c.model_to_world = model_to_world;
+        }
+    }
+
+    /// A shadow map's light and the world-to-clip of its view, as effects read it (WebGPU's
+    /// depth range, not flipped).
+    pub fn light_view(&self) -> Option<(u32, Mat4)> {
+        let Rendered::DepthFrom { light, .. } = self.target.source else {
+            return None;
+        };
+        let c = self.camera?;
+        Some((light, c.view_to_clip(1.0) * c.world_to_view()))
     }
 
     fn depth(&self) -> u32 {
         match self.target.source {
             Rendered::CubeFrom { depth, .. } => depth,
-            Rendered::View { .. } => 0,
+            Rendered::View { .. } | Rendered::DepthFrom { .. } => 0,
         }
     }
 
@@ -177,6 +262,7 @@ impl Pass {
             Rendered::View { camera, size } => {
                 Some(camera.view_to_clip(size.0 as f32 / size.1 as f32) * camera.world_to_view())
             }
+            Rendered::DepthFrom { .. } => self.light_view().map(|(_, m)| m),
         }
     }
 }
@@ -302,6 +388,9 @@ fn inputs(pass: &Pass, centre: Option<Vec3>, state: &uniforms::Frame, clear: [f6
     if let Some(c) = centre {
         put(&mut out, &c.to_array());
     }
+    for c in &pass.casters {
+        put(&mut out, &c.model_to_world.to_cols_array());
+    }
     for d in &pass.draws {
         put(&mut out, &d.model_to_world.to_cols_array());
         let m = &d.material;
@@ -390,6 +479,11 @@ fn draw(
     clear: [f64; 4],
     (near, far): (f32, f32),
 ) -> Result<()> {
+    if let (Some(pipeline), Some((_, world_to_clip))) = (&pass.depth_pipeline, pass.light_view()) {
+        // Upside down as GL's rows run, as a view is: the map's first row is its bottom.
+        let flipped = Mat4::from_scale(Vec3::new(1.0, -1.0, 1.0)) * world_to_clip;
+        return pipeline.render(gpu, &pass.target.depth, &pass.casters, flipped);
+    }
     let views: Vec<(Mat4, Mat4, Vec3, (u32, u32))> = match &pass.target.source {
         Rendered::CubeFrom { size, .. } => {
             let centre = pass.from.map_or(Vec3::ZERO, |f| centres[f]);
@@ -407,6 +501,7 @@ fn draw(
             camera.position.into(),
             *size,
         )],
+        Rendered::DepthFrom { .. } => Vec::new(),
     };
     for (face, (world_to_view, view_to_clip, eye, size)) in views.into_iter().enumerate() {
         let mut face_state = *state;
