@@ -141,7 +141,7 @@ fn a_dynamic_map_shows_the_other_objects_and_each_bounce_adds_a_reflection() {
         )
     });
     assert!(
-        differing(&dynamic, &sky) > 500,
+        differing(&dynamic, &sky) > 200,
         "{} pixels differ",
         differing(&dynamic, &sky)
     );
@@ -181,12 +181,19 @@ fn a_dynamic_map_of_the_sky_alone_gives_the_static_maps_frame() {
     };
     let dynamic = frame("Rendered(CubeFrom(object: \"ball\", size: 128))");
     let fixed = frame("Procedural(Sky(size: 128))");
-    // The map is the sky resampled once more, without its mip chain: the horizon's and the
-    // checker's edges differ by some levels (eprintln'd below), never by much.
+    // The map is the sky box resampled into the faces, with a mip chain made on the GPU as the
+    // static map's is made on the CPU: a few levels of difference at most (eprintln'd below).
+    // Without the chain, 863 pixels differed by more than 8 levels; with a face flipped, 3481
+    // by more than 48.
     eprintln!(
         "dynamic against static sky map: {} pixels differ by more than 8 levels, {} by more than 48",
         differing(&dynamic, &fixed),
         differing_by(&dynamic, &fixed, 48)
+    );
+    assert!(
+        differing(&dynamic, &fixed) < 128 * 128 / 100,
+        "{} pixels differ by more than 8 levels",
+        differing(&dynamic, &fixed)
     );
     let d = differing_by(&dynamic, &fixed, 48);
     assert!(

@@ -10,12 +10,14 @@
 //!   [`Attachments`];
 //! - `draw.rs`: [`GpuMesh`] and [`Draw`], what one object binds;
 //! - `pass.rs`: [`render`], the render pass over the draws and the readback;
-//! - `depth.rs`: [`DepthPipeline`], depth-only drawing for shadow maps.
+//! - `depth.rs`: [`DepthPipeline`], depth-only drawing for shadow maps;
+//! - `mips.rs`: [`MipGenerator`], rendered textures' mip chains made on the GPU.
 //!
 //! This file holds [`Via`], the shader form wgpu is given.
 
 mod depth;
 mod draw;
+mod mips;
 mod pass;
 mod pipeline;
 mod samplers;
@@ -23,6 +25,7 @@ mod target;
 
 pub use depth::{DepthDraw, DepthPipeline, SHADOW_FORMAT};
 pub use draw::{Draw, GpuMesh};
+pub use mips::{MipGenerator, levels as mip_levels};
 pub use pass::{GL_FROM_WEBGPU_DEPTH, render, render_into};
 pub use pipeline::Pipeline;
 pub use samplers::Samplers;

@@ -20,8 +20,8 @@ use crate::effect::Effect;
 use crate::error::{Error, Result};
 use crate::mesh::MeshSource;
 use crate::render::{
-    Attachments, ColorFormat, DepthDraw, DepthPipeline, Draw, GpuMesh, Pipeline, Samplers, Target,
-    Via,
+    Attachments, ColorFormat, DepthDraw, DepthPipeline, Draw, GpuMesh, MipGenerator, Pipeline,
+    Samplers, Target, Via,
 };
 use crate::texture::Texture;
 use crate::uniforms::Uniforms;
@@ -174,6 +174,7 @@ impl Scene {
             samplers: Samplers::default(),
             targets: Vec::new(),
             depth_pipeline: None,
+            mip_generator: None,
             lights: file.lights.clone(),
             report: LoadReport::default(),
         };
@@ -328,6 +329,8 @@ struct Loader<'a> {
     targets: Vec<RenderTarget>,
     /// The shadow maps' depth-only pipeline, made for the first.
     depth_pipeline: Option<Arc<DepthPipeline>>,
+    /// The rendered textures' mip-chain pipeline, made for the first.
+    mip_generator: Option<Arc<MipGenerator>>,
     /// The scene's lights, where shadow maps look from.
     lights: Vec<super::file::Light>,
     report: LoadReport,
@@ -490,6 +493,15 @@ impl Loader<'_> {
         Ok((m, radius))
     }
 
+    fn mip_generator(&mut self) -> Result<Arc<MipGenerator>> {
+        if let Some(m) = &self.mip_generator {
+            return Ok(m.clone());
+        }
+        let m = Arc::new(MipGenerator::new(self.gpu)?);
+        self.mip_generator = Some(m.clone());
+        Ok(m)
+    }
+
     /// The index of the pass drawing a rendered texture, made on first use.
     fn rendered(&mut self, r: &Rendered) -> Result<usize> {
         if let Some(i) = self.targets.iter().position(|t| &t.source == r) {
@@ -614,7 +626,11 @@ impl Loader<'_> {
         }
         for (made, target) in made.into_iter().zip(std::mem::take(&mut self.targets)) {
             passes.push(match made {
-                Made::Scene(from, reads, these) => Pass::new(target, from, reads, these),
+                Made::Scene(from, reads, these) => {
+                    let mut pass = Pass::new(target, from, reads, these);
+                    pass.mips = Some(self.mip_generator()?);
+                    pass
+                }
                 Made::Shadow(camera, casters, pipeline) => {
                     Pass::shadow(target, camera, casters, pipeline)
                 }

@@ -20,7 +20,7 @@ use glam::{DVec3, Mat4, Vec3, Vec4};
 use super::file::{Camera, Rendered};
 use crate::Gpu;
 use crate::error::Result;
-use crate::render::{self, DepthDraw, DepthPipeline, Draw};
+use crate::render::{self, DepthDraw, DepthPipeline, Draw, MipGenerator};
 use crate::texture::Texture;
 use crate::uniforms;
 
@@ -34,7 +34,8 @@ pub struct RenderTarget {
 }
 
 impl RenderTarget {
-    /// Makes the texture of a rendered source: an sRGB cube map of `size`² faces, one level.
+    /// Makes the texture of a rendered source: an sRGB cube map of `size`² faces or a 2D texture,
+    /// with a full mip chain (made after each pass), or a shadow map.
     ///
     /// # Errors
     /// wgpu rejected the texture (too large for the device).
@@ -60,7 +61,7 @@ impl RenderTarget {
                     height,
                     depth_or_array_layers: layers,
                 },
-                mip_level_count: 1,
+                mip_level_count: render::mip_levels(width, height),
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
                 format: wgpu::TextureFormat::Rgba8UnormSrgb,
@@ -74,6 +75,7 @@ impl RenderTarget {
                         dimension: Some(wgpu::TextureViewDimension::D2),
                         base_array_layer: layer,
                         array_layer_count: Some(1),
+                        mip_level_count: Some(1),
                         ..Default::default()
                     })
                 })
@@ -109,8 +111,9 @@ impl RenderTarget {
                     kind,
                     width,
                     height,
-                    mip_levels: 1,
-                    bytes: width as usize * height as usize * 4 * layers as usize,
+                    mip_levels: render::mip_levels(width, height),
+                    // A chain adds a third of the base level.
+                    bytes: width as usize * height as usize * 4 * layers as usize * 4 / 3,
                     texture,
                     view,
                 }),
@@ -190,6 +193,8 @@ pub struct Pass {
     pub depth_pipeline: Option<Arc<DepthPipeline>>,
     /// A view's or a shadow map's camera.
     pub camera: Option<Camera>,
+    /// What makes a cube map's or a view's mip chain after it is drawn.
+    pub mips: Option<Arc<MipGenerator>>,
     /// The inputs it was last drawn with; `None` before it is first drawn.
     drawn_with: Option<Vec<u8>>,
 }
@@ -209,6 +214,7 @@ impl Pass {
             casters: Vec::new(),
             depth_pipeline: None,
             camera: None,
+            mips: None,
             drawn_with: None,
         }
     }
@@ -517,6 +523,9 @@ fn draw(
             &mut pass.draws,
             &face_state,
         )?;
+    }
+    if let Some(mips) = &pass.mips {
+        mips.generate(gpu, &pass.target.texture.texture)?;
     }
     Ok(())
 }
