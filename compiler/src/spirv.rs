@@ -49,6 +49,7 @@ pub fn read(bytes: &[u8], what: &str) -> Result<Read, Vec<Diagnostic>> {
     let mut module = rspirv::dr::load_words(&words).map_err(|e| invalid(e.to_string()))?;
     calls_resolve(&module).map_err(invalid)?;
     types_fit(&module).map_err(invalid)?;
+    coordinates_are_values(&module).map_err(invalid)?;
     let io_names = io_names(&module);
     split_combined(&mut module).map_err(|why| {
         vec![Diagnostic::error(
@@ -113,6 +114,67 @@ fn instructions_fit(words: &[u32]) -> Result<(), String> {
             ));
         }
         at += count;
+    }
+    Ok(())
+}
+
+/// Every image instruction's coordinate is a scalar or a vector: naga 30's frontend reaches
+/// `unreachable!` on any other (`front/spv/image.rs:79`, a pointer coordinate; found by the
+/// `spirv_effect` fuzz target, `tests/bad/fuzz_spirv_pointer_coordinate`).
+fn coordinates_are_values(module: &Module) -> Result<(), String> {
+    let type_op: BTreeMap<Word, Op> = module
+        .types_global_values
+        .iter()
+        .filter_map(|i| Some((i.result_id?, i.class.opcode)))
+        .collect();
+    let mut type_of: BTreeMap<Word, Word> = BTreeMap::new();
+    let instructions = module
+        .types_global_values
+        .iter()
+        .chain(module.functions.iter().flat_map(|f| {
+            f.parameters
+                .iter()
+                .chain(f.blocks.iter().flat_map(|b| &b.instructions))
+        }));
+    for i in instructions.clone() {
+        if let (Some(r), Some(t)) = (i.result_id, i.result_type) {
+            type_of.insert(r, t);
+        }
+    }
+    let samples = |op: Op| {
+        matches!(
+            op,
+            Op::ImageSampleImplicitLod
+                | Op::ImageSampleExplicitLod
+                | Op::ImageSampleDrefImplicitLod
+                | Op::ImageSampleDrefExplicitLod
+                | Op::ImageSampleProjImplicitLod
+                | Op::ImageSampleProjExplicitLod
+                | Op::ImageSampleProjDrefImplicitLod
+                | Op::ImageSampleProjDrefExplicitLod
+                | Op::ImageFetch
+                | Op::ImageGather
+                | Op::ImageDrefGather
+                | Op::ImageRead
+                | Op::ImageWrite
+                | Op::ImageQueryLod
+        )
+    };
+    for i in instructions.filter(|i| samples(i.class.opcode)) {
+        // The coordinate follows the (sampled) image in each of them.
+        let Some(coordinate) = id(i.operands.get(1)) else {
+            continue;
+        };
+        let ty = type_of.get(&coordinate).and_then(|t| type_op.get(t));
+        if !matches!(
+            ty,
+            Some(Op::TypeFloat | Op::TypeInt | Op::TypeVector) | None
+        ) {
+            return Err(format!(
+                "an {:?} takes %{coordinate} as its coordinate, which is no scalar or vector",
+                i.class.opcode
+            ));
+        }
     }
     Ok(())
 }
