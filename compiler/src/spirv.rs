@@ -175,8 +175,67 @@ fn coordinates_are_values(module: &Module) -> Result<(), String> {
                 i.class.opcode
             ));
         }
+        // An integer coordinate needs the 32-bit integer vector of the image's size declared:
+        // naga looks it up and `expect`s it (`front/spv/image.rs:93`; it declares only the float
+        // one itself; `tests/bad/fuzz_spirv_integer_coordinate`).
+        if let Some(missing) = integer_coordinate_type(module, &type_of, i, coordinate) {
+            return Err(format!(
+                "an {:?} takes the integer coordinate %{coordinate}, but the module declares no {missing}",
+                i.class.opcode
+            ));
+        }
     }
     Ok(())
+}
+
+/// For an image instruction with an integer coordinate: the 32-bit integer vector type of the
+/// image's coordinate size (`ivec2` for a 2D image), named, where the module lacks it.
+fn integer_coordinate_type(
+    module: &Module,
+    type_of: &BTreeMap<Word, Word>,
+    i: &Instruction,
+    coordinate: Word,
+) -> Option<String> {
+    let def = |id: Word| {
+        module
+            .types_global_values
+            .iter()
+            .find(|t| t.result_id == Some(id))
+    };
+    let literal = |t: &Instruction, at: usize| match t.operands.get(at) {
+        Some(Operand::LiteralBit32(v)) => Some(*v),
+        _ => None,
+    };
+    // The coordinate's component type.
+    let coordinate_ty = def(*type_of.get(&coordinate)?)?;
+    let component = match coordinate_ty.class.opcode {
+        Op::TypeVector => def(id(coordinate_ty.operands.first())?)?,
+        _ => coordinate_ty,
+    };
+    if component.class.opcode != Op::TypeInt {
+        return None;
+    }
+    let signed = literal(component, 1)?;
+    // The image's dimension, through a sampled image's type where there is one.
+    let mut image = def(*type_of.get(&id(i.operands.first())?)?)?;
+    if image.class.opcode == Op::TypeSampledImage {
+        image = def(id(image.operands.first())?)?;
+    }
+    let size = match image.operands.get(1) {
+        Some(Operand::Dim(rspirv::spirv::Dim::Dim2D)) => 2,
+        Some(Operand::Dim(rspirv::spirv::Dim::Dim3D | rspirv::spirv::Dim::DimCube)) => 3,
+        _ => return None,
+    };
+    let declared = module.types_global_values.iter().any(|v| {
+        v.class.opcode == Op::TypeVector
+            && literal(v, 1) == Some(size)
+            && id(v.operands.first()).and_then(def).is_some_and(|c| {
+                c.class.opcode == Op::TypeInt
+                    && literal(c, 0) == Some(32)
+                    && literal(c, 1) == Some(signed)
+            })
+    });
+    (!declared).then(|| format!("{}vec{size}", if signed == 1 { "i" } else { "u" }))
 }
 
 /// Every function call and entry point names a function the module defines. naga 30's frontend
