@@ -333,17 +333,7 @@ fn effect_rules(e: &Effect, loc: &Locator, diags: &mut Vec<Diagnostic>) {
     let mut by_unit: BTreeMap<u32, &str> = BTreeMap::new();
     for (name, t) in in_written_order(e, Some(loc)) {
         let key = format!("textures/{name}");
-        if let Some(f) = &t.feature
-            && !e.features.contains_key(crate::effect::feature_name(f))
-        {
-            diags.push(
-                Diagnostic::error(
-                    Code::UnknownFeature,
-                    format!("texture `{name}` names the unknown feature `{f}`"),
-                )
-                .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
-            );
-        }
+        unknown_feature(e, loc, ("texture", name, &key), &t.feature, diags);
         if t.unit >= MAX_UNITS {
             diags.push(
                 Diagnostic::error(
@@ -442,17 +432,29 @@ fn effect_rules(e: &Effect, loc: &Locator, diags: &mut Vec<Diagnostic>) {
     }
     for (name, u) in &e.uniforms {
         let key = format!("uniforms/{name}");
-        if let Some(f) = &u.feature
-            && !e.features.contains_key(crate::effect::feature_name(f))
-        {
-            diags.push(
-                Diagnostic::error(
-                    Code::UnknownFeature,
-                    format!("uniform `{name}` names the unknown feature `{f}`"),
-                )
-                .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
-            );
-        }
+        unknown_feature(e, loc, ("uniform", name, &key), &u.feature, diags);
+    }
+}
+
+/// E0150 where a texture's or a uniform's (`what`, its name and its effect-file key) `feature`
+/// is none of the effect's.
+fn unknown_feature(
+    e: &Effect,
+    loc: &Locator,
+    (what, name, key): (&str, &str, &str),
+    feature: &Option<String>,
+    diags: &mut Vec<Diagnostic>,
+) {
+    if let Some(f) = feature
+        && !e.features.contains_key(crate::effect::feature_name(f))
+    {
+        diags.push(
+            Diagnostic::error(
+                Code::UnknownFeature,
+                format!("{what} `{name}` names the unknown feature `{f}`"),
+            )
+            .with_primary(loc.value(&format!("{key}/feature")), "not in `features`"),
+        );
     }
 }
 

@@ -120,14 +120,17 @@ fn instructions_fit(words: &[u32]) -> Result<(), String> {
 
 /// Every image instruction's coordinate is a scalar or a vector: naga 30's frontend reaches
 /// `unreachable!` on any other (`front/spv/image.rs:79`, a pointer coordinate; found by the
-/// `spirv_effect` fuzz target, `tests/bad/fuzz_spirv_pointer_coordinate`).
+/// `spirv_effect` fuzz target, `tests/bad/fuzz_spirv_pointer_coordinate`). An integer coordinate
+/// needs the 32-bit integer vector of the image's size declared: naga looks it up and `expect`s
+/// it (`front/spv/image.rs:93`; it declares only the float one itself;
+/// `tests/bad/fuzz_spirv_integer_coordinate`).
 fn coordinates_are_values(module: &Module) -> Result<(), String> {
-    let type_op: BTreeMap<Word, Op> = module
+    // Types and constants by id; every value's type.
+    let defs: BTreeMap<Word, &Instruction> = module
         .types_global_values
         .iter()
-        .filter_map(|i| Some((i.result_id?, i.class.opcode)))
+        .filter_map(|i| Some((i.result_id?, i)))
         .collect();
-    let mut type_of: BTreeMap<Word, Word> = BTreeMap::new();
     let instructions = module
         .types_global_values
         .iter()
@@ -136,11 +139,21 @@ fn coordinates_are_values(module: &Module) -> Result<(), String> {
                 .iter()
                 .chain(f.blocks.iter().flat_map(|b| &b.instructions))
         }));
-    for i in instructions.clone() {
-        if let (Some(r), Some(t)) = (i.result_id, i.result_type) {
-            type_of.insert(r, t);
-        }
-    }
+    let type_of: BTreeMap<Word, &Instruction> = instructions
+        .clone()
+        .filter_map(|i| Some((i.result_id?, *defs.get(&i.result_type?)?)))
+        .collect();
+    // The 32-bit integer vectors declared: (size, signedness).
+    let int_vectors: BTreeSet<(u32, u32)> = module
+        .types_global_values
+        .iter()
+        .filter(|v| v.class.opcode == Op::TypeVector)
+        .filter_map(|v| {
+            let c = defs.get(&id(v.operands.first())?)?;
+            (c.class.opcode == Op::TypeInt && literal(c, 0) == Some(32))
+                .then_some((literal(v, 1)?, literal(c, 1)?))
+        })
+        .collect();
     let samples = |op: Op| {
         matches!(
             op,
@@ -165,77 +178,55 @@ fn coordinates_are_values(module: &Module) -> Result<(), String> {
         let Some(coordinate) = id(i.operands.get(1)) else {
             continue;
         };
-        let ty = type_of.get(&coordinate).and_then(|t| type_op.get(t));
+        let Some(ty) = type_of.get(&coordinate) else {
+            continue;
+        };
         if !matches!(
-            ty,
-            Some(Op::TypeFloat | Op::TypeInt | Op::TypeVector) | None
+            ty.class.opcode,
+            Op::TypeFloat | Op::TypeInt | Op::TypeVector
         ) {
             return Err(format!(
                 "an {:?} takes %{coordinate} as its coordinate, which is no scalar or vector",
                 i.class.opcode
             ));
         }
-        // An integer coordinate needs the 32-bit integer vector of the image's size declared:
-        // naga looks it up and `expect`s it (`front/spv/image.rs:93`; it declares only the float
-        // one itself; `tests/bad/fuzz_spirv_integer_coordinate`).
-        if let Some(missing) = integer_coordinate_type(module, &type_of, i, coordinate) {
+        // An integer coordinate's signedness, and the image's coordinate size.
+        let component = match ty.class.opcode {
+            Op::TypeVector => id(ty.operands.first()).and_then(|c| defs.get(&c).copied()),
+            _ => Some(*ty),
+        };
+        let Some(signed) = component
+            .filter(|c| c.class.opcode == Op::TypeInt)
+            .and_then(|c| literal(c, 1))
+        else {
+            continue;
+        };
+        let mut image = id(i.operands.first()).and_then(|im| type_of.get(&im).copied());
+        if let Some(sampled) = image.filter(|t| t.class.opcode == Op::TypeSampledImage) {
+            image = id(sampled.operands.first()).and_then(|t| defs.get(&t).copied());
+        }
+        let size = match image.and_then(|t| t.operands.get(1)) {
+            Some(Operand::Dim(rspirv::spirv::Dim::Dim2D)) => 2,
+            Some(Operand::Dim(rspirv::spirv::Dim::Dim3D | rspirv::spirv::Dim::DimCube)) => 3,
+            _ => continue,
+        };
+        if !int_vectors.contains(&(size, signed)) {
             return Err(format!(
-                "an {:?} takes the integer coordinate %{coordinate}, but the module declares no {missing}",
-                i.class.opcode
+                "an {:?} takes the integer coordinate %{coordinate}, but the module declares no {}vec{size}",
+                i.class.opcode,
+                if signed == 1 { "i" } else { "u" }
             ));
         }
     }
     Ok(())
 }
 
-/// For an image instruction with an integer coordinate: the 32-bit integer vector type of the
-/// image's coordinate size (`ivec2` for a 2D image), named, where the module lacks it.
-fn integer_coordinate_type(
-    module: &Module,
-    type_of: &BTreeMap<Word, Word>,
-    i: &Instruction,
-    coordinate: Word,
-) -> Option<String> {
-    let def = |id: Word| {
-        module
-            .types_global_values
-            .iter()
-            .find(|t| t.result_id == Some(id))
-    };
-    let literal = |t: &Instruction, at: usize| match t.operands.get(at) {
+/// A literal word operand.
+fn literal(i: &Instruction, at: usize) -> Option<u32> {
+    match i.operands.get(at) {
         Some(Operand::LiteralBit32(v)) => Some(*v),
         _ => None,
-    };
-    // The coordinate's component type.
-    let coordinate_ty = def(*type_of.get(&coordinate)?)?;
-    let component = match coordinate_ty.class.opcode {
-        Op::TypeVector => def(id(coordinate_ty.operands.first())?)?,
-        _ => coordinate_ty,
-    };
-    if component.class.opcode != Op::TypeInt {
-        return None;
     }
-    let signed = literal(component, 1)?;
-    // The image's dimension, through a sampled image's type where there is one.
-    let mut image = def(*type_of.get(&id(i.operands.first())?)?)?;
-    if image.class.opcode == Op::TypeSampledImage {
-        image = def(id(image.operands.first())?)?;
-    }
-    let size = match image.operands.get(1) {
-        Some(Operand::Dim(rspirv::spirv::Dim::Dim2D)) => 2,
-        Some(Operand::Dim(rspirv::spirv::Dim::Dim3D | rspirv::spirv::Dim::DimCube)) => 3,
-        _ => return None,
-    };
-    let declared = module.types_global_values.iter().any(|v| {
-        v.class.opcode == Op::TypeVector
-            && literal(v, 1) == Some(size)
-            && id(v.operands.first()).and_then(def).is_some_and(|c| {
-                c.class.opcode == Op::TypeInt
-                    && literal(c, 0) == Some(32)
-                    && literal(c, 1) == Some(signed)
-            })
-    });
-    (!declared).then(|| format!("{}vec{size}", if signed == 1 { "i" } else { "u" }))
 }
 
 /// Every function call and entry point names a function the module defines. naga 30's frontend
@@ -287,16 +278,13 @@ fn types_fit(module: &Module) -> Result<(), String> {
         let Some(result) = i.result_id else { continue };
         let bound = match i.class.opcode {
             Op::Constant => {
-                if let Some(Operand::LiteralBit32(v)) = i.operands.first() {
-                    constant.insert(result, u64::from(*v));
+                if let Some(v) = literal(i, 0) {
+                    constant.insert(result, u64::from(v));
                 }
                 continue;
             }
             Op::TypeVector | Op::TypeMatrix => {
-                let count = match i.operands.get(1) {
-                    Some(Operand::LiteralBit32(n)) => u64::from(*n),
-                    _ => 4,
-                };
+                let count = literal(i, 1).map_or(4, u64::from);
                 of(&size, i.operands.first())
                     .saturating_mul(2)
                     .saturating_mul(count)
@@ -310,12 +298,10 @@ fn types_fit(module: &Module) -> Result<(), String> {
                     .saturating_mul(len)
             }
             Op::TypeRuntimeArray => of(&size, i.operands.first()).saturating_mul(2),
-            Op::TypeInt | Op::TypeFloat => match i.operands.first() {
-                Some(Operand::LiteralBit32(w)) if [8, 16, 32, 64].contains(w) => u64::from(*w / 8),
-                Some(Operand::LiteralBit32(w)) => {
-                    return Err(format!("the scalar type %{result} is {w} bits wide"));
-                }
-                _ => 8,
+            Op::TypeInt | Op::TypeFloat => match literal(i, 0) {
+                Some(w) if [8, 16, 32, 64].contains(&w) => u64::from(w / 8),
+                Some(w) => return Err(format!("the scalar type %{result} is {w} bits wide")),
+                None => 8,
             },
             Op::TypeStruct => i
                 .operands

@@ -21,15 +21,28 @@ fn variant(dir: &Path, edit: impl Fn(&str) -> String) -> PathBuf {
     let text = std::fs::read_to_string(passes_scene("mirror_balls")).expect("scene");
     let effects = at_root().join("effects");
     let text = edit(&text).replace("\"../../", &format!("\"{}/", effects.display()));
-    let path = dir.join("variant.ron");
-    std::fs::write(&path, text).expect("write");
-    path
+    write_scene(dir, "variant.ron", &text)
 }
 
 fn outside() -> scene::Options {
     scene::Options {
         allow_outside: true,
         ..Default::default()
+    }
+}
+
+/// Writes a scene's text into `dir` as `name`; its path.
+fn write_scene(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, text).expect("write");
+    path
+}
+
+/// As [`outside`], into an RGBA32F frame, where a NaN would show.
+fn float_outside() -> scene::Options {
+    scene::Options {
+        format: effectc_runtime::ColorFormat::Float32,
+        ..outside()
     }
 }
 
@@ -175,8 +188,7 @@ fn a_dynamic_map_of_the_sky_alone_gives_the_static_maps_frame() {
             )"#,
             e = effects.display()
         );
-        let path = dir.path().join("sky.ron");
-        std::fs::write(&path, text).expect("write");
+        let path = write_scene(dir.path(), "sky.ron", &text);
         load(gpu, &path, &outside()).render(gpu).expect("frame")
     };
     let dynamic = frame("Rendered(CubeFrom(object: \"ball\", size: 128))");
@@ -222,8 +234,7 @@ fn a_view_is_drawn_the_right_way_up_and_only_while_seen() {
         )"#,
         e = effects.display()
     );
-    let path = dir.path().join("monitor.ron");
-    std::fs::write(&path, text).expect("write");
+    let path = write_scene(dir.path(), "monitor.ron", &text);
     let mut s = load(gpu, &path, &outside());
     let frame = s.render(gpu).expect("frame");
     assert_eq!(s.passes_drawn(), ["view 64×64"]);
@@ -292,11 +303,7 @@ fn a_cube_map_of_an_unknown_object_or_of_itself_is_refused() {
 fn stability_facing_mirrors_converge_and_stay_finite_at_every_depth() {
     let Some(gpu) = gpu() else { return };
     let dir = tempfile::tempdir().expect("temp dir");
-    let float = scene::Options {
-        allow_outside: true,
-        format: effectc_runtime::ColorFormat::Float32,
-        ..Default::default()
-    };
+    let float = float_outside();
     let mut frames = Vec::new();
     for depth in 0..=effectc_runtime::scene::MAX_DEPTH {
         let path = variant(dir.path(), |t| {
@@ -361,8 +368,7 @@ fn stability_an_object_on_a_cube_face_edge_and_corner_leaves_no_hole() {
             )"#,
             e = effects.display()
         );
-        let path = dir.path().join("edge.ron");
-        std::fs::write(&path, text).expect("write");
+        let path = write_scene(dir.path(), "edge.ron", &text);
         let frame = load(gpu, &path, &outside()).render(gpu).expect("frame");
         // The clear colour is magenta, which neither the sky nor the box has.
         let holes = frame
@@ -400,14 +406,10 @@ fn stability_an_object_inside_a_maps_near_plane_is_clipped() {
             )"#,
             e = effects.display()
         );
-        let path = dir.path().join("near.ron");
-        std::fs::write(&path, text).expect("write");
-        let float = scene::Options {
-            allow_outside: true,
-            format: effectc_runtime::ColorFormat::Float32,
-            ..Default::default()
-        };
-        load(gpu, &path, &float).render(gpu).expect("frame")
+        let path = write_scene(dir.path(), "near.ron", &text);
+        load(gpu, &path, &float_outside())
+            .render(gpu)
+            .expect("frame")
     };
     // A box of 0.04 around the centre: inside the ball (hidden in the frame) and inside the
     // map's near plane at 0.1 (clipped out of every face).
@@ -446,9 +448,7 @@ fn shadow_variant(dir: &Path, unit1: &str, light: &str, box_too: bool) -> PathBu
         let end = text[start..].find("        ),\n").expect("its end") + start + 11;
         text.replace_range(start..end, "");
     }
-    let path = dir.join("shadow.ron");
-    std::fs::write(&path, text).expect("write");
-    path
+    write_scene(dir, "shadow.ron", &text)
 }
 
 /// A depth texture at the far plane everywhere: nothing in shadow.

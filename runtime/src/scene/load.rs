@@ -546,42 +546,22 @@ impl Loader<'_> {
         // The objects drawn into a map sample the same rendered textures as in the frame.
         let sources: Vec<Rendered> = self.targets.iter().map(|t| t.source.clone()).collect();
         let mut made = Vec::new();
+        let frame = FrameObjects {
+            kept,
+            draws,
+            samples: &samples,
+        };
         for (index, source) in sources.iter().enumerate() {
-            // A cube map shows all but the object it is rendered from (with `exclude_self`); a
-            // view all but the objects that sample it.
-            if let Rendered::DepthFrom { .. } = source {
-                let Some(camera) = source.camera(&self.lights) else {
-                    return Err(Error::Invalid {
-                        message: "a shadow map names a light the scene does not have".into(),
-                    });
-                };
-                let pipeline = match &self.depth_pipeline {
-                    Some(p) => p.clone(),
-                    None => {
-                        let p = Arc::new(DepthPipeline::new(self.gpu)?);
-                        self.depth_pipeline = Some(p.clone());
-                        p
-                    }
-                };
-                // Every object but a sky box casts.
-                let mut casters = Vec::new();
-                let mut shown = Vec::new();
-                for (i, o) in kept.iter().enumerate() {
-                    if spheres[i].is_none() {
-                        continue;
-                    }
-                    let (mesh, _) = self.mesh(o)?;
-                    let mut c = pipeline.draw(self.gpu, mesh, &o.name)?;
-                    c.model_to_world = draws[i].model_to_world;
-                    casters.push(c);
-                    shown.push(i);
-                }
-                pass_draws.push(shown);
-                made.push(Made::Shadow(camera, casters, pipeline));
-                continue;
-            }
-            let (from, face, mirrored) = match source {
-                Rendered::CubeFrom { object, size, .. } => {
+            // Cube maps and views both draw mirrored: GL's cube faces are left-handed, and a
+            // view is drawn upside down (GL's rows).
+            let (pass, shown) = match source {
+                Rendered::DepthFrom { .. } => self.shadow_pass(source, &frame, &spheres)?,
+                Rendered::CubeFrom {
+                    object,
+                    size,
+                    exclude_self,
+                    ..
+                } => {
                     let Some(from) = kept.iter().position(|o| &o.name == object) else {
                         return Err(Error::Invalid {
                             message: format!(
@@ -589,34 +569,18 @@ impl Loader<'_> {
                             ),
                         });
                     };
-                    (Some(from), Target::new(*size, *size), true)
+                    // All but the object it is rendered from, with `exclude_self`.
+                    let shows = |i: usize| !(*exclude_self && i == from);
+                    self.scene_pass(Some(from), Target::new(*size, *size), &frame, shows)?
                 }
-                // Both mirrored: GL's cube faces are left-handed, and a view is drawn upside
-                // down (GL's rows).
-                Rendered::View { size, .. } => (None, Target::new(size.0, size.1), true),
-                Rendered::DepthFrom { .. } => continue,
-            };
-            let shown_in = |i: usize| match source {
-                Rendered::CubeFrom { exclude_self, .. } => !(*exclude_self && Some(i) == from),
-                Rendered::View { .. } | Rendered::DepthFrom { .. } => !samples[i].contains(&index),
-            };
-            let mut shown = Vec::new();
-            let mut these = Vec::new();
-            let mut reads = BTreeSet::new();
-            for (i, o) in kept.iter().enumerate() {
-                if !shown_in(i) {
-                    continue;
+                // All but the objects that sample it.
+                Rendered::View { size, .. } => {
+                    let shows = |i: usize| !samples[i].contains(&index);
+                    self.scene_pass(None, Target::new(size.0, size.1), &frame, shows)?
                 }
-                let mut d = self
-                    .object(o, face, mirrored)
-                    .map_err(|e| e.in_object(&o.name))?;
-                d.model_to_world = draws[i].model_to_world;
-                these.push(d);
-                shown.push(i);
-                reads.extend(samples[i].iter().copied());
-            }
+            };
             pass_draws.push(shown);
-            made.push(Made::Scene(from, reads, these));
+            made.push(pass);
         }
         if self.targets.len() != sources.len() {
             return Err(Error::Invalid {
@@ -644,4 +608,72 @@ impl Loader<'_> {
             pass_draws,
         })
     }
+
+    /// A cube map's or a view's pass: the objects it `shows` drawn into a `face`-sized target
+    /// with mirrored pipelines, and the passes their textures read. Also the frame draws shown.
+    fn scene_pass(
+        &mut self,
+        from: Option<usize>,
+        face: Target,
+        frame: &FrameObjects,
+        shows: impl Fn(usize) -> bool,
+    ) -> Result<(Made, Vec<usize>)> {
+        let mut shown = Vec::new();
+        let mut these = Vec::new();
+        let mut reads = BTreeSet::new();
+        for (i, o) in frame.kept.iter().enumerate().filter(|(i, _)| shows(*i)) {
+            let mut d = self
+                .object(o, face, true)
+                .map_err(|e| e.in_object(&o.name))?;
+            d.model_to_world = frame.draws[i].model_to_world;
+            these.push(d);
+            shown.push(i);
+            reads.extend(frame.samples[i].iter().copied());
+        }
+        Ok((Made::Scene(from, reads, these), shown))
+    }
+
+    /// A shadow map's pass: every object but a sky box (`spheres[i]` is `None` for one) cast
+    /// depth-only from the light's camera. Also the frame draws cast.
+    fn shadow_pass(
+        &mut self,
+        source: &Rendered,
+        frame: &FrameObjects,
+        spheres: &[Option<Sphere>],
+    ) -> Result<(Made, Vec<usize>)> {
+        let Some(camera) = source.camera(&self.lights) else {
+            return Err(Error::Invalid {
+                message: "a shadow map names a light the scene does not have".into(),
+            });
+        };
+        let pipeline = match &self.depth_pipeline {
+            Some(p) => p.clone(),
+            None => {
+                let p = Arc::new(DepthPipeline::new(self.gpu)?);
+                self.depth_pipeline = Some(p.clone());
+                p
+            }
+        };
+        let mut casters = Vec::new();
+        let mut shown = Vec::new();
+        for (i, o) in frame.kept.iter().enumerate() {
+            if spheres[i].is_none() {
+                continue;
+            }
+            let (mesh, _) = self.mesh(o)?;
+            let mut c = pipeline.draw(self.gpu, mesh, &o.name)?;
+            c.model_to_world = frame.draws[i].model_to_world;
+            casters.push(c);
+            shown.push(i);
+        }
+        Ok((Made::Shadow(camera, casters, pipeline), shown))
+    }
+}
+
+/// The frame's objects as `Loader::passes` reads them: each kept object, its frame draw and the
+/// passes it samples, by index.
+struct FrameObjects<'f> {
+    kept: &'f [&'f Object],
+    draws: &'f [Draw],
+    samples: &'f [BTreeSet<usize>],
 }

@@ -191,7 +191,7 @@ pub struct Pass {
     /// A shadow map's casters, drawn depth-only, and its pipeline.
     pub casters: Vec<DepthDraw>,
     pub depth_pipeline: Option<Arc<DepthPipeline>>,
-    /// A view's or a shadow map's camera.
+    /// A shadow map's camera, at its light (a view keeps its own in its source).
     pub camera: Option<Camera>,
     /// What makes a cube map's or a view's mip chain after it is drawn.
     pub mips: Option<Arc<MipGenerator>>,
