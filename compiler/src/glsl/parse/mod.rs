@@ -23,6 +23,7 @@ use crate::confine::{Root, Violation};
 use crate::diag::{Code, Diagnostic, FileId, Sources, Span};
 use crate::limits;
 
+mod direct;
 mod limits_pass;
 mod version;
 
@@ -124,12 +125,25 @@ impl FileSystem for TrackedFs {
     }
 }
 
-/// Preprocesses and parses one stage.
+/// Preprocesses and parses one stage (directly, where preprocessing could change nothing).
 ///
 /// # Errors
 /// A missing or unreadable file, a preprocessor error, a syntax error, or a limit exceeded; each
 /// with its position where there is one.
 pub fn parse(
+    input: Input<'_>,
+    defines: &[String],
+    sources: &mut Sources,
+    root: Option<&Root>,
+) -> Result<Parsed, Diagnostic> {
+    match direct::parse(&input, defines, sources, root) {
+        Some(parsed) => Ok(parsed),
+        None => preprocess_and_parse(input, defines, sources, root),
+    }
+}
+
+/// The full path: glsl-lang's preprocessor, then its parser.
+fn preprocess_and_parse(
     input: Input<'_>,
     defines: &[String],
     sources: &mut Sources,
