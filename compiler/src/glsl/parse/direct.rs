@@ -181,8 +181,13 @@ mod tests {
             let Some(fast) = super::parse(&Input::File(path), &[], &mut a, None) else {
                 continue;
             };
-            let full = preprocess_and_parse(Input::File(path), &[], &mut b, None)
-                .unwrap_or_else(|_| panic!("{} parses directly but not fully", path.display()));
+            let full = preprocess_and_parse(Input::File(path), &[], &mut b, None);
+            assert!(
+                full.is_ok(),
+                "{} parses directly but not fully",
+                path.display()
+            );
+            let Ok(full) = full else { continue };
             direct += 1;
             assert_eq!(
                 format!("{:?}", fast.unit),
