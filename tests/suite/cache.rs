@@ -50,18 +50,18 @@ fn an_unchanged_library_is_not_compiled_again() {
     let dir = tempfile::tempdir().expect("temp dir");
     let (code, err) = compile_into(dir.path(), &[]);
     assert_eq!(code, 0, "{err}");
-    assert!(err.contains("12 of 12 compiled\n"), "{err}");
+    assert!(err.contains("13 of 13 compiled\n"), "{err}");
     let first = outputs(dir.path());
     let (_, err) = compile_into(dir.path(), &[]);
     assert!(
-        err.contains("12 of 12 compiled (12 unchanged, not compiled again)"),
+        err.contains("13 of 13 compiled (13 unchanged, not compiled again)"),
         "{err}"
     );
 
     // An edited output is detected and rebuilt.
     std::fs::write(dir.path().join("texture.frag.wgsl"), "garbage").expect("write");
     let (_, err) = compile_into(dir.path(), &[]);
-    assert!(err.contains("(11 unchanged"), "{err}");
+    assert!(err.contains("(12 unchanged"), "{err}");
     // A corrupted cache entry too.
     let cache = dir.path().join(effectc_compiler::cache::CACHE_DIR);
     let entry = std::fs::read_dir(&cache)
@@ -72,7 +72,7 @@ fn an_unchanged_library_is_not_compiled_again() {
         .path();
     std::fs::write(&entry, "not a manifest (").expect("write");
     let (_, err) = compile_into(dir.path(), &[]);
-    assert!(err.contains("(11 unchanged"), "{err}");
+    assert!(err.contains("(12 unchanged"), "{err}");
     assert_eq!(
         outputs(dir.path()),
         first,
@@ -91,11 +91,11 @@ fn an_unchanged_library_is_not_compiled_again() {
         )
         .expect("write");
         let (_, err) = compile_into(dir.path(), &[]);
-        assert!(err.contains("(11 unchanged"), "{err}");
+        assert!(err.contains("(12 unchanged"), "{err}");
     }
     // --force compiles everything; --sync writes the same files, synced.
     let (_, err) = compile_into(dir.path(), &["--force"]);
-    assert!(err.contains("12 of 12 compiled\n"), "{err}");
+    assert!(err.contains("13 of 13 compiled\n"), "{err}");
     let listing = |d: &Path| {
         let mut names: Vec<_> = std::fs::read_dir(d)
             .expect("list")
@@ -106,7 +106,7 @@ fn an_unchanged_library_is_not_compiled_again() {
     };
     let before = listing(dir.path());
     let (_, err) = compile_into(dir.path(), &["--force", "--sync"]);
-    assert!(err.contains("12 of 12 compiled\n"), "{err}");
+    assert!(err.contains("13 of 13 compiled\n"), "{err}");
     assert_eq!(listing(dir.path()), before);
 }
 
@@ -264,7 +264,7 @@ fn concurrent_compiles_into_one_folder_never_corrupt_it() {
     }
     // The cache the racing writers left is consistent.
     let (_, err) = compile_into(dir.path(), &[]);
-    assert!(err.contains("(12 unchanged"), "{err}");
+    assert!(err.contains("(13 unchanged"), "{err}");
 }
 
 fn walk(dir: &Path) -> Vec<String> {

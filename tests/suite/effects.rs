@@ -19,11 +19,12 @@ pub fn library() -> Vec<PathBuf> {
     effects
 }
 
-const LIBRARY: [&str; 12] = [
+const LIBRARY: [&str; 13] = [
     "bump_map",
     "cube_envmap",
     "cube_envmap_perpixel",
     "gloss_map",
+    "light_map",
     "multitexture",
     "multitexture_light",
     "skybox",
@@ -35,7 +36,7 @@ const LIBRARY: [&str; 12] = [
 ];
 
 #[test]
-fn the_library_has_the_twelve_effects() {
+fn the_library_has_the_thirteen_effects() {
     let names: Vec<String> = library()
         .iter()
         .filter_map(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))

@@ -519,3 +519,59 @@ fn stability_a_grazing_light_gives_no_shadow_acne() {
         "{acne} pixels of the ground shadow themselves at a grazing light"
     );
 }
+
+#[test]
+fn light_maps_are_baked_once_and_hold_the_lamps_light() {
+    let Some(gpu) = gpu() else { return };
+    let mut s = load(gpu, &passes_scene("light_room"), &Default::default());
+    assert_eq!(
+        s.report.passes,
+        [
+            "floor light map 128²",
+            "back wall light map 128²",
+            "left wall light map 128²",
+            "right wall light map 128²",
+            "box light map 192²"
+        ]
+    );
+    let mut counts = Vec::new();
+    let mut frames = Vec::new();
+    for i in 0..3 {
+        s.set_time(i as f32);
+        frames.push(s.render(gpu).expect("frame"));
+        counts.push(s.passes_drawn().len());
+    }
+    // Nothing moves: baked on the first frame, kept after.
+    assert_eq!(counts, [5, 0, 0]);
+    assert_eq!(frames[0].to_rgba8(), frames[2].to_rgba8());
+
+    // The lamps' light is in the maps: moved, the room is lit differently; and every map
+    // gets its own light (a white map would show the base textures as they are).
+    let dir = tempfile::tempdir().expect("temp dir");
+    let text = std::fs::read_to_string(passes_scene("light_room")).expect("scene");
+    let effects = at_root().join("effects");
+    let frame = |edit: &dyn Fn(&str) -> String| {
+        let text = edit(&text).replace("\"../../", &format!("\"{}/", effects.display()));
+        let path = write_scene(dir.path(), "room.ron", &text);
+        load(gpu, &path, &outside()).render(gpu).expect("frame")
+    };
+    let moved = frame(&|t| t.replace("(position: (-1.2, 2.4, 0.8)", "(position: (1.2, 2.4, 0.8)"));
+    assert!(
+        differing(&frames[0], &moved) > 2000,
+        "{} pixels differ",
+        differing(&frames[0], &moved)
+    );
+    let white = frame(&|t| {
+        let mut out = String::new();
+        for line in t.lines() {
+            if line.trim_start().starts_with("1: Rendered(LightMap(") {
+                out.push_str("                1: Procedural(Checker(size: 4, squares: 1, a: (1.0, 1.0, 1.0), b: (1.0, 1.0, 1.0))),\n");
+            } else {
+                out.push_str(line);
+                out.push('\n');
+            }
+        }
+        out
+    });
+    assert!(differing(&frames[0], &white) > 10_000);
+}

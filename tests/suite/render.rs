@@ -365,7 +365,7 @@ fn effectc_render_writes_the_showcase_png() {
     ]);
     assert_eq!(code, 0, "{err}");
     assert!(
-        out.contains("3 of 12 effects loaded: skybox, cube_envmap_perpixel, multitexture"),
+        out.contains("3 of 13 effects loaded: skybox, cube_envmap_perpixel, multitexture"),
         "{out}"
     );
     // The sky cube is made once for the skybox and the ball, which also share a sampler; the
@@ -541,7 +541,7 @@ fn a_broken_effect_the_scene_does_not_use_does_not_stop_it() {
         &png.to_string_lossy(),
     ]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("1 of 12 effects loaded: texture"), "{out}");
+    assert!(out.contains("1 of 13 effects loaded: texture"), "{out}");
     let (code, _, err) = effectc(&[
         "render",
         "--strict",
@@ -587,7 +587,7 @@ fn binding_a_gloss_map_selects_the_gloss_variant() {
     ]);
     assert_eq!(code, 0, "{err}");
     assert!(
-        out.contains("1 of 12 effects loaded: gloss_map[GLOSS], gloss_map"),
+        out.contains("1 of 13 effects loaded: gloss_map[GLOSS], gloss_map"),
         "{out}"
     );
 }

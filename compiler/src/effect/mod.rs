@@ -558,10 +558,11 @@ pub enum AttributeSemantic {
     Position,
     Normal,
     TexCoord,
+    /// The mesh's second set: its light-map layout (its first set where it has none).
     TexCoord1,
     Tangent,
     Color,
-    /// GL's `gl_MultiTexCoord2`–`7` (the mesh's one set of coordinates, as for TexCoord1).
+    /// GL's `gl_MultiTexCoord2`–`7` (the mesh's first set of coordinates).
     TexCoord2,
     TexCoord3,
     TexCoord4,

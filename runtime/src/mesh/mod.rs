@@ -30,6 +30,10 @@ pub struct Mesh {
     pub positions: Vec<Vec3>,
     pub normals: Option<Vec<Vec3>>,
     pub texcoords: Option<Vec<Vec2>>,
+    /// A second coordinate set (`TexCoord1`) where no two triangles share a point: the light-map
+    /// layout. The built-in shapes lay their faces out in [0, 1]² with gutters between them; a
+    /// mesh without one reads `texcoords` there.
+    pub texcoords1: Option<Vec<Vec2>>,
     /// xyz the tangent along +u, w the handedness of (normal, tangent, bitangent along +v).
     pub tangents: Option<Vec<Vec4>>,
     pub indices: Vec<u32>,
@@ -134,7 +138,8 @@ impl MeshSource {
                     (Vec3::Z, Vec3::X, Vec3::Y),
                     (Vec3::NEG_Z, Vec3::NEG_X, Vec3::Y),
                 ];
-                for (n, u, v) in faces {
+                for (i, (n, u, v)) in faces.into_iter().enumerate() {
+                    b.chart = Chart::cell(i as u32 % 3, i as u32 / 3, (3, 2));
                     b.quad(
                         [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(s, t)| {
                             let p = (n + u * (2.0 * s - 1.0) + v * (2.0 * t - 1.0)) * h;
@@ -152,6 +157,7 @@ impl MeshSource {
                 check(repeat, "repeat")?;
                 check_n(segments, 1, "segments")?;
                 let h = size * 0.5;
+                b.chart.repeat = repeat;
                 b.grid(segments, segments, |s, t| {
                     (
                         Vec3::new((2.0 * s - 1.0) * h, (2.0 * t - 1.0) * h, 0.0),
@@ -187,6 +193,7 @@ impl MeshSource {
                 check(radius, "radius")?;
                 check(height, "height")?;
                 check_n(segments, 3, "segments")?;
+                b.chart = Chart::SIDES;
                 b.grid(segments, 1, |u, v| {
                     let phi = u * TAU - PI;
                     let n = Vec3::new(phi.cos(), phi.sin(), 0.0);
@@ -221,6 +228,7 @@ impl MeshSource {
                 check(radius, "radius")?;
                 check(height, "height")?;
                 // Six flat sides, each its own quad so that normals stay flat.
+                b.chart = Chart::SIDES;
                 for i in 0..6 {
                     let (u0, u1) = (i as f32 / 6.0, (i + 1) as f32 / 6.0);
                     let at = |u: f32| {
@@ -252,6 +260,53 @@ fn one_segment() -> u32 {
 #[derive(Default)]
 struct Builder {
     mesh: Mesh,
+    /// Where the faces pushed now go in the light-map layout.
+    chart: Chart,
+}
+
+/// A rectangle of the light-map layout ([`Mesh::texcoords1`]) that a face's texture
+/// coordinates, divided by `repeat`, are mapped into.
+#[derive(Clone, Copy)]
+struct Chart {
+    origin: Vec2,
+    size: Vec2,
+    repeat: f32,
+}
+
+impl Default for Chart {
+    fn default() -> Chart {
+        Chart {
+            origin: Vec2::ZERO,
+            size: Vec2::ONE,
+            repeat: 1.0,
+        }
+    }
+}
+
+impl Chart {
+    /// Gutter around each cell, as a share of the layout: texels a light map's filtering and
+    /// its dilation may fill without reaching another face.
+    const GUTTER: f32 = 1.0 / 64.0;
+    /// A round shape's sides: the upper two thirds (its caps share the third below).
+    const SIDES: Chart = Chart {
+        origin: Vec2::new(0.0, 1.0 / 3.0 + Chart::GUTTER),
+        size: Vec2::new(1.0, 2.0 / 3.0 - Chart::GUTTER),
+        repeat: 1.0,
+    };
+
+    /// Cell (column, row) of a `grid` of equal cells, inside its gutter.
+    fn cell(column: u32, row: u32, grid: (u32, u32)) -> Chart {
+        let cell = Vec2::new(1.0 / grid.0 as f32, 1.0 / grid.1 as f32);
+        Chart {
+            origin: Vec2::new(column as f32, row as f32) * cell + Vec2::splat(Chart::GUTTER),
+            size: cell - Vec2::splat(2.0 * Chart::GUTTER),
+            repeat: 1.0,
+        }
+    }
+
+    fn place(&self, uv: Vec2) -> Vec2 {
+        self.origin + self.size * (uv / self.repeat)
+    }
 }
 
 impl Builder {
@@ -260,6 +315,9 @@ impl Builder {
         m.positions.push(p);
         m.normals.get_or_insert_with(Vec::new).push(n);
         m.texcoords.get_or_insert_with(Vec::new).push(uv);
+        m.texcoords1
+            .get_or_insert_with(Vec::new)
+            .push(self.chart.place(uv));
         (m.positions.len() - 1) as u32
     }
 
@@ -293,7 +351,11 @@ impl Builder {
 
     /// Flat caps at z = ±height/2, mapped planarly.
     fn caps(&mut self, radius: f32, height: f32, segments: u32) {
-        for (z, n) in [(-0.5 * height, Vec3::NEG_Z), (0.5 * height, Vec3::Z)] {
+        for (cap, (z, n)) in [(-0.5 * height, Vec3::NEG_Z), (0.5 * height, Vec3::Z)]
+            .into_iter()
+            .enumerate()
+        {
+            self.chart = Chart::cell(cap as u32, 0, (2, 3));
             let centre = self.push((Vec3::new(0.0, 0.0, z), n, Vec2::splat(0.5)));
             let ring: Vec<u32> = (0..=segments)
                 .map(|i| {
@@ -514,7 +576,78 @@ impl Mesh {
             let v = t[i];
             t.push(v);
         }
+        if let Some(t) = &mut self.texcoords1 {
+            let v = t[i];
+            t.push(v);
+        }
         uvs.push(uv);
         (self.positions.len() - 1) as u32
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The light-map layout of every built-in shape lies in [0, 1]², and no two triangles of a
+    /// cube (or of a cylinder's sides and caps) share a point of it.
+    #[test]
+    fn built_in_shapes_lay_their_faces_apart_in_the_light_map() {
+        let shapes = [
+            MeshSource::Cube { size: 1.0 },
+            MeshSource::Plane {
+                size: 2.0,
+                repeat: 4.0,
+                segments: 2,
+            },
+            MeshSource::Cylinder {
+                radius: 1.0,
+                height: 2.0,
+                segments: 8,
+                caps: true,
+            },
+            MeshSource::Barrel {
+                radius: 1.0,
+                height: 2.0,
+            },
+        ];
+        for shape in shapes {
+            let mesh = shape.build(Path::new("."));
+            assert!(mesh.is_ok(), "{shape:?} builds");
+            let Ok(mesh) = mesh else { continue };
+            assert!(
+                mesh.texcoords1.is_some(),
+                "{shape:?} has a light-map layout"
+            );
+            let Some(layout) = &mesh.texcoords1 else {
+                continue;
+            };
+            assert_eq!(layout.len(), mesh.positions.len());
+            assert!(
+                layout
+                    .iter()
+                    .all(|p| (0.0..=1.0).contains(&p.x) && (0.0..=1.0).contains(&p.y)),
+                "{shape:?}"
+            );
+            // No point of the layout lies strictly inside two triangles.
+            let tris: Vec<[Vec2; 3]> = mesh
+                .indices
+                .chunks_exact(3)
+                .map(|t| [0, 1, 2].map(|k| layout[t[k] as usize]))
+                .collect();
+            let inside = |t: &[Vec2; 3], p: Vec2| {
+                let side = |a: Vec2, b: Vec2| (b - a).perp_dot(p - a);
+                let s = [side(t[0], t[1]), side(t[1], t[2]), side(t[2], t[0])];
+                s.iter().all(|v| *v > 1e-6) || s.iter().all(|v| *v < -1e-6)
+            };
+            let n = 128;
+            for y in 0..n {
+                for x in 0..n {
+                    let p = Vec2::new((x as f32 + 0.5) / n as f32, (y as f32 + 0.5) / n as f32);
+                    let covering = tris.iter().filter(|t| inside(t, p)).count();
+                    assert!(covering <= 1, "{shape:?}: {covering} triangles at {p}");
+                }
+            }
+        }
     }
 }

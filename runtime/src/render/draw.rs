@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 use effectc_compiler::bundle::TextureBinding;
 use effectc_compiler::effect::AttributeSemantic;
-use glam::Vec4;
+use glam::{Vec2, Vec4};
 
 use super::pipeline::Pipeline;
 use super::samplers::Samplers;
@@ -61,15 +61,24 @@ impl GpuMesh {
                     make(n.iter().map(|v| v.extend(0.0)).collect()),
                 );
             }
+            let uv4 = |t: &[Vec2]| -> Vec<Vec4> {
+                t.iter().map(|v| Vec4::new(v.x, v.y, 0.0, 1.0)).collect()
+            };
             if let Some(t) = &mesh.texcoords {
-                let uv: Vec<Vec4> = t.iter().map(|v| Vec4::new(v.x, v.y, 0.0, 1.0)).collect();
-                // GL's gl_MultiTexCoord1–7 read the mesh's one set too.
+                let uv = uv4(t);
+                // GL's gl_MultiTexCoord2–7 read the mesh's first set too; set 1 reads the
+                // light-map layout where the mesh has one.
                 for set in 1..8 {
                     if let Some(s) = AttributeSemantic::tex_coord(set) {
                         streams.insert(s, make(uv.clone()));
                     }
                 }
                 streams.insert(AttributeSemantic::TexCoord, make(uv));
+            }
+            if let Some(t) = &mesh.texcoords1
+                && t.len() == mesh.positions.len()
+            {
+                streams.insert(AttributeSemantic::TexCoord1, make(uv4(t)));
             }
             if let Some(t) = &mesh.tangents {
                 streams.insert(AttributeSemantic::Tangent, make(t.clone()));

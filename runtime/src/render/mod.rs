@@ -11,10 +11,12 @@
 //! - `draw.rs`: [`GpuMesh`] and [`Draw`], what one object binds;
 //! - `pass.rs`: [`render`], the render pass over the draws and the readback;
 //! - `depth.rs`: [`DepthPipeline`], depth-only drawing for shadow maps;
+//! - `bake.rs`: [`LightBaker`], light maps baked in a mesh's light-map layout;
 //! - `mips.rs`: [`MipGenerator`], rendered textures' mip chains made on the GPU.
 //!
 //! This file holds [`Via`], the shader form wgpu is given.
 
+mod bake;
 mod depth;
 mod draw;
 mod mips;
@@ -23,6 +25,7 @@ mod pipeline;
 mod samplers;
 mod target;
 
+pub use bake::{BakeDraw, LightBaker, Lighting};
 pub use depth::{DepthDraw, DepthPipeline, SHADOW_FORMAT};
 pub use draw::{Draw, GpuMesh};
 pub use mips::{MipGenerator, levels as mip_levels};

@@ -206,6 +206,16 @@ pub enum Rendered {
         #[serde(default = "far")]
         far: f32,
     },
+    /// A light map: `object`'s diffuse lighting from the scene's lights (plus `ambient`) baked
+    /// into `size`² texels of its light-map layout (the mesh's `TexCoord1`), drawn once and kept
+    /// while the lights and the object stay where they are. Effects multiply it in
+    /// (`light_map`).
+    LightMap {
+        object: String,
+        size: u32,
+        #[serde(default)]
+        ambient: (f32, f32, f32),
+    },
 }
 
 fn shadow_fov() -> f32 {
@@ -216,7 +226,7 @@ impl Rendered {
     /// The camera a view or a shadow map is drawn with (a cube map has six).
     pub fn camera(&self, lights: &[Light]) -> Option<Camera> {
         match self {
-            Rendered::CubeFrom { .. } => None,
+            Rendered::CubeFrom { .. } | Rendered::LightMap { .. } => None,
             Rendered::View { camera, .. } => Some(*camera),
             Rendered::DepthFrom {
                 light,
@@ -617,6 +627,28 @@ impl SceneFile {
                     ..self.clone()
                 };
                 probe.validate().map_err(|e| format!("the view's {e}"))
+            }
+            Rendered::LightMap {
+                object,
+                size,
+                ambient,
+            } => {
+                if !self.objects.iter().any(|o| &o.name == object) {
+                    return Err(format!(
+                        "`LightMap` names the object `{object}`, which the scene does not have"
+                    ));
+                }
+                if !(1..=MAX_RENDERED_SIZE).contains(size) {
+                    return Err(format!(
+                        "a light map of {size}²; sizes are 1 to {MAX_RENDERED_SIZE}"
+                    ));
+                }
+                let a = [ambient.0, ambient.1, ambient.2];
+                if a.iter().all(|x| x.is_finite()) {
+                    Ok(())
+                } else {
+                    Err(format!("the light map's ambient must be finite, not {a:?}"))
+                }
             }
         }
     }

@@ -20,8 +20,8 @@ use crate::effect::Effect;
 use crate::error::{Error, Result};
 use crate::mesh::MeshSource;
 use crate::render::{
-    Attachments, ColorFormat, DepthDraw, DepthPipeline, Draw, GpuMesh, MipGenerator, Pipeline,
-    Samplers, Target, Via,
+    Attachments, BakeDraw, ColorFormat, DepthDraw, DepthPipeline, Draw, GpuMesh, LightBaker,
+    MipGenerator, Pipeline, Samplers, Target, Via,
 };
 use crate::texture::Texture;
 use crate::uniforms::Uniforms;
@@ -174,6 +174,7 @@ impl Scene {
             samplers: Samplers::default(),
             targets: Vec::new(),
             depth_pipeline: None,
+            light_baker: None,
             mip_generator: None,
             lights: file.lights.clone(),
             report: LoadReport::default(),
@@ -308,6 +309,8 @@ enum Made {
     Scene(Option<usize>, BTreeSet<usize>, Vec<Draw>),
     /// A shadow map: its light's camera, its casters and the depth-only pipeline.
     Shadow(super::file::Camera, Vec<DepthDraw>, Arc<DepthPipeline>),
+    /// A light map: the object it is baked for and the bake pipelines.
+    LightMap(BakeDraw, Arc<LightBaker>),
 }
 
 struct Loader<'a> {
@@ -329,6 +332,7 @@ struct Loader<'a> {
     targets: Vec<RenderTarget>,
     /// The shadow maps' depth-only pipeline, made for the first.
     depth_pipeline: Option<Arc<DepthPipeline>>,
+    light_baker: Option<Arc<LightBaker>>,
     /// The rendered textures' mip-chain pipeline, made for the first.
     mip_generator: Option<Arc<MipGenerator>>,
     /// The scene's lights, where shadow maps look from.
@@ -556,6 +560,7 @@ impl Loader<'_> {
             // view is drawn upside down (GL's rows).
             let (pass, shown) = match source {
                 Rendered::DepthFrom { .. } => self.shadow_pass(source, &frame, &spheres)?,
+                Rendered::LightMap { object, .. } => self.light_map_pass(object, &frame)?,
                 Rendered::CubeFrom {
                     object,
                     size,
@@ -597,6 +602,11 @@ impl Loader<'_> {
                 }
                 Made::Shadow(camera, casters, pipeline) => {
                     Pass::shadow(target, camera, casters, pipeline)
+                }
+                Made::LightMap(draw, baker) => {
+                    let mut pass = Pass::light_map(target, draw, baker);
+                    pass.mips = Some(self.mip_generator()?);
+                    pass
                 }
             });
         }
@@ -667,6 +677,32 @@ impl Loader<'_> {
             shown.push(i);
         }
         Ok((Made::Shadow(camera, casters, pipeline), shown))
+    }
+}
+
+impl Loader<'_> {
+    /// A light map's pass: `object`'s mesh baked in its light-map layout. Also the frame draw
+    /// it follows (its transform).
+    fn light_map_pass(&mut self, object: &str, frame: &FrameObjects) -> Result<(Made, Vec<usize>)> {
+        let Some(i) = frame.kept.iter().position(|o| o.name == object) else {
+            return Err(Error::Invalid {
+                message: format!(
+                    "the light map of `{object}` has no surface: `{object}` was left out"
+                ),
+            });
+        };
+        let baker = match &self.light_baker {
+            Some(b) => b.clone(),
+            None => {
+                let b = Arc::new(LightBaker::new(self.gpu)?);
+                self.light_baker = Some(b.clone());
+                b
+            }
+        };
+        let (mesh, _) = self.mesh(frame.kept[i])?;
+        let mut draw = baker.draw(self.gpu, mesh, object)?;
+        draw.model_to_world = frame.draws[i].model_to_world;
+        Ok((Made::LightMap(draw, baker), vec![i]))
     }
 }
 

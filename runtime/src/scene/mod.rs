@@ -113,8 +113,9 @@ impl Scene {
                 .iter()
                 .zip(&r.pass_draws)
                 .map(|(p, shown)| match p.world_to_clip() {
-                    // A shadow map's casters are drawn depth-only: they sample nothing there.
-                    _ if p.light_view().is_some() => Vec::new(),
+                    // A shadow map's casters are drawn depth-only and a light map's object by the
+                    // bake: they sample nothing there.
+                    _ if p.samples_nothing() => Vec::new(),
                     None => shown.clone(),
                     Some(m) => shown
                         .iter()

@@ -1,7 +1,9 @@
 //! Rendered textures and the passes that draw them: a dynamic environment map
 //! ([`Rendered::CubeFrom`]) is a cube texture whose six faces are drawn from an object's
 //! centre, with the sky box and the scene's other objects, before the objects that sample it; a
-//! view ([`Rendered::View`]) is a 2D texture drawn by a camera of its own.
+//! view ([`Rendered::View`]) is a 2D texture drawn by a camera of its own; a shadow map
+//! ([`Rendered::DepthFrom`]) the depth seen from a light; a light map ([`Rendered::LightMap`])
+//! an object's lighting baked in its light-map layout.
 //!
 //! Only what the frame calls for is drawn: a map no visible object samples (an object outside
 //! the camera's view, or seen only in maps that are themselves not drawn) gets no pass; a map
@@ -20,7 +22,9 @@ use glam::{DVec3, Mat4, Vec3, Vec4};
 use super::file::{Camera, Rendered};
 use crate::Gpu;
 use crate::error::Result;
-use crate::render::{self, DepthDraw, DepthPipeline, Draw, MipGenerator};
+use crate::render::{
+    self, BakeDraw, DepthDraw, DepthPipeline, Draw, LightBaker, Lighting, MipGenerator,
+};
 use crate::texture::Texture;
 use crate::uniforms;
 
@@ -43,6 +47,7 @@ impl RenderTarget {
         let (width, height, layers) = match source {
             Rendered::CubeFrom { size, .. } => (*size, *size, 6),
             Rendered::View { size, .. } => (size.0, size.1, 1),
+            Rendered::LightMap { size, .. } => (*size, *size, 1),
             Rendered::DepthFrom { size, .. } => {
                 return RenderTarget::shadow_map(gpu, source, *size);
             }
@@ -167,6 +172,7 @@ impl RenderTarget {
             Rendered::CubeFrom { object, size, .. } => format!("{object} cube map 6 × {size}²"),
             Rendered::View { size, .. } => format!("view {}×{}", size.0, size.1),
             Rendered::DepthFrom { size, .. } => format!("shadow map {size}²"),
+            Rendered::LightMap { object, size, .. } => format!("{object} light map {size}²"),
         }
     }
 }
@@ -176,6 +182,7 @@ fn source_label(source: &Rendered) -> String {
         Rendered::CubeFrom { object, .. } => format!("{object} cube map"),
         Rendered::View { .. } => "view".into(),
         Rendered::DepthFrom { .. } => "shadow map".into(),
+        Rendered::LightMap { object, .. } => format!("{object} light map"),
     }
 }
 
@@ -191,6 +198,8 @@ pub struct Pass {
     /// A shadow map's casters, drawn depth-only, and its pipeline.
     pub casters: Vec<DepthDraw>,
     pub depth_pipeline: Option<Arc<DepthPipeline>>,
+    /// A light map's object and the bake pipelines.
+    pub baked: Option<(BakeDraw, Arc<LightBaker>)>,
     /// A shadow map's camera, at its light (a view keeps its own in its source).
     pub camera: Option<Camera>,
     /// What makes a cube map's or a view's mip chain after it is drawn.
@@ -213,6 +222,7 @@ impl Pass {
             draws,
             casters: Vec::new(),
             depth_pipeline: None,
+            baked: None,
             camera: None,
             mips: None,
             drawn_with: None,
@@ -234,9 +244,25 @@ impl Pass {
         }
     }
 
-    /// Moves the `k`th object it shows (or casts) to `model_to_world`.
+    /// A light map's pass: `draw`'s object baked by `baker`.
+    pub fn light_map(target: RenderTarget, draw: BakeDraw, baker: Arc<LightBaker>) -> Pass {
+        Pass {
+            baked: Some((draw, baker)),
+            ..Pass::new(target, None, BTreeSet::new(), Vec::new())
+        }
+    }
+
+    /// Whether its draws run pipelines of the runtime's own (a shadow map's, a light map's),
+    /// which sample no texture.
+    pub fn samples_nothing(&self) -> bool {
+        self.depth_pipeline.is_some() || self.baked.is_some()
+    }
+
+    /// Moves the `k`th object it shows (or casts, or bakes) to `model_to_world`.
     pub fn set_model(&mut self, k: usize, model_to_world: Mat4) {
-        if let Some(d) = self.draws.get_mut(k) {
+        if let Some((b, _)) = &mut self.baked {
+            b.model_to_world = model_to_world;
+        } else if let Some(d) = self.draws.get_mut(k) {
             d.model_to_world = model_to_world;
         } else if let Some(c) = self.casters.get_mut(k) {
             c.model_to_world = model_to_world;
@@ -256,7 +282,7 @@ impl Pass {
     fn depth(&self) -> u32 {
         match self.target.source {
             Rendered::CubeFrom { depth, .. } => depth,
-            Rendered::View { .. } | Rendered::DepthFrom { .. } => 0,
+            Rendered::View { .. } | Rendered::DepthFrom { .. } | Rendered::LightMap { .. } => 0,
         }
     }
 
@@ -264,7 +290,7 @@ impl Pass {
     /// every direction.
     pub fn world_to_clip(&self) -> Option<Mat4> {
         match &self.target.source {
-            Rendered::CubeFrom { .. } => None,
+            Rendered::CubeFrom { .. } | Rendered::LightMap { .. } => None,
             Rendered::View { camera, size } => {
                 Some(camera.view_to_clip(size.0 as f32 / size.1 as f32) * camera.world_to_view())
             }
@@ -397,6 +423,9 @@ fn inputs(pass: &Pass, centre: Option<Vec3>, state: &uniforms::Frame, clear: [f6
     for c in &pass.casters {
         put(&mut out, &c.model_to_world.to_cols_array());
     }
+    if let Some((b, _)) = &pass.baked {
+        put(&mut out, &b.model_to_world.to_cols_array());
+    }
     for d in &pass.draws {
         put(&mut out, &d.model_to_world.to_cols_array());
         let m = &d.material;
@@ -490,6 +519,19 @@ fn draw(
         let flipped = Mat4::from_scale(Vec3::new(1.0, -1.0, 1.0)) * world_to_clip;
         return pipeline.render(gpu, &pass.target.depth, &pass.casters, flipped);
     }
+    if let (Some((draw, baker)), Rendered::LightMap { size, ambient, .. }) =
+        (&pass.baked, &pass.target.source)
+    {
+        let lighting = Lighting {
+            ambient: Vec3::from(*ambient),
+            lights: state.lights,
+        };
+        baker.render(gpu, &pass.target.faces[0], *size, draw, &lighting)?;
+        if let Some(mips) = &pass.mips {
+            mips.generate(gpu, &pass.target.texture.texture)?;
+        }
+        return Ok(());
+    }
     let views: Vec<(Mat4, Mat4, Vec3, (u32, u32))> = match &pass.target.source {
         Rendered::CubeFrom { size, .. } => {
             let centre = pass.from.map_or(Vec3::ZERO, |f| centres[f]);
@@ -507,7 +549,7 @@ fn draw(
             camera.position.into(),
             *size,
         )],
-        Rendered::DepthFrom { .. } => Vec::new(),
+        Rendered::DepthFrom { .. } | Rendered::LightMap { .. } => Vec::new(),
     };
     for (face, (world_to_view, view_to_clip, eye, size)) in views.into_iter().enumerate() {
         let mut face_state = *state;
