@@ -37,10 +37,37 @@ uniform float shininess;             // Blinn-Phong exponent
 uniform vec3 cameraPosition;         // world space
 uniform vec3 lightPosition0;         // world space
 uniform vec3 lightColor0;
+#ifdef SHADOW
+uniform sampler2DShadow shadowMap;   // light 0's depth, compared (1: lit, 0: shadowed)
+uniform mat4 lightWorldToClip;       // light 0's view (GL clip depth, as viewToClip)
+uniform float shadowBias;            // depth offset against self-shadowing (acne)
+uniform vec2 shadowTexel;            // one texel of the shadow map
+#endif
 
 out vec4 fragColor;
 
 const float ambient = 0.05;          // a little constant fill light
+
+#ifdef SHADOW
+// How much of light 0 reaches world point p: p in the light's view, its depth compared with the
+// map's at four taps half a texel around it, averaged (percentage-closer filtering: a soft edge
+// one texel wide instead of a stair-step). The map is drawn upside down as GL's rows run, so
+// NDC (x, y) maps to (s, t) as for any 2D texture. Outside the light's view: lit. All four taps
+// are taken before the test, so the lookups stay in uniform control flow.
+float lightReaches(vec3 p)
+{
+    vec4 c = lightWorldToClip * vec4(p, 1.0);
+    vec3 q = c.xyz / c.w * 0.5 + 0.5;
+    float reference = q.z - shadowBias;
+    float sum = texture(shadowMap, vec3(q.xy + vec2(-0.5, -0.5) * shadowTexel, reference))
+              + texture(shadowMap, vec3(q.xy + vec2( 0.5, -0.5) * shadowTexel, reference))
+              + texture(shadowMap, vec3(q.xy + vec2(-0.5,  0.5) * shadowTexel, reference))
+              + texture(shadowMap, vec3(q.xy + vec2( 0.5,  0.5) * shadowTexel, reference));
+    bool inside = c.w > 0.0
+        && all(greaterThanEqual(q, vec3(0.0))) && all(lessThanEqual(q, vec3(1.0)));
+    return inside ? sum * 0.25 : 1.0;
+}
+#endif
 
 void main()
 {
@@ -60,8 +87,14 @@ void main()
     float NdotL = max(dot(N, L), 0.0);
     float spec = NdotL > 0.0 ? pow(max(dot(N, H), 0.0), shininess) : 0.0;
 
+#ifdef SHADOW
+    float lit = lightReaches(worldPosition);
+#else
+    float lit = 1.0;
+#endif
+
     vec3 colour = ambient * albedo
-                + albedo * lightColor0 * NdotL
-                + k * lightColor0 * spec;
+                + lit * (albedo * lightColor0 * NdotL
+                         + k * lightColor0 * spec);
     fragColor = vec4(colour, 1.0);
 }

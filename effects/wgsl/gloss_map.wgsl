@@ -7,9 +7,11 @@
 //
 // WGSL has no preprocessor: the GLSL's `#ifdef GLOSS` becomes the pipeline-overridable constant
 // GLOSS below, which effectc sets for the variant. glossMap is sampled only when it is true,
-// specularStrength is read only when it is false.
+// specularStrength is read only when it is false. SHADOW likewise: the shadow map and the
+// light's view are read only when it is true.
 
 override GLOSS: bool = false;
+override SHADOW: bool = false;
 
 // The vertex stage's uniforms, then those the fragment stage adds, in the GLSL declaration order
 // (specularStrength is declared, in the #else branch, before shininess).
@@ -22,6 +24,9 @@ struct Uniforms {
     cameraPosition: vec3<f32>,    // world space
     lightPosition0: vec3<f32>,    // world space
     lightColor0: vec3<f32>,
+    lightWorldToClip: mat4x4<f32>,  // light 0's view (WebGPU clip depth; SHADOW only)
+    shadowBias: f32,              // depth offset against self-shadowing (SHADOW only)
+    shadowTexel: vec2<f32>,       // one texel of the shadow map (SHADOW only)
 }
 
 @group(0) @binding(0) var<uniform> uniforms: Uniforms;
@@ -29,6 +34,8 @@ struct Uniforms {
 @group(0) @binding(2) var diffuseMap_sampler: sampler;
 @group(0) @binding(3) var glossMap_texture: texture_2d<f32>;   // red channel = specular strength (GLOSS only)
 @group(0) @binding(4) var glossMap_sampler: sampler;
+@group(0) @binding(5) var shadowMap_texture: texture_depth_2d;   // light 0's depth (SHADOW only)
+@group(0) @binding(6) var shadowMap_sampler: sampler_comparison;
 
 struct VertexOutput {
     @builtin(position) clip: vec4<f32>,
@@ -81,6 +88,23 @@ fn vs_main(
 
 const ambient: f32 = 0.05;   // a little constant fill light
 
+// How much of light 0 reaches world point p: four comparisons half a texel apart, averaged
+// (PCF); outside the light's view, lit. The light's clip depth is WebGPU's (0 to 1), so only x
+// and y are moved from NDC to texture coordinates.
+fn lightReaches(p: vec3<f32>) -> f32 {
+    let c = uniforms.lightWorldToClip * vec4(p, 1.0);
+    let ndc = c.xyz / c.w;
+    let q = vec3(ndc.xy * 0.5 + 0.5, ndc.z);
+    let reference = q.z - uniforms.shadowBias;
+    let t = uniforms.shadowTexel;
+    let sum = textureSampleCompareLevel(shadowMap_texture, shadowMap_sampler, q.xy + vec2(-0.5, -0.5) * t, reference)
+            + textureSampleCompareLevel(shadowMap_texture, shadowMap_sampler, q.xy + vec2(0.5, -0.5) * t, reference)
+            + textureSampleCompareLevel(shadowMap_texture, shadowMap_sampler, q.xy + vec2(-0.5, 0.5) * t, reference)
+            + textureSampleCompareLevel(shadowMap_texture, shadowMap_sampler, q.xy + vec2(0.5, 0.5) * t, reference);
+    let inside = c.w > 0.0 && all(q >= vec3(0.0)) && all(q <= vec3(1.0));
+    return select(1.0, sum * 0.25, inside);
+}
+
 @fragment
 fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
     let N = normalize(in.worldNormal);
@@ -102,8 +126,13 @@ fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
     // GLSL: `NdotL > 0.0 ? pow(...) : 0.0`
     let spec = select(0.0, pow(max(dot(N, H), 0.0), uniforms.shininess), NdotL > 0.0);
 
+    var lit = 1.0;
+    if SHADOW {
+        lit = lightReaches(in.worldPosition);
+    }
+
     let colour = ambient * albedo
-               + albedo * uniforms.lightColor0 * NdotL
-               + k * uniforms.lightColor0 * spec;
+               + lit * (albedo * uniforms.lightColor0 * NdotL
+                        + k * uniforms.lightColor0 * spec);
     return vec4(colour, 1.0);
 }

@@ -575,3 +575,37 @@ fn light_maps_are_baked_once_and_hold_the_lamps_light() {
     });
     assert!(differing(&frames[0], &white) > 10_000);
 }
+
+#[test]
+fn gloss_maps_shadow_variant_darkens_behind_the_casters_and_nowhere_lightens() {
+    let Some(gpu) = gpu() else { return };
+    let mut s = load(gpu, &passes_scene("shadowed_gloss"), &Default::default());
+    assert_eq!(s.report.passes, ["shadow map 1024²"]);
+    let shadowed = s.render(gpu).expect("frame");
+    // Without the shadow map on unit 2 the variant is gloss_map's plain one.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let text = std::fs::read_to_string(passes_scene("shadowed_gloss")).expect("scene");
+    let effects = at_root().join("effects");
+    let plain: String = text
+        .lines()
+        .filter(|l| !l.trim_start().starts_with("2: Rendered(DepthFrom("))
+        .map(|l| format!("{l}\n"))
+        .collect::<String>()
+        .replace("\"../../", &format!("\"{}/", effects.display()));
+    let path = write_scene(dir.path(), "plain.ron", &plain);
+    let mut p = load(gpu, &path, &outside());
+    assert!(p.report.passes.is_empty(), "{:?}", p.report.passes);
+    let unshadowed = p.render(gpu).expect("frame");
+    assert!(
+        differing(&shadowed, &unshadowed) > 300,
+        "{} pixels differ",
+        differing(&shadowed, &unshadowed)
+    );
+    let (a, b) = (shadowed.to_rgba8(), unshadowed.to_rgba8());
+    let lighter = a
+        .chunks_exact(4)
+        .zip(b.chunks_exact(4))
+        .filter(|(x, y)| (0..3).any(|c| x[c] > y[c].saturating_add(2)))
+        .count();
+    assert_eq!(lighter, 0, "a shadow never adds light");
+}

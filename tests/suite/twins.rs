@@ -89,32 +89,7 @@ fn wgsl_twins_give_the_glsl_bundles() {
         for features in variants(&effect) {
             let mut g = bundle(&glsl_path, &features);
             let mut w = bundle(&wgsl_path, &features);
-            if !features.is_empty() {
-                // A uniform a feature removes leaves the GLSL block (its `#ifdef` drops the
-                // declaration) but not the WGSL struct, whose layout is fixed: the blocks agree
-                // on what the variant's uniforms are, not on their offsets.
-                let members = |b: &Bundle| -> Vec<String> {
-                    let block = b.uniform_block.as_ref();
-                    let mut v: Vec<String> = block
-                        .into_iter()
-                        .flat_map(|u| &u.members)
-                        .filter(|m| {
-                            effect.uniforms.get(&m.name).is_none_or(|d| {
-                                effectc_compiler::effect::feature_active(
-                                    &d.feature,
-                                    &features.iter().map(|f| f.to_string()).collect(),
-                                )
-                            })
-                        })
-                        .map(|m| format!("{} {} {:?} {:?}", m.name, m.ty, m.semantic, m.default))
-                        .collect();
-                    v.sort();
-                    v
-                };
-                assert_eq!(members(&g), members(&w), "{name} {features:?}: uniforms");
-                g.uniform_block = None;
-                w.uniform_block = None;
-            }
+            agree_on_uniforms(&effect, &features, &mut g, &mut w, &name);
             let (gt, wt) = (comparable(g.clone(), &g), comparable(w, &g));
             assert!(
                 gt == wt,
@@ -123,6 +98,40 @@ fn wgsl_twins_give_the_glsl_bundles() {
             );
         }
     }
+}
+
+/// Where the variant leaves out a uniform of a feature, the GLSL block loses it (its `#ifdef`
+/// drops the declaration) but the WGSL struct, whose layout is fixed, does not: the blocks then
+/// agree on what the variant's uniforms are, not on their offsets. Checks that, and takes the
+/// blocks out of the bundles compared after.
+fn agree_on_uniforms(
+    effect: &effectc_compiler::effect::Effect,
+    features: &[&str],
+    g: &mut Bundle,
+    w: &mut Bundle,
+    name: &str,
+) {
+    let enabled = features.iter().map(|f| f.to_string()).collect();
+    let active = |d: &effectc_compiler::effect::UniformDecl| {
+        effectc_compiler::effect::feature_active(&d.feature, &enabled)
+    };
+    if effect.uniforms.values().all(active) {
+        return;
+    }
+    let members = |b: &Bundle| -> Vec<String> {
+        let mut v: Vec<String> = b
+            .uniform_block
+            .iter()
+            .flat_map(|u| &u.members)
+            .filter(|m| effect.uniforms.get(&m.name).is_none_or(active))
+            .map(|m| format!("{} {} {:?} {:?}", m.name, m.ty, m.semantic, m.default))
+            .collect();
+        v.sort();
+        v
+    };
+    assert_eq!(members(g), members(w), "{name} {features:?}: uniforms");
+    g.uniform_block = None;
+    w.uniform_block = None;
 }
 
 /// A library effect file, parsed.
@@ -410,6 +419,7 @@ fn mixed_language_effects_give_the_glsl_bundles() {
         let text = std::fs::read_to_string(&glsl_path).expect("effect");
         let wgsl = root.join(format!("effects/wgsl/{name}.wgsl"));
         let g = bundle(&glsl_path, &[]);
+        let effect = glsl_effect(&glsl_path);
         for (vertex, fragment) in [
             (root.join(format!("effects/{name}.vert")), wgsl.clone()),
             (wgsl.clone(), root.join(format!("effects/{name}.frag"))),
@@ -438,7 +448,9 @@ fn mixed_language_effects_give_the_glsl_bundles() {
                 )
             });
             assert!(out.warnings.is_empty(), "{name}: warnings");
-            let (gt, mt) = (comparable(g.clone(), &g), comparable(out.bundle, &g));
+            let (mut g, mut m) = (g.clone(), out.bundle);
+            agree_on_uniforms(&effect, &[], &mut g, &mut m, &name);
+            let (gt, mt) = (comparable(g.clone(), &g), comparable(m, &g));
             assert!(
                 gt == mt,
                 "{name} ({} + {}): the mixed effect's bundle differs:\n{}",
