@@ -90,21 +90,28 @@ fn mirror_balls_draw_their_maps_in_bounces_and_keep_them_while_nothing_moves() {
     assert!(s.passes_drawn().is_empty(), "{:?}", s.passes_drawn());
 }
 
+/// Frames at 0, 1 and 2 seconds, and how many passes each drew.
+fn three_frames(gpu: &Gpu, s: &mut Scene) -> (Vec<usize>, Vec<Frame>) {
+    let mut counts = Vec::new();
+    let mut frames = Vec::new();
+    for i in 0..3 {
+        s.set_time(i as f32);
+        frames.push(s.render(gpu).expect("frame"));
+        counts.push(s.passes_drawn().len());
+    }
+    (counts, frames)
+}
+
 /// Over a sequence of frames, maps that show a moving object are drawn again every frame;
 /// maps of a scene where nothing moves are drawn for the first frame only.
 #[test]
 fn moving_objects_redraw_the_maps_that_show_them_and_still_scenes_keep_theirs() {
     let Some(gpu) = gpu() else { return };
-    let per_frame = |name: &str| -> (Vec<usize>, Vec<Frame>) {
-        let mut s = load(gpu, &passes_scene(name), &Default::default());
-        let mut counts = Vec::new();
-        let mut frames = Vec::new();
-        for i in 0..3 {
-            s.set_time(i as f32);
-            frames.push(s.render(gpu).expect("frame"));
-            counts.push(s.passes_drawn().len());
-        }
-        (counts, frames)
+    let per_frame = |name: &str| {
+        three_frames(
+            gpu,
+            &mut load(gpu, &passes_scene(name), &Default::default()),
+        )
     };
     let (moving, frames) = per_frame("mirror_balls_moving");
     assert_eq!(moving, [4, 4, 4]);
@@ -534,13 +541,7 @@ fn light_maps_are_baked_once_and_hold_the_lamps_light() {
             "box light map 192²"
         ]
     );
-    let mut counts = Vec::new();
-    let mut frames = Vec::new();
-    for i in 0..3 {
-        s.set_time(i as f32);
-        frames.push(s.render(gpu).expect("frame"));
-        counts.push(s.passes_drawn().len());
-    }
+    let (counts, frames) = three_frames(gpu, &mut s);
     // Nothing moves: baked on the first frame, kept after.
     assert_eq!(counts, [5, 0, 0]);
     assert_eq!(frames[0].to_rgba8(), frames[2].to_rgba8());

@@ -222,20 +222,8 @@ impl LightBaker {
             });
         }
         gpu.scoped(label, "a light-mapped object", || {
-            let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some(label),
-                size: UNIFORM_BYTES,
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-            let group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some(label),
-                layout: &self.bake_layout,
-                entries: &[wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: buffer.as_entire_binding(),
-                }],
-            });
+            let (buffer, group) =
+                super::uniform_group(gpu, &self.bake_layout, UNIFORM_BYTES, label);
             BakeDraw {
                 mesh,
                 model_to_world: Mat4::IDENTITY,

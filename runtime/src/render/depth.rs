@@ -119,20 +119,7 @@ impl DepthPipeline {
             });
         }
         gpu.scoped(label, "a shadow caster", || {
-            let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some(label),
-                size: 64,
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-            let group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some(label),
-                layout: &self.layout,
-                entries: &[wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: buffer.as_entire_binding(),
-                }],
-            });
+            let (buffer, group) = super::uniform_group(gpu, &self.layout, 64, label);
             DepthDraw {
                 mesh,
                 model_to_world: Mat4::IDENTITY,

@@ -34,6 +34,31 @@ pub use pipeline::Pipeline;
 pub use samplers::Samplers;
 pub use target::{Attachments, ColorFormat, Target};
 
+/// A uniform buffer of `size` bytes and the bind group of `layout` that binds it at binding 0:
+/// what each object of the runtime's own pipelines (shadow casters, light-mapped objects) owns.
+fn uniform_group(
+    gpu: &crate::Gpu,
+    layout: &wgpu::BindGroupLayout,
+    size: u64,
+    label: &str,
+) -> (wgpu::Buffer, wgpu::BindGroup) {
+    let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(label),
+        layout,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: buffer.as_entire_binding(),
+        }],
+    });
+    (buffer, group)
+}
+
 /// Which compiled form of the shaders wgpu is given.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Via {
