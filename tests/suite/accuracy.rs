@@ -6,7 +6,8 @@ use effectc_runtime::{ColorFormat, Frame, Scene, Via, reference, scene};
 use crate::common::at_root;
 use crate::render::{flip_frames, gpu};
 
-/// The scenes the reference models, with the FLIP bound of the GPU frame against it
+/// The scenes the reference models (the rendered textures' too: mirrors, shadow maps and light
+/// maps traced), with the FLIP bound of the GPU frame against it
 /// (mean, 99th percentile): about 1.5 times what lavapipe measured (in the comment), so that a
 /// real regression fails while another rasterizer passes. The GPU filters with mip levels where
 /// the reference integrates the footprint (6 × 6 samples), and tessellates what the reference
@@ -67,6 +68,48 @@ const AGREEMENT: &[(&str, f32, f32, &str)] = &[
         0.03,
         0.4,
         "the torus's tessellation and the sphere map's rim",
+    ),
+    // measured 0.0221, 0.236
+    (
+        "passes/mirror_balls",
+        0.035,
+        0.35,
+        "the maps seen from each ball's centre where the reference reflects from the surface point (the neighbour's parallax), and 48 × 24 spheres",
+    ),
+    // measured 0.0232, 0.222
+    (
+        "passes/mirror_balls_moving",
+        0.035,
+        0.35,
+        "the same parallax, with the cube between the balls",
+    ),
+    // measured 0.0281, 0.225
+    (
+        "passes/unseen_map",
+        0.045,
+        0.35,
+        "the ground's checker minified to the horizon, and the map's parallax",
+    ),
+    // measured 0.0121, 0.148
+    (
+        "passes/shadowed_plane",
+        0.02,
+        0.25,
+        "the shadow map's PCF edge, a texel wide, against the shadow ray's hard one",
+    ),
+    // measured 0.0194, 0.252
+    (
+        "passes/shadowed_gloss",
+        0.03,
+        0.4,
+        "PCF edges, and the gloss map's bumps under the highlight",
+    ),
+    // measured 0.0770, 0.295
+    (
+        "passes/light_room",
+        0.115,
+        0.45,
+        "the walls' and the floor's repeated grid and checker lines at grazing angles, trilinear against supersampled (the baked light itself agrees within 6 levels in every 16 × 16 block: light_maps_and_shadows_hold_the_references_light)",
     ),
 ];
 
@@ -440,4 +483,44 @@ fn an_affine_scene_refuses_a_precompiled_bundle() {
                 .contains("is a precompiled bundle and cannot be recompiled with affine varyings"),
         "{err}"
     );
+}
+
+/// The light a light map bakes and a shadow map leaves is the light the reference traces:
+/// averaged over 16 × 16 pixel blocks, where texture filtering's differences cancel, the GPU
+/// frame and the reference agree to within 8 levels (lavapipe: 5.4 for the room, 4.3 for the
+/// shadowed ground). A light map baked upside down, a wrong ambient or a shadow falling the
+/// wrong way moves whole blocks by tens of levels.
+#[test]
+fn light_maps_and_shadows_hold_the_references_light() {
+    let Some(gpu) = gpu() else { return };
+    for name in ["passes/light_room", "passes/shadowed_gloss"] {
+        let path = at_root().join(format!("effects/scenes/{name}.ron"));
+        let frame = Scene::load(gpu, &path, &Default::default())
+            .and_then(|mut s| s.render(gpu))
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let truth = reference_frame(name, 4);
+        let (a, b) = (frame.to_rgba8(), truth.to_rgba8());
+        let w = frame.width as usize;
+        let mut worst = 0.0f64;
+        for by in (0..frame.height as usize).step_by(16) {
+            for bx in (0..w).step_by(16) {
+                for c in 0..3 {
+                    let sum = |p: &[u8]| -> f64 {
+                        let mut s = 0.0;
+                        for y in by..(by + 16).min(frame.height as usize) {
+                            for x in bx..(bx + 16).min(w) {
+                                s += f64::from(p[(y * w + x) * 4 + c]);
+                            }
+                        }
+                        s / 256.0
+                    };
+                    worst = worst.max((sum(&a) - sum(&b)).abs());
+                }
+            }
+        }
+        assert!(
+            worst <= 8.0,
+            "{name}: a 16 × 16 block differs by {worst:.1} levels"
+        );
+    }
 }

@@ -331,7 +331,7 @@ impl TextureSource {
             TextureSource::Depth(source) => source.load(dir)?.into_depth(),
             TextureSource::Rendered(_) => {
                 return Err(Error::Invalid {
-                    message: "a rendered texture is drawn on the GPU; the reference renderer does not trace dynamic maps yet".into(),
+                    message: "a rendered texture is drawn on the GPU, not loaded (the reference renderer traces what it shows)".into(),
                 });
             }
         })

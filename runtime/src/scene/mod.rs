@@ -28,6 +28,7 @@ pub use file::{
     Camera, Light, MAX_ARRAY_LAYERS, MAX_DEPTH, MAX_OBJECTS, MAX_RENDERED_SIZE, MAX_SCENE_BYTES,
     Motion, Object, Output, Rendered, SceneFile, Skybox, TextureSource, Transform,
 };
+pub(crate) use load::implied_features;
 pub use load::{LoadReport, Options, confine_files, confine_object};
 
 /// A scene with everything made on the GPU, ready to render any number of frames.

@@ -12,7 +12,16 @@
 //!
 //! Supported effects (by effect name): `skybox`, `texture`, `texgen_planar`,
 //! `texgen_cylindrical`, `texgen_spherical`, `cube_envmap`, `cube_envmap_perpixel`,
-//! `sphere_envmap`.
+//! `sphere_envmap`, `gloss_map` (both features), `light_map`, and the shadow scenes' `shadowed`.
+//!
+//! Rendered textures are traced, not rendered: a dynamic environment map
+//! (`Rendered(CubeFrom)`) by reflection rays from the surface point itself, recursively, with as
+//! many mirror hits as the map's bounces (`depth + 1`; a mirror reached with none left shows the
+//! clear colour, as a map of bounce 0 shows another mirror); a shadow map by a shadow ray to the
+//! light; a light map by the bake's lighting evaluated at the point (ambient plus each light's
+//! N·L, clamped to 1 as the map stores it). A view (`Rendered(View)`) is not modelled.
+
+mod shapes;
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -26,7 +35,7 @@ use crate::cube;
 use crate::error::{Error, Result};
 use crate::frame::{Frame, Pixels};
 use crate::mesh::{MeshSource, TexGen, texgen_uv};
-use crate::scene::{Object, SceneFile, TextureSource};
+use crate::scene::{Object, Rendered, SceneFile, TextureSource};
 use crate::texture::{self, Texels};
 
 /// How the reference renders.
@@ -146,6 +155,34 @@ enum Shading {
     /// Reflection from a cube map, exact per pixel (the per-vertex effect's ideal).
     CubeReflection,
     SphereMapReflection,
+    /// A cube-map reflection whose map is rendered from the object: the reflection ray traced
+    /// into the scene, `bounces` mirror hits in all (the map's `depth + 1`).
+    Mirror {
+        bounces: u32,
+        exclude_self: bool,
+    },
+    /// `gloss_map`: ambient 0.05 plus light 0's Blinn-Phong diffuse and specular terms, the
+    /// specular strength from the gloss map's red channel or a constant, shadowed by a shadow
+    /// ray where a shadow map is bound.
+    BlinnPhong {
+        shininess: f64,
+        strength: Strength,
+        shadowed: bool,
+    },
+    /// The shadow scenes' `shadowed`: base × (0.25 + 0.75 × light 0's N·L × lit).
+    ShadowedDiffuse,
+    /// `light_map`: base × the baked light, min(ambient + Σ lights' N·L × colour, 1).
+    LightMapped {
+        ambient: DVec3,
+    },
+}
+
+/// Where `gloss_map`'s specular strength comes from.
+#[derive(Clone, Copy, Debug)]
+enum Strength {
+    Constant(f64),
+    /// The red channel of an image, at the mesh's coordinates.
+    Map(usize),
 }
 
 struct Prepared {
@@ -155,8 +192,20 @@ struct Prepared {
     normal: DMat3,
     shading: Shading,
     texgen: Option<TexGen>,
-    image: usize,
+    /// The texture on the effect's first unit; none for a traced map.
+    image: Option<usize>,
     wrap: (WrapMode, WrapMode),
+}
+
+/// What every ray of a frame reads: the prepared objects, their images, the sky, the lights.
+struct World<'a> {
+    objects: &'a [Prepared],
+    images: &'a [Image],
+    sky: Option<usize>,
+    clear: DVec4,
+    view: DMat4,
+    /// (world position, colour) of each scene light.
+    lights: Vec<(DVec3, DVec3)>,
 }
 
 struct Hit {
@@ -208,6 +257,11 @@ pub fn render(file: &SceneFile, path: &Path, options: &Options) -> Result<Frame>
     if let Some(s) = &file.skybox {
         sky = Some(image_for(&s.texture)?);
     }
+    let lights: Vec<(DVec3, DVec3)> = file
+        .lights
+        .iter()
+        .map(|l| (dvec3(l.position), dvec3(l.color)))
+        .collect();
     let mut objects = Vec::new();
     for o in &file.objects {
         objects.push(prepare(o, dir, &access, &mut image_for).map_err(|e| e.in_object(&o.name))?);
@@ -226,6 +280,29 @@ pub fn render(file: &SceneFile, path: &Path, options: &Options) -> Result<Frame>
         f64::from(file.clear.3),
     );
 
+    let sky = sky.or_else(|| {
+        objects
+            .iter()
+            .find(|o| matches!(o.shading, Shading::Skybox))
+            .and_then(|o| o.image)
+    });
+    let world = World {
+        objects: &objects,
+        images: &images,
+        sky,
+        clear,
+        view,
+        lights,
+    };
+    // Mirror hits a primary ray may make: the most bounces of any dynamic map.
+    let bounces = objects
+        .iter()
+        .filter_map(|o| match o.shading {
+            Shading::Mirror { bounces, .. } => Some(bounces),
+            _ => None,
+        })
+        .max()
+        .unwrap_or(0);
     let rows: Vec<Vec<f32>> = (0..height)
         .into_par_iter()
         .map(|y| {
@@ -243,7 +320,7 @@ pub fn render(file: &SceneFile, path: &Path, options: &Options) -> Result<Frame>
                         let dir_view =
                             DVec3::new(ndc.x * tan_half * aspect, ndc.y * tan_half, -1.0);
                         let d = view_inv.transform_vector3(dir_view).normalize();
-                        acc += shade(eye, d, &view, &objects, &images, sky, clear);
+                        acc += shade(&world, eye, d, bounces, None);
                     }
                 }
                 let c = acc / f64::from(n * n);
@@ -289,7 +366,11 @@ fn prepare(
         }
         _ => d,
     };
-    let shading = match name.as_str() {
+    let float = |v: &Option<Value>, d: f64| match v {
+        Some(Value::Float(x)) => f64::from(*x),
+        _ => d,
+    };
+    let mut shading = match name.as_str() {
         "skybox" => Shading::Skybox,
         "texture" => Shading::Texture,
         "texgen_planar" => Shading::Planar {
@@ -305,6 +386,38 @@ fn prepare(
         "texgen_spherical" => Shading::Spherical,
         "cube_envmap" | "cube_envmap_perpixel" => Shading::CubeReflection,
         "sphere_envmap" => Shading::SphereMapReflection,
+        "gloss_map" => {
+            let features = crate::scene::implied_features(&effect_path, o);
+            let has = |f: &str| o.features.iter().chain(&features).any(|x| x == f);
+            let strength = if has("GLOSS") {
+                let Some(source) = o.textures.get(&1) else {
+                    return Err(Error::Invalid {
+                        message: "GLOSS without a gloss map on unit 1".into(),
+                    });
+                };
+                Strength::Map(image_for(source)?)
+            } else {
+                Strength::Constant(float(&uniform("specularStrength"), 0.5))
+            };
+            Shading::BlinnPhong {
+                shininess: float(&uniform("shininess"), 32.0),
+                strength,
+                shadowed: has("SHADOW"),
+            }
+        }
+        "shadowed" => Shading::ShadowedDiffuse,
+        "light_map" => match o.textures.get(&1) {
+            Some(TextureSource::Rendered(Rendered::LightMap { ambient, .. })) => {
+                Shading::LightMapped {
+                    ambient: dvec3(*ambient),
+                }
+            }
+            _ => {
+                return Err(Error::Invalid {
+                    message: "the reference models light_map with a baked light map (Rendered(LightMap)) on unit 1".into(),
+                });
+            }
+        },
         other => {
             return Err(Error::Invalid {
                 message: format!("the reference renderer does not model effect `{other}`"),
@@ -315,7 +428,29 @@ fn prepare(
     let sampler: SamplerState = binding.map(|b| b.sampler_state.clone()).unwrap_or_default();
     let unit = binding.map_or(0, |b| b.unit);
     let image = match o.textures.get(&unit) {
-        Some(source) => image_for(source)?,
+        Some(TextureSource::Rendered(Rendered::CubeFrom {
+            depth,
+            exclude_self,
+            ..
+        })) if matches!(shading, Shading::CubeReflection) => {
+            shading = Shading::Mirror {
+                bounces: depth + 1,
+                exclude_self: *exclude_self,
+            };
+            None
+        }
+        Some(TextureSource::Rendered(r)) => {
+            return Err(Error::Invalid {
+                message: format!(
+                    "the reference renderer does not model a {} on unit {unit}",
+                    match r {
+                        Rendered::View { .. } => "rendered view",
+                        _ => "rendered texture there",
+                    }
+                ),
+            });
+        }
+        Some(source) => Some(image_for(source)?),
         None => {
             return Err(Error::Invalid {
                 message: format!("nothing is bound to unit {unit}"),
@@ -340,80 +475,160 @@ fn prepare(
     })
 }
 
-fn shade(
-    eye: DVec3,
+/// The nearest object a ray from `origin` along `d` hits, leaving out the sky box and `skip`.
+fn nearest<'w>(
+    world: &World<'w>,
+    origin: DVec3,
     d: DVec3,
-    view: &DMat4,
-    objects: &[Prepared],
-    images: &[Image],
-    sky: Option<usize>,
-    clear: DVec4,
-) -> DVec4 {
-    let mut best: Option<(Hit, &Prepared)> = None;
-    for o in objects {
-        if matches!(o.shading, Shading::Skybox) {
+    skip: Option<usize>,
+) -> Option<(Hit, usize, &'w Prepared)> {
+    let mut best: Option<(Hit, usize, &Prepared)> = None;
+    for (i, o) in world.objects.iter().enumerate() {
+        if matches!(o.shading, Shading::Skybox) || skip == Some(i) {
             continue;
         }
-        let origin = o.model_inv.transform_point3(eye);
+        let from = o.model_inv.transform_point3(origin);
         let dir = o.model_inv.transform_vector3(d);
-        if let Some(hit) = intersect(&o.shape, origin, dir)
-            && best.as_ref().is_none_or(|(b, _)| hit.t < b.t)
+        if let Some(hit) = shapes::intersect(&o.shape, from, dir)
+            && best.as_ref().is_none_or(|(b, _, _)| hit.t < b.t)
         {
-            best = Some((hit, o));
+            best = Some((hit, i, o));
         }
     }
-    let sky_image = sky.or_else(|| {
-        objects
-            .iter()
-            .find(|o| matches!(o.shading, Shading::Skybox))
-            .map(|o| o.image)
-    });
-    let Some((hit, o)) = best else {
-        return match sky_image.and_then(|i| images.get(i)) {
-            Some(img) => with_alpha(img.cube(d)),
-            None => clear,
+    best
+}
+
+/// Whether light at `light` reaches world point `p` (surface normal `n`): a shadow ray, cast
+/// from just off the surface, that no object but the sky box stops before the light. Shadow
+/// maps are drawn with both faces of every caster, so every shape stops it from either side.
+fn reaches(world: &World, p: DVec3, n: DVec3, light: DVec3) -> bool {
+    let scale = p.abs().max_element().max(1.0);
+    let from = p + n * (1e-7 * scale);
+    let to_light = light - from;
+    !world.objects.iter().any(|o| {
+        if matches!(o.shading, Shading::Skybox) {
+            return false;
+        }
+        let origin = o.model_inv.transform_point3(from);
+        let dir = o.model_inv.transform_vector3(to_light);
+        // `t` is in units of the whole segment: a hit before 1 is before the light.
+        let hit = |origin: DVec3, dir: DVec3| {
+            shapes::intersect(&o.shape, origin, dir).is_some_and(|h| h.t < 1.0)
         };
-    };
-    let Some(img) = images.get(o.image) else {
-        return clear;
+        // One-sided shapes (the plane) stop light from their back too.
+        hit(origin, dir)
+            || (matches!(o.shape, MeshSource::Plane { .. }) && {
+                let mirror = DVec3::new(1.0, 1.0, -1.0);
+                hit(origin * mirror, dir * mirror)
+            })
+    })
+}
+
+/// The colour a ray from `origin` along `d` (unit) brings back; `bounces` mirror hits left, the
+/// object `skip` (a mirror's own, when its map leaves it out) not hit.
+fn shade(world: &World, origin: DVec3, d: DVec3, bounces: u32, skip: Option<usize>) -> DVec4 {
+    let Some((hit, index, o)) = nearest(world, origin, d, skip) else {
+        return match world.sky.and_then(|i| world.images.get(i)) {
+            Some(img) => with_alpha(img.cube(d)),
+            None => world.clear,
+        };
     };
     let world_p = o.model.transform_point3(hit.p);
     let world_n = (o.normal * hit.n).normalize();
+    let image = o.image.and_then(|i| world.images.get(i));
+    let texel = |uv: DVec2| image.map_or(DVec4::ZERO, |img| img.bilinear(0, uv, o.wrap));
+    let uv = match o.texgen {
+        Some(g) => texgen_uv(g, hit.p),
+        None => hit.uv,
+    };
+    let light0 = world.lights.first().copied();
     let c = match o.shading {
-        Shading::Skybox => img.cube(d),
-        Shading::Texture => {
-            let uv = match o.texgen {
-                Some(g) => texgen_uv(g, hit.p),
-                None => hit.uv,
-            };
-            img.bilinear(0, uv, o.wrap)
-        }
+        Shading::Skybox => image.map_or(DVec4::ZERO, |img| img.cube(d)),
+        Shading::Texture => texel(uv),
         Shading::Planar { s, t } => {
             let p4 = hit.p.extend(1.0);
-            img.bilinear(0, DVec2::new(p4.dot(s), p4.dot(t)), o.wrap)
+            texel(DVec2::new(p4.dot(s), p4.dot(t)))
         }
-        Shading::Cylindrical { height } => img.bilinear(
-            0,
-            texgen_uv(
-                TexGen::Cylindrical {
-                    height: height as f32,
-                },
-                hit.p,
-            ),
-            o.wrap,
-        ),
-        Shading::Spherical => img.bilinear(0, texgen_uv(TexGen::Spherical, hit.p), o.wrap),
-        Shading::CubeReflection => {
-            let i = (world_p - eye).normalize();
-            img.cube(reflect(i, world_n))
+        Shading::Cylindrical { height } => texel(texgen_uv(
+            TexGen::Cylindrical {
+                height: height as f32,
+            },
+            hit.p,
+        )),
+        Shading::Spherical => texel(texgen_uv(TexGen::Spherical, hit.p)),
+        Shading::CubeReflection => image.map_or(DVec4::ZERO, |img| img.cube(reflect(d, world_n))),
+        Shading::Mirror { exclude_self, .. } => {
+            if bounces == 0 {
+                return world.clear;
+            }
+            let r = reflect(d, world_n).normalize();
+            let scale = world_p.abs().max_element().max(1.0);
+            let from = world_p + world_n * (1e-7 * scale);
+            shade(world, from, r, bounces - 1, exclude_self.then_some(index))
         }
         Shading::SphereMapReflection => {
-            let r = view_reflection(view, world_p, world_n);
-            img.bilinear(
-                0,
-                sphere_map_uv(r),
-                (WrapMode::ClampToEdge, WrapMode::ClampToEdge),
-            )
+            let r = view_reflection(&world.view, world_p, world_n);
+            image.map_or(DVec4::ZERO, |img| {
+                img.bilinear(
+                    0,
+                    sphere_map_uv(r),
+                    (WrapMode::ClampToEdge, WrapMode::ClampToEdge),
+                )
+            })
+        }
+        Shading::BlinnPhong {
+            shininess,
+            strength,
+            shadowed,
+        } => {
+            let albedo = texel(uv).truncate();
+            let Some((lp, lc)) = light0 else {
+                return with_alpha((albedo * 0.05).extend(1.0));
+            };
+            let l = (lp - world_p).normalize();
+            let v = -d;
+            let h = (l + v).normalize();
+            let k = match strength {
+                Strength::Constant(k) => k,
+                Strength::Map(i) => world
+                    .images
+                    .get(i)
+                    .map_or(0.0, |img| img.bilinear(0, uv, o.wrap).x),
+            };
+            let n_dot_l = world_n.dot(l).max(0.0);
+            let spec = if n_dot_l > 0.0 {
+                world_n.dot(h).max(0.0).powf(shininess)
+            } else {
+                0.0
+            };
+            let lit = if shadowed && !reaches(world, world_p, world_n, lp) {
+                0.0
+            } else {
+                1.0
+            };
+            (albedo * 0.05 + (albedo * lc * n_dot_l + k * lc * spec) * lit).extend(1.0)
+        }
+        Shading::ShadowedDiffuse => {
+            let base = texel(uv).truncate();
+            let Some((lp, _)) = light0 else {
+                return with_alpha((base * 0.25).extend(1.0));
+            };
+            let diffuse = world_n.dot((lp - world_p).normalize()).max(0.0);
+            let lit = if reaches(world, world_p, world_n, lp) {
+                1.0
+            } else {
+                0.0
+            };
+            (base * (0.25 + 0.75 * diffuse * lit)).extend(1.0)
+        }
+        Shading::LightMapped { ambient } => {
+            let base = texel(uv);
+            let mut e = ambient;
+            for (lp, lc) in &world.lights {
+                e += world_n.dot((*lp - world_p).normalize()).max(0.0) * *lc;
+            }
+            let e = e.clamp(DVec3::ZERO, DVec3::ONE);
+            (base.truncate() * e).extend(base.w)
         }
     };
     with_alpha(c)
@@ -444,224 +659,4 @@ pub fn sphere_map_uv(r: DVec3) -> DVec2 {
         return DVec2::new(0.5, 1.0);
     }
     DVec2::new(r.x / m + 0.5, r.y / m + 0.5)
-}
-
-/// The nearest hit of a ray (model space, `d` not necessarily unit) with a built-in shape.
-fn intersect(shape: &MeshSource, o: DVec3, d: DVec3) -> Option<Hit> {
-    match *shape {
-        MeshSource::Sphere { radius, .. } => sphere(o, d, f64::from(radius)),
-        MeshSource::Cube { size } => cube_hit(o, d, f64::from(size) * 0.5),
-        MeshSource::Plane { size, repeat, .. } => {
-            let h = f64::from(size) * 0.5;
-            // One-sided, as the culled mesh is: seen from +z only.
-            if d.z >= 0.0 || o.z <= 0.0 {
-                return None;
-            }
-            let t = -o.z / d.z;
-            let p = o + d * t;
-            if p.x.abs() > h || p.y.abs() > h {
-                return None;
-            }
-            let uv = DVec2::new((p.x / h + 1.0) * 0.5, (p.y / h + 1.0) * 0.5) * f64::from(repeat);
-            Some(Hit {
-                t,
-                p,
-                n: DVec3::Z,
-                uv,
-            })
-        }
-        MeshSource::Cylinder {
-            radius,
-            height,
-            caps,
-            ..
-        } => cylinder(o, d, f64::from(radius), f64::from(height), caps),
-        MeshSource::Barrel { radius, height } => barrel(o, d, f64::from(radius), f64::from(height)),
-        MeshSource::Torus { major, minor, .. } => torus(o, d, f64::from(major), f64::from(minor)),
-        MeshSource::Obj(_) => None,
-    }
-}
-
-fn sphere(o: DVec3, d: DVec3, r: f64) -> Option<Hit> {
-    let a = d.dot(d);
-    let b = o.dot(d);
-    let c = o.dot(o) - r * r;
-    let disc = b * b - a * c;
-    if disc < 0.0 {
-        return None;
-    }
-    let t = (-b - disc.sqrt()) / a;
-    if t <= 0.0 {
-        return None;
-    }
-    let p = o + d * t;
-    let n = p / r;
-    use std::f64::consts::{PI, TAU};
-    let uv = DVec2::new(
-        n.y.atan2(n.x) / TAU + 0.5,
-        n.z.clamp(-1.0, 1.0).asin() / PI + 0.5,
-    );
-    Some(Hit { t, p, n, uv })
-}
-
-/// Entry into a convex solid bounded by planes n·p ≤ k (outward normals).
-fn convex(o: DVec3, d: DVec3, planes: &[(DVec3, f64)]) -> Option<(f64, DVec3)> {
-    let (mut t0, mut t1) = (0.0f64, f64::INFINITY);
-    let mut normal = DVec3::ZERO;
-    for &(n, k) in planes {
-        let denom = n.dot(d);
-        let dist = k - n.dot(o);
-        if denom.abs() < 1e-300 {
-            if dist < 0.0 {
-                return None;
-            }
-            continue;
-        }
-        let t = dist / denom;
-        if denom < 0.0 {
-            if t > t0 {
-                t0 = t;
-                normal = n;
-            }
-        } else if t < t1 {
-            t1 = t;
-        }
-        if t0 > t1 {
-            return None;
-        }
-    }
-    (t0 > 0.0 && normal != DVec3::ZERO).then_some((t0, normal))
-}
-
-fn cube_hit(o: DVec3, d: DVec3, h: f64) -> Option<Hit> {
-    let planes = [
-        (DVec3::X, h),
-        (DVec3::NEG_X, h),
-        (DVec3::Y, h),
-        (DVec3::NEG_Y, h),
-        (DVec3::Z, h),
-        (DVec3::NEG_Z, h),
-    ];
-    let (t, n) = convex(o, d, &planes)?;
-    let p = o + d * t;
-    // The mesh's (u axis, v axis) per face normal.
-    let (u, v) = if n == DVec3::X {
-        (DVec3::NEG_Z, DVec3::Y)
-    } else if n == DVec3::NEG_X {
-        (DVec3::Z, DVec3::Y)
-    } else if n == DVec3::Y {
-        (DVec3::X, DVec3::NEG_Z)
-    } else if n == DVec3::NEG_Y {
-        (DVec3::X, DVec3::Z)
-    } else if n == DVec3::Z {
-        (DVec3::X, DVec3::Y)
-    } else {
-        (DVec3::NEG_X, DVec3::Y)
-    };
-    let uv = DVec2::new((p.dot(u) / h + 1.0) * 0.5, (p.dot(v) / h + 1.0) * 0.5);
-    Some(Hit { t, p, n, uv })
-}
-
-fn cylinder(o: DVec3, d: DVec3, r: f64, height: f64, caps: bool) -> Option<Hit> {
-    use std::f64::consts::TAU;
-    let half = height * 0.5;
-    let mut best: Option<Hit> = None;
-    let a = d.x * d.x + d.y * d.y;
-    if a > 0.0 {
-        let b = o.x * d.x + o.y * d.y;
-        let c = o.x * o.x + o.y * o.y - r * r;
-        let disc = b * b - a * c;
-        if disc >= 0.0 {
-            for t in [(-b - disc.sqrt()) / a, (-b + disc.sqrt()) / a] {
-                let p = o + d * t;
-                // The outside of the tube only (back faces are culled on the GPU too).
-                let n = DVec3::new(p.x, p.y, 0.0) / r;
-                if t > 0.0 && p.z.abs() <= half && n.dot(d) < 0.0 {
-                    let uv = DVec2::new(p.y.atan2(p.x) / TAU + 0.5, p.z / height + 0.5);
-                    best = Some(Hit { t, p, n, uv });
-                    break;
-                }
-            }
-        }
-    }
-    if caps {
-        for (z, n) in [(-half, DVec3::NEG_Z), (half, DVec3::Z)] {
-            if d.z.abs() > 0.0 && n.dot(d) < 0.0 {
-                let t = (z - o.z) / d.z;
-                let p = o + d * t;
-                if t > 0.0
-                    && p.x * p.x + p.y * p.y <= r * r
-                    && best.as_ref().is_none_or(|b| t < b.t)
-                {
-                    let uv = DVec2::new(0.5 + 0.5 * p.x / r, 0.5 + 0.5 * p.y / r);
-                    best = Some(Hit { t, p, n, uv });
-                }
-            }
-        }
-    }
-    best
-}
-
-fn barrel(o: DVec3, d: DVec3, r: f64, height: f64) -> Option<Hit> {
-    use std::f64::consts::{PI, TAU};
-    let apothem = r * (PI / 6.0).cos();
-    let mut planes: Vec<(DVec3, f64)> = (0..6)
-        .map(|i| {
-            // Side i spans u in [i/6, (i+1)/6], angle u·2π − π.
-            let mid = (f64::from(i) + 0.5) / 6.0 * TAU - PI;
-            (DVec3::new(mid.cos(), mid.sin(), 0.0), apothem)
-        })
-        .collect();
-    planes.push((DVec3::Z, height * 0.5));
-    planes.push((DVec3::NEG_Z, height * 0.5));
-    let (t, n) = convex(o, d, &planes)?;
-    let p = o + d * t;
-    let uv = if n.z.abs() > 0.5 {
-        DVec2::new(0.5 + 0.5 * p.x / r, 0.5 + 0.5 * p.y / r)
-    } else {
-        DVec2::new(p.y.atan2(p.x) / TAU + 0.5, p.z / height + 0.5)
-    };
-    Some(Hit { t, p, n, uv })
-}
-
-/// Sphere tracing of the torus's distance function, refined until the step is below 1e-12.
-fn torus(o: DVec3, d: DVec3, major: f64, minor: f64) -> Option<Hit> {
-    use std::f64::consts::TAU;
-    let len = d.length();
-    let dn = d / len;
-    let sdf = |p: DVec3| DVec2::new(p.x.hypot(p.y) - major, p.z).length() - minor;
-    // Start where the ray enters the bounding sphere.
-    let bound = major + minor;
-    let b = o.dot(dn);
-    let c = o.dot(o) - bound * bound;
-    let disc = b * b - c;
-    if disc < 0.0 {
-        return None;
-    }
-    let mut t = (-b - disc.sqrt()).max(0.0);
-    let t_end = -b + disc.sqrt();
-    for _ in 0..512 {
-        let p = o + dn * t;
-        let dist = sdf(p);
-        if dist.abs() < 1e-12 {
-            let ring = DVec3::new(p.x, p.y, 0.0).normalize_or_zero() * major;
-            let n = (p - ring).normalize_or(DVec3::Z);
-            let theta = (p.z).atan2(p.x.hypot(p.y) - major);
-            let uv = DVec2::new(
-                p.y.atan2(p.x) / TAU + 0.5,
-                (-theta + std::f64::consts::PI) / TAU,
-            );
-            return Some(Hit {
-                t: t / len,
-                p,
-                n,
-                uv,
-            });
-        }
-        t += dist;
-        if t > t_end {
-            return None;
-        }
-    }
-    None
 }
