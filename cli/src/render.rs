@@ -276,7 +276,10 @@ fn accuracy(args: &AccuracyArgs, allow_outside: bool) -> effectc_runtime::Result
     )
     .map_err(write_err)?;
     truth.save_png(&args.output.join("reference.png"))?;
-    let timing = if gpu
+    let file = effectc_runtime::scene::SceneFile::read(&args.scene)?;
+    let timing = if accuracy::timed_by_wall_clock(&file) {
+        "wall time of whole frames, every rendered texture drawn again each frame"
+    } else if gpu
         .adapter
         .features()
         .contains(wgpu::Features::TIMESTAMP_QUERY)

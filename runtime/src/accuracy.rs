@@ -12,7 +12,7 @@ use effectc_compiler::effect::{MagFilter, MinFilter};
 
 use crate::error::{Error, Result};
 use crate::frame::Frame;
-use crate::scene::{self, SceneFile, TextureSource};
+use crate::scene::{self, Rendered, SceneFile, TextureSource};
 use crate::texture::Procedural;
 use crate::{Gpu, Scene, reference};
 
@@ -22,10 +22,26 @@ pub struct Setting {
     pub name: String,
     pub file: SceneFile,
     pub options: scene::Options,
-    /// Measured against the reference of the pattern itself (the procedural textures at the
-    /// largest size), not of the scene as written: what a texture size buys.
-    pub against_pattern: bool,
+    /// What its frame is measured against.
+    pub against: Against,
 }
+
+/// The reference a setting's frame is compared with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Against {
+    /// The scene as written.
+    Scene,
+    /// The pattern itself (the procedural textures at the largest size), not the scene as
+    /// written: what a texture size buys.
+    Pattern,
+    /// Reflections traced to [`DEEP_BOUNCES`] mirror hits, as near the ideal of endless
+    /// bounces as the frame shows: what a dynamic map's recursion depth buys.
+    DeepReflections,
+}
+
+/// Mirror hits of the [`Against::DeepReflections`] reference: depth 7, past which two facing
+/// mirrors' images are smaller than a pixel in the demo scenes.
+pub const DEEP_BOUNCES: u32 = 8;
 
 /// The largest texture size of the ladder; the pattern's reference uses it.
 const PATTERN_SIZE: u32 = 1024;
@@ -88,7 +104,7 @@ pub fn settings(file: &SceneFile) -> Vec<Setting> {
         name: name.into(),
         file,
         options,
-        against_pattern: false,
+        against: Against::Scene,
     };
     use MagFilter as Mag;
     use MinFilter as Min;
@@ -190,11 +206,20 @@ pub fn settings(file: &SceneFile) -> Vec<Setting> {
             swap("sphere_envmap", "cube_envmap_perpixel", Some(&to_cube)),
             base,
         ));
-        out.push(with(
-            "sphere",
-            swap("cube_envmap_perpixel", "sphere_envmap", Some(&to_sphere)),
-            base,
-        ));
+        // A dynamic cube map has no sphere-map form: objects that sample one keep their effect.
+        let mut sphere = swap("cube_envmap_perpixel", "sphere_envmap", Some(&to_sphere));
+        for (o, was) in sphere.objects.iter_mut().zip(&file.objects) {
+            if was
+                .textures
+                .values()
+                .any(|t| matches!(t, TextureSource::Rendered(_)))
+            {
+                *o = was.clone();
+            }
+        }
+        if sphere != *file || effects.iter().any(|e| e == "sphere_envmap") {
+            out.push(with("sphere", sphere, base));
+        }
     }
     out.push(with("perspective", file.clone(), base));
     out.push(with(
@@ -229,7 +254,7 @@ pub fn settings(file: &SceneFile) -> Vec<Setting> {
     if has_procedural_2d {
         for size in [64, 256, PATTERN_SIZE] {
             out.push(Setting {
-                against_pattern: true,
+                against: Against::Pattern,
                 ..with(
                     &format!("texture{size}"),
                     with_texture_size(file, size),
@@ -238,7 +263,140 @@ pub fn settings(file: &SceneFile) -> Vec<Setting> {
             });
         }
     }
+    out.extend(rendered_settings(file));
     out
+}
+
+/// Every `Rendered` source of the scene's objects, changed by `edit`.
+fn edit_rendered(file: &SceneFile, edit: impl Fn(&mut Rendered)) -> SceneFile {
+    let mut f = file.clone();
+    for o in &mut f.objects {
+        for t in o.textures.values_mut() {
+            if let TextureSource::Rendered(r) = t {
+                edit(r);
+            }
+        }
+    }
+    f
+}
+
+/// The settings of rendered textures, where the scene has them: a dynamic environment map
+/// against a static one, its face size and its recursion depth; a shadow map's size and depth
+/// bias; a light map's size.
+fn rendered_settings(file: &SceneFile) -> Vec<Setting> {
+    let base = scene::Options::default();
+    let setting = |name: String, file: SceneFile, against: Against| Setting {
+        name,
+        file,
+        options: base,
+        against,
+    };
+    let sources: Vec<&Rendered> = file
+        .objects
+        .iter()
+        .flat_map(|o| o.textures.values())
+        .filter_map(|t| match t {
+            TextureSource::Rendered(r) => Some(r),
+            _ => None,
+        })
+        .collect();
+    let mut out = Vec::new();
+    if sources
+        .iter()
+        .any(|r| matches!(r, Rendered::CubeFrom { .. }))
+    {
+        // Static: the sky box's own cube map (a sky when there is none) where the maps were.
+        let sky = file
+            .skybox
+            .as_ref()
+            .map(|s| s.texture.clone())
+            .unwrap_or(TextureSource::Procedural(Procedural::Sky { size: 256 }));
+        let mut still = file.clone();
+        for o in &mut still.objects {
+            for t in o.textures.values_mut() {
+                if matches!(t, TextureSource::Rendered(Rendered::CubeFrom { .. })) {
+                    *t = sky.clone();
+                }
+            }
+        }
+        out.push(setting("static".into(), still, Against::Scene));
+        out.push(setting("dynamic".into(), file.clone(), Against::Scene));
+        for size in [64, 128, 256, 512, 1024] {
+            let f = edit_rendered(file, |r| {
+                if let Rendered::CubeFrom { size: s, .. } = r {
+                    *s = size;
+                }
+            });
+            out.push(setting(format!("cube{size}"), f, Against::Scene));
+        }
+        for depth in 0..=3 {
+            let f = edit_rendered(file, |r| {
+                if let Rendered::CubeFrom { depth: d, .. } = r {
+                    *d = depth;
+                }
+            });
+            out.push(setting(
+                format!("depth{depth}"),
+                f,
+                Against::DeepReflections,
+            ));
+        }
+    }
+    if sources
+        .iter()
+        .any(|r| matches!(r, Rendered::DepthFrom { .. }))
+    {
+        for size in [256, 512, 1024, 2048] {
+            let f = edit_rendered(file, |r| {
+                if let Rendered::DepthFrom { size: s, .. } = r {
+                    *s = size;
+                }
+            });
+            out.push(setting(format!("shadow{size}"), f, Against::Scene));
+        }
+        // Acne at no bias, the shadow leaving its caster (peter-panning) at a large one.
+        for bias in [0.0f32, 0.0005, 0.0015, 0.005, 0.02] {
+            let mut f = file.clone();
+            for o in &mut f.objects {
+                let shadowed = o
+                    .textures
+                    .values()
+                    .any(|t| matches!(t, TextureSource::Rendered(Rendered::DepthFrom { .. })));
+                if shadowed {
+                    o.uniforms.insert(
+                        "shadowBias".into(),
+                        effectc_compiler::effect::Value::Float(bias),
+                    );
+                }
+            }
+            out.push(setting(format!("bias{bias}"), f, Against::Scene));
+        }
+    }
+    if sources
+        .iter()
+        .any(|r| matches!(r, Rendered::LightMap { .. }))
+    {
+        for size in [16, 32, 64, 128, 256] {
+            let f = edit_rendered(file, |r| {
+                if let Rendered::LightMap { size: s, .. } = r {
+                    *s = size;
+                }
+            });
+            out.push(setting(format!("lightmap{size}"), f, Against::Scene));
+        }
+    }
+    out
+}
+
+/// Whether the ladder times the scene by the wall clock around whole frames, its passes drawn
+/// again each frame: a scene with rendered textures (GPU timestamps cover the frame's own pass,
+/// not the passes before it).
+pub fn timed_by_wall_clock(file: &SceneFile) -> bool {
+    file.objects.iter().any(|o| {
+        o.textures
+            .values()
+            .any(|t| matches!(t, TextureSource::Rendered(_)))
+    })
 }
 
 fn effect_stem(effect: &str) -> String {
@@ -262,16 +420,30 @@ pub fn run(gpu: &Gpu, path: &Path, options: &Options) -> Result<(Vec<Row>, Frame
     };
     let truth = reference::render(&file, path, &reference_options)?;
     let mut pattern_truth = None;
+    let mut deep_truth = None;
     let mut rows = Vec::new();
+    let has_passes = timed_by_wall_clock(&file);
     for s in settings(&file) {
-        let truth = if s.against_pattern {
-            if pattern_truth.is_none() {
-                let pattern = with_texture_size(&file, PATTERN_SIZE);
-                pattern_truth = Some(reference::render(&pattern, path, &reference_options)?);
+        let truth = match s.against {
+            Against::Scene => &truth,
+            Against::Pattern => {
+                if pattern_truth.is_none() {
+                    let pattern = with_texture_size(&file, PATTERN_SIZE);
+                    pattern_truth = Some(reference::render(&pattern, path, &reference_options)?);
+                }
+                pattern_truth.as_ref().unwrap_or(&truth)
             }
-            pattern_truth.as_ref().unwrap_or(&truth)
-        } else {
-            &truth
+            Against::DeepReflections => {
+                if deep_truth.is_none() {
+                    let deep = edit_rendered(&file, |r| {
+                        if let Rendered::CubeFrom { depth, .. } = r {
+                            *depth = DEEP_BOUNCES - 1;
+                        }
+                    });
+                    deep_truth = Some(reference::render(&deep, path, &reference_options)?);
+                }
+                deep_truth.as_ref().unwrap_or(&truth)
+            }
         };
         let setting_options = scene::Options {
             allow_outside: options.allow_outside,
@@ -283,10 +455,17 @@ pub fn run(gpu: &Gpu, path: &Path, options: &Options) -> Result<(Vec<Row>, Frame
         let frame = scene.render(gpu).map_err(|e| setting_error(&s.name, e))?;
         let mut times = Vec::new();
         for _ in 0..options.frames.max(1) {
+            if has_passes {
+                scene.forget_passes();
+            }
             let t = Instant::now();
             let f = scene.render(gpu).map_err(|e| setting_error(&s.name, e))?;
             let wall = t.elapsed().as_secs_f64() * 1e3;
-            times.push(f.gpu_ms.unwrap_or(wall));
+            times.push(if has_passes {
+                wall
+            } else {
+                f.gpu_ms.unwrap_or(wall)
+            });
         }
         times.sort_by(f64::total_cmp);
         let (flip_mean, psnr_db, max_error) = compare(truth, &frame);

@@ -524,3 +524,81 @@ fn light_maps_and_shadows_hold_the_references_light() {
         );
     }
 }
+
+#[test]
+fn the_ladder_offers_the_rendered_textures_settings() {
+    let names = |scene: &str| -> Vec<String> {
+        let file = scene::SceneFile::read(&at_root().join(format!("effects/scenes/{scene}.ron")))
+            .expect("scene");
+        effectc_runtime::accuracy::settings(&file)
+            .into_iter()
+            .map(|s| s.name)
+            .collect()
+    };
+    let mirrors = names("passes/mirror_balls");
+    for s in [
+        "static", "dynamic", "cube64", "cube256", "cube1024", "depth0", "depth1", "depth2",
+        "depth3",
+    ] {
+        assert!(
+            mirrors.iter().any(|n| n == s),
+            "{s} missing from {mirrors:?}"
+        );
+    }
+    // A dynamic cube map has no sphere-map form.
+    assert!(!mirrors.iter().any(|n| n == "sphere"), "{mirrors:?}");
+    let shadows = names("passes/shadowed_gloss");
+    for s in ["shadow256", "shadow2048", "bias0", "bias0.0015", "bias0.02"] {
+        assert!(
+            shadows.iter().any(|n| n == s),
+            "{s} missing from {shadows:?}"
+        );
+    }
+    let room = names("passes/light_room");
+    for s in ["lightmap16", "lightmap256"] {
+        assert!(room.iter().any(|n| n == s), "{s} missing from {room:?}");
+    }
+    // Scenes without rendered textures get none of them.
+    assert!(
+        !names("texture")
+            .iter()
+            .any(|n| n.starts_with("depth") || n == "static")
+    );
+}
+
+/// What the rendered textures' settings show, measured: a bounce buys the neighbour's own
+/// reflection (depth 1 against depth 0, both against reflections traced 8 deep), and a shadow
+/// map without a depth bias shadows itself (acne).
+#[test]
+fn a_bounce_buys_accuracy_and_no_bias_shows_acne() {
+    let Some(gpu) = gpu() else { return };
+    let options = effectc_runtime::accuracy::Options {
+        frames: 1,
+        samples: 2,
+        allow_outside: false,
+    };
+    let row = |rows: &[effectc_runtime::accuracy::Row], name: &str| {
+        rows.iter()
+            .find(|r| r.setting == name)
+            .unwrap_or_else(|| panic!("no {name}"))
+            .clone()
+    };
+    let path = at_root().join("effects/scenes/passes/mirror_balls.ron");
+    let (rows, _) = effectc_runtime::accuracy::run(gpu, &path, &options).expect("ladder");
+    let (d0, d1) = (row(&rows, "depth0"), row(&rows, "depth1"));
+    assert!(
+        d1.psnr_db > d0.psnr_db + 3.0,
+        "depth 1 {:.2} dB, depth 0 {:.2} dB",
+        d1.psnr_db,
+        d0.psnr_db
+    );
+    let path = at_root().join("effects/scenes/passes/shadowed_gloss.ron");
+    let (rows, _) = effectc_runtime::accuracy::run(gpu, &path, &options).expect("ladder");
+    let (acne, biased) = (row(&rows, "bias0"), row(&rows, "bias0.0015"));
+    assert!(
+        acne.flip_mean > 3.0 * biased.flip_mean,
+        "no bias {:.4}, 0.0015 {:.4}",
+        acne.flip_mean,
+        biased.flip_mean
+    );
+}

@@ -35,7 +35,7 @@ pub struct Options {
     pub height: Option<u32>,
     pub msaa: Option<u32>,
     pub format: ColorFormat,
-    /// Replaces every texture's filters (min, mag, anisotropy), keeping wrap and LOD clamp;
+    /// Replaces every colour texture's filters (min, mag, anisotropy), keeping wrap and LOD clamp;
     /// mip chains are made for every texture. For accuracy ladders.
     pub filter: Option<(MinFilter, MagFilter, u32)>,
     /// Interpolates every float varying without perspective correction: each effect is
@@ -419,7 +419,14 @@ impl Loader<'_> {
         };
         let mut compiled = Effect::open_with_options(&path, &options)?;
         if let Some((min, mag, anisotropy)) = self.filter {
-            for t in &mut compiled.bundle.textures {
+            // A depth texture's comparison sampler belongs to its technique (a shadow map's
+            // PCF), not to texture filtering: it keeps its state.
+            for t in compiled
+                .bundle
+                .textures
+                .iter_mut()
+                .filter(|t| !t.kind.is_depth())
+            {
                 t.sampler_state.min = min;
                 t.sampler_state.mag = mag;
                 t.sampler_state.anisotropy = anisotropy;

@@ -147,6 +147,14 @@ impl Scene {
     /// The passes the last frame drew before the frame itself, in order (a pass of a cycle once
     /// per bounce): `["ball cube map 6 × 256²"]`. A map no visible object samples, or one whose
     /// inputs did not change since it was drawn, is not among them.
+    /// Makes the next frame draw every pass it needs again, as if everything had moved: what a
+    /// frame costs when its rendered textures cannot be kept (the accuracy ladder times it so).
+    pub fn forget_passes(&mut self) {
+        for p in &mut self.rendered.passes {
+            p.forget();
+        }
+    }
+
     pub fn passes_drawn(&self) -> &[String] {
         &self.passes_drawn
     }

@@ -269,6 +269,11 @@ impl Pass {
         }
     }
 
+    /// Forgets what it was last drawn with, so the next frame that needs it draws it again.
+    pub fn forget(&mut self) {
+        self.drawn_with = None;
+    }
+
     /// A shadow map's light and the world-to-clip of its view, as effects read it (WebGPU's
     /// depth range, not flipped).
     pub fn light_view(&self) -> Option<(u32, Mat4)> {
