@@ -105,6 +105,13 @@ const AGREEMENT: &[(&str, f32, f32, &str)] = &[
         "PCF edges, and the gloss map's bumps under the highlight",
     ),
     // measured 0.0770, 0.295
+    // measured 0.0202, 0.164
+    (
+        "passes/monitor",
+        0.03,
+        0.25,
+        "the view's 128² texture, mipmapped on the GPU, against the reference's own render of the view",
+    ),
     (
         "passes/light_room",
         0.115,

@@ -19,7 +19,8 @@
 //! many mirror hits as the map's bounces (`depth + 1`; a mirror reached with none left shows the
 //! clear colour, as a map of bounce 0 shows another mirror); a shadow map by a shadow ray to the
 //! light; a light map by the bake's lighting evaluated at the point (ambient plus each light's
-//! N·L, clamped to 1 as the map stores it). A view (`Rendered(View)`) is not modelled.
+//! N·L, clamped to 1 as the map stores it); a view (`Rendered(View)`) by rendering the view's
+//! camera with the reference itself, without the objects that sample it.
 
 mod shapes;
 
@@ -222,6 +223,19 @@ struct Hit {
 /// An object uses an effect or a mesh the reference does not model, or a texture cannot be
 /// made.
 pub fn render(file: &SceneFile, path: &Path, options: &Options) -> Result<Frame> {
+    render_within(file, path, options, MAX_VIEW_NESTING)
+}
+
+/// Views inside views the reference follows (a monitor showing a monitor): past it, refused.
+const MAX_VIEW_NESTING: u32 = 4;
+
+/// [`render`], with `views_left` levels of views (`Rendered(View)`) still to render.
+fn render_within(
+    file: &SceneFile,
+    path: &Path,
+    options: &Options,
+    views_left: u32,
+) -> Result<Frame> {
     let access = Access::allowing_outside(options.allow_outside);
     let folder = Folder::of_file(path, &access);
     let dir = folder.dir.as_path();
@@ -247,8 +261,13 @@ pub fn render(file: &SceneFile, path: &Path, options: &Options) -> Result<Frame>
         if let Some(i) = image_index.get(&key) {
             return Ok(*i);
         }
-        let texels = source.load(dir)?;
-        images.push(Image::new(&texels));
+        let image = match source {
+            TextureSource::Rendered(Rendered::View { camera, size }) => {
+                view_image(file, path, options, source, *camera, *size, views_left)?
+            }
+            _ => Image::new(&source.load(dir)?),
+        };
+        images.push(image);
         image_index.insert(key, images.len() - 1);
         Ok(images.len() - 1)
     };
@@ -334,6 +353,52 @@ pub fn render(file: &SceneFile, path: &Path, options: &Options) -> Result<Frame>
         height,
         pixels: Pixels::Rgba32F(rows.concat()),
         gpu_ms: None,
+    })
+}
+
+/// A view's texture, rendered by the reference itself: the scene as `camera` sees it, `size`
+/// texels, without the objects that sample it; its rows bottom first, as the GPU draws a view
+/// (upside down, so it maps like a 2D image).
+fn view_image(
+    file: &SceneFile,
+    path: &Path,
+    options: &Options,
+    source: &TextureSource,
+    camera: crate::scene::Camera,
+    size: (u32, u32),
+    views_left: u32,
+) -> Result<Image> {
+    if views_left == 0 {
+        return Err(Error::Invalid {
+            message: format!(
+                "views inside views nest deeper than {MAX_VIEW_NESTING}; the reference stops there"
+            ),
+        });
+    }
+    let mut seen = file.clone();
+    seen.camera = camera;
+    seen.objects
+        .retain(|o| !o.textures.values().any(|t| t == source));
+    let sub = Options {
+        width: Some(size.0),
+        height: Some(size.1),
+        ..*options
+    };
+    let frame = render_within(&seen, path, &sub, views_left - 1)?;
+    let Pixels::Rgba32F(values) = &frame.pixels else {
+        return Err(Error::Invalid {
+            message: "the reference renders linear float frames".into(),
+        });
+    };
+    let (w, h) = (frame.width as usize, frame.height as usize);
+    let texels: Vec<Vec4> = (0..h)
+        .rev()
+        .flat_map(|row| values[row * w * 4..(row + 1) * w * 4].chunks_exact(4))
+        .map(|p| Vec4::new(p[0], p[1], p[2], p[3]))
+        .collect();
+    Ok(Image {
+        size: (w, h),
+        layers: vec![texels],
     })
 }
 
@@ -439,14 +504,11 @@ fn prepare(
             };
             None
         }
-        Some(TextureSource::Rendered(r)) => {
+        Some(source @ TextureSource::Rendered(Rendered::View { .. })) => Some(image_for(source)?),
+        Some(TextureSource::Rendered(_)) => {
             return Err(Error::Invalid {
                 message: format!(
-                    "the reference renderer does not model a {} on unit {unit}",
-                    match r {
-                        Rendered::View { .. } => "rendered view",
-                        _ => "rendered texture there",
-                    }
+                    "the reference renderer does not model this rendered texture on unit {unit}"
                 ),
             });
         }
