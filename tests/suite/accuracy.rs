@@ -241,16 +241,18 @@ fn effectc_accuracy_writes_the_csv_and_the_plot() {
     );
 }
 
+/// The names of the ladder's settings for a demo scene.
+fn names(scene: &str) -> Vec<String> {
+    let file = scene::SceneFile::read(&at_root().join(format!("effects/scenes/{scene}.ron")))
+        .expect("scene");
+    effectc_runtime::accuracy::settings(&file)
+        .into_iter()
+        .map(|s| s.name)
+        .collect()
+}
+
 #[test]
 fn the_env_map_ladder_offers_vertex_fragment_cube_and_sphere() {
-    let names = |scene: &str| -> Vec<String> {
-        let file = scene::SceneFile::read(&at_root().join(format!("effects/scenes/{scene}.ron")))
-            .expect("scene");
-        effectc_runtime::accuracy::settings(&file)
-            .into_iter()
-            .map(|s| s.name)
-            .collect()
-    };
     let per_vertex = names("cube_envmap");
     let per_fragment = names("cube_envmap_perpixel");
     for s in ["per_vertex", "per_fragment"] {
@@ -534,14 +536,6 @@ fn light_maps_and_shadows_hold_the_references_light() {
 
 #[test]
 fn the_ladder_offers_the_rendered_textures_settings() {
-    let names = |scene: &str| -> Vec<String> {
-        let file = scene::SceneFile::read(&at_root().join(format!("effects/scenes/{scene}.ron")))
-            .expect("scene");
-        effectc_runtime::accuracy::settings(&file)
-            .into_iter()
-            .map(|s| s.name)
-            .collect()
-    };
     let mirrors = names("passes/mirror_balls");
     for s in [
         "static", "dynamic", "cube64", "cube256", "cube1024", "depth0", "depth1", "depth2",
