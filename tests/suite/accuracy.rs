@@ -70,6 +70,20 @@ const AGREEMENT: &[(&str, f32, f32, &str)] = &[
         "the torus's tessellation and the sphere map's rim",
     ),
     // measured 0.0221, 0.236
+    // measured 0.0151, 0.148
+    (
+        "multitexture",
+        0.025,
+        0.25,
+        "the tiled detail map, trilinear with 4× anisotropy on the GPU, against supersampling",
+    ),
+    // measured 0.0166, 0.208
+    (
+        "multitexture_light",
+        0.025,
+        0.3,
+        "the twilight band's smoothstep of the lighting on the sphere's interpolated normals",
+    ),
     (
         "passes/mirror_balls",
         0.035,

@@ -12,7 +12,8 @@
 //!
 //! Supported effects (by effect name): `skybox`, `texture`, `texgen_planar`,
 //! `texgen_cylindrical`, `texgen_spherical`, `cube_envmap`, `cube_envmap_perpixel`,
-//! `sphere_envmap`, `gloss_map` (both features), `light_map`, and the shadow scenes' `shadowed`.
+//! `sphere_envmap`, `gloss_map` (both features), `light_map`, `multitexture`,
+//! `multitexture_light`, and the shadow scenes' `shadowed`.
 //!
 //! Rendered textures are traced, not rendered: a dynamic environment map
 //! (`Rendered(CubeFrom)`) by reflection rays from the surface point itself, recursively, with as
@@ -176,6 +177,25 @@ enum Shading {
     LightMapped {
         ambient: DVec3,
     },
+    /// `multitexture`: mix(base(uv), detail(uv × scale), 0.5 + 0.5 sin(model z × frequency)).
+    Blend {
+        second: Second,
+        frequency: f64,
+        detail_scale: f64,
+    },
+    /// `multitexture_light`: mix(night, day × E, smoothstep(0, width, luminance(E))), E the
+    /// diffuse light of the scene's two lights.
+    DayNight {
+        second: Second,
+        width: f64,
+    },
+}
+
+/// The texture on unit 1 and its wrap modes.
+#[derive(Clone, Copy, Debug)]
+struct Second {
+    image: usize,
+    wrap: (WrapMode, WrapMode),
 }
 
 /// Where `gloss_map`'s specular strength comes from.
@@ -431,6 +451,19 @@ fn prepare(
         }
         _ => d,
     };
+    // The texture on unit 1, with its sampler's wrap modes.
+    let second = |image_for: &mut dyn FnMut(&TextureSource) -> Result<usize>| -> Result<Second> {
+        let binding = effect.bundle.textures.iter().find(|b| b.unit == 1);
+        let (Some(b), Some(source)) = (binding, o.textures.get(&1)) else {
+            return Err(Error::Invalid {
+                message: "nothing is bound to unit 1".into(),
+            });
+        };
+        Ok(Second {
+            image: image_for(source)?,
+            wrap: (b.sampler_state.wrap.s, b.sampler_state.wrap.t),
+        })
+    };
     let float = |v: &Option<Value>, d: f64| match v {
         Some(Value::Float(x)) => f64::from(*x),
         _ => d,
@@ -471,6 +504,15 @@ fn prepare(
             }
         }
         "shadowed" => Shading::ShadowedDiffuse,
+        "multitexture" => Shading::Blend {
+            second: second(image_for)?,
+            frequency: float(&uniform("frequency"), 4.0),
+            detail_scale: float(&uniform("detailScale"), 4.0),
+        },
+        "multitexture_light" => Shading::DayNight {
+            second: second(image_for)?,
+            width: float(&uniform("transitionWidth"), 0.2),
+        },
         "light_map" => match o.textures.get(&1) {
             Some(TextureSource::Rendered(Rendered::LightMap { ambient, .. })) => {
                 Shading::LightMapped {
@@ -682,6 +724,33 @@ fn shade(world: &World, origin: DVec3, d: DVec3, bounces: u32, skip: Option<usiz
                 0.0
             };
             (base * (0.25 + 0.75 * diffuse * lit)).extend(1.0)
+        }
+        Shading::Blend {
+            second,
+            frequency,
+            detail_scale,
+        } => {
+            let a = texel(uv);
+            let b = world.images.get(second.image).map_or(DVec4::ZERO, |img| {
+                img.bilinear(0, uv * detail_scale, second.wrap)
+            });
+            let w = 0.5 + 0.5 * (hit.p.z * frequency).sin();
+            a.lerp(b, w)
+        }
+        Shading::DayNight { second, width } => {
+            let mut e = DVec3::ZERO;
+            for (lp, lc) in world.lights.iter().take(2) {
+                e += world_n.dot((*lp - world_p).normalize()).max(0.0) * *lc;
+            }
+            let lit = e.dot(DVec3::new(0.2126, 0.7152, 0.0722));
+            let edge = width.max(1e-4);
+            let t = (lit / edge).clamp(0.0, 1.0);
+            let w = t * t * (3.0 - 2.0 * t);
+            let day = texel(uv).truncate() * e;
+            let night = world.images.get(second.image).map_or(DVec3::ZERO, |img| {
+                img.bilinear(0, uv, second.wrap).truncate()
+            });
+            night.lerp(day, w).extend(1.0)
         }
         Shading::LightMapped { ambient } => {
             let base = texel(uv);
