@@ -69,7 +69,13 @@ const AGREEMENT: &[(&str, f32, f32, &str)] = &[
         0.4,
         "the torus's tessellation and the sphere map's rim",
     ),
-    // measured 0.0221, 0.236
+    // measured 0.0073, 0.116
+    (
+        "bump_map",
+        0.015,
+        0.2,
+        "the height map's central differences read at the mip level the GPU picks, against the base level",
+    ),
     // measured 0.0151, 0.148
     (
         "multitexture",
@@ -84,6 +90,42 @@ const AGREEMENT: &[(&str, f32, f32, &str)] = &[
         0.3,
         "the twilight band's smoothstep of the lighting on the sphere's interpolated normals",
     ),
+    // measured 0.0063, 0.053
+    (
+        "gloss_map",
+        0.012,
+        0.1,
+        "Blinn-Phong on the spheres' interpolated normals, and the gloss map's bumps under the highlight",
+    ),
+    // measured 0.0328, 0.124
+    (
+        "showcase",
+        0.05,
+        0.2,
+        "every effect at once and small on screen: trilinear blur and the tessellated shapes' silhouettes",
+    ),
+    // measured 0.0204, 0.297
+    (
+        "checker_horizon",
+        0.03,
+        0.45,
+        "isotropic trilinear filtering of the checker towards the horizon (the ladder's minification case)",
+    ),
+    // measured 0.0728, 0.509
+    (
+        "steep_wall",
+        0.11,
+        0.75,
+        "isotropic trilinear blur of the grid at a grazing angle (the ladder's anisotropy case: aniso16 halves it)",
+    ),
+    // measured 0.0706, 0.891
+    (
+        "texgen_seam",
+        0.11,
+        1.0,
+        "the broken sphere's seam streak, which the scene shows on purpose and the reference does not have (so the 99th percentile is not bounded; the mean is)",
+    ),
+    // measured 0.0221, 0.236
     (
         "passes/mirror_balls",
         0.035,
@@ -239,18 +281,37 @@ fn effectc_accuracy_writes_the_csv_and_the_plot() {
     let svg = std::fs::read_to_string(dir.path().join("accuracy.svg")).expect("accuracy.svg");
     assert!(svg.starts_with("<svg") && svg.contains("Pareto frontier") && svg.contains("aniso16"));
     assert!(stdout.contains("on the Pareto frontier"), "{stdout}");
-    // A scene the reference does not model is a clear error.
+    // A scene the reference does not model is a clear error: bump mapping on a sphere, whose
+    // tangents the reference does not have exactly.
+    let scene = dir.path().join("bumpy_ball.ron");
+    let text = std::fs::read_to_string(at_root().join("effects/scenes/bump_map.ron"))
+        .expect("scene")
+        .replace(
+            "Cube(size: 1.6)",
+            "Sphere(radius: 0.8, segments: 32, rings: 16)",
+        )
+        .replace(
+            "\"../bump_map.ron\"",
+            &format!(
+                "{:?}",
+                at_root().join("effects/bump_map.ron").display().to_string()
+            ),
+        );
+    std::fs::write(&scene, text).expect("write");
     let (code, _, err) = crate::common::effectc(&[
         "accuracy",
-        "effects/scenes/bump_map.ron",
+        &scene.display().to_string(),
         "-o",
         &out,
         "--frames",
         "1",
+        "--allow-outside",
     ]);
     assert_eq!(code, 1);
     assert!(
-        err.contains("object `cube`: the reference renderer does not model effect `bump_map`"),
+        err.contains(
+            "object `cube`: the reference renderer models `bump_map` on cubes and planes only"
+        ),
         "{err}"
     );
 }

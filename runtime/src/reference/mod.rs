@@ -13,7 +13,8 @@
 //! Supported effects (by effect name): `skybox`, `texture`, `texgen_planar`,
 //! `texgen_cylindrical`, `texgen_spherical`, `cube_envmap`, `cube_envmap_perpixel`,
 //! `sphere_envmap`, `gloss_map` (both features), `light_map`, `multitexture`,
-//! `multitexture_light`, and the shadow scenes' `shadowed`.
+//! `multitexture_light`, `bump_map` (on the flat-faced shapes, cube and plane, whose tangents
+//! are exact), and the shadow scenes' `shadowed`.
 //!
 //! Rendered textures are traced, not rendered: a dynamic environment map
 //! (`Rendered(CubeFrom)`) by reflection rays from the surface point itself, recursively, with as
@@ -189,6 +190,12 @@ enum Shading {
         second: Second,
         width: f64,
     },
+    /// `bump_map`: Lambert from light 0 with the normal tilted in tangent space by the central
+    /// differences of the height map one texel apart, as the effect computes them.
+    Bump {
+        second: Second,
+        scale: f64,
+    },
 }
 
 /// The texture on unit 1 and its wrap modes.
@@ -235,6 +242,9 @@ struct Hit {
     p: DVec3,
     n: DVec3,
     uv: DVec2,
+    /// The mesh's tangent along +u (the shapes whose faces are flat: cube and plane; their
+    /// handedness is +1, u × v = n).
+    tangent: Option<DVec3>,
 }
 
 /// Renders a scene file on the CPU.
@@ -509,6 +519,15 @@ fn prepare(
             frequency: float(&uniform("frequency"), 4.0),
             detail_scale: float(&uniform("detailScale"), 4.0),
         },
+        "bump_map" if !matches!(o.mesh, MeshSource::Cube { .. } | MeshSource::Plane { .. }) => {
+            return Err(Error::Invalid {
+                message: "the reference renderer models `bump_map` on cubes and planes only (the shapes whose tangents it has exactly)".into(),
+            });
+        }
+        "bump_map" => Shading::Bump {
+            second: second(image_for)?,
+            scale: float(&uniform("bumpScale"), 8.0),
+        },
         "multitexture_light" => Shading::DayNight {
             second: second(image_for)?,
             width: float(&uniform("transitionWidth"), 0.2),
@@ -736,6 +755,27 @@ fn shade(world: &World, origin: DVec3, d: DVec3, bounces: u32, skip: Option<usiz
             });
             let w = 0.5 + 0.5 * (hit.p.z * frequency).sin();
             a.lerp(b, w)
+        }
+        Shading::Bump { second, scale } => {
+            let (Some(height), Some(t)) = (world.images.get(second.image), hit.tangent) else {
+                return world.clear;
+            };
+            let h = |d: DVec2| height.bilinear(0, uv + d, second.wrap).x;
+            let step = DVec2::new(1.0 / height.size.0 as f64, 1.0 / height.size.1 as f64);
+            let dhdu = 0.5 * (h(DVec2::new(step.x, 0.0)) - h(DVec2::new(-step.x, 0.0)));
+            let dhdv = 0.5 * (h(DVec2::new(0.0, step.y)) - h(DVec2::new(0.0, -step.y)));
+            let n_tangent = DVec3::new(-scale * dhdu, -scale * dhdv, 1.0).normalize();
+            let t_world = o.model.transform_vector3(t);
+            let n = world_n;
+            let t_ortho = (t_world - n * n.dot(t_world)).normalize();
+            let b = n.cross(t_ortho);
+            let bumped = (t_ortho * n_tangent.x + b * n_tangent.y + n * n_tangent.z).normalize();
+            let albedo = texel(uv).truncate();
+            let Some((lp, lc)) = light0 else {
+                return with_alpha((albedo * 0.05).extend(1.0));
+            };
+            let l = (lp - world_p).normalize();
+            (albedo * 0.05 + albedo * lc * bumped.dot(l).max(0.0)).extend(1.0)
         }
         Shading::DayNight { second, width } => {
             let mut e = DVec3::ZERO;

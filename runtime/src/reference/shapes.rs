@@ -29,6 +29,7 @@ pub(super) fn intersect(shape: &MeshSource, o: DVec3, d: DVec3) -> Option<Hit> {
                 p,
                 n: DVec3::Z,
                 uv,
+                tangent: Some(DVec3::X),
             })
         }
         MeshSource::Cylinder {
@@ -62,7 +63,13 @@ fn sphere(o: DVec3, d: DVec3, r: f64) -> Option<Hit> {
         n.y.atan2(n.x) / TAU + 0.5,
         n.z.clamp(-1.0, 1.0).asin() / PI + 0.5,
     );
-    Some(Hit { t, p, n, uv })
+    Some(Hit {
+        t,
+        p,
+        n,
+        uv,
+        tangent: None,
+    })
 }
 
 /// Entry into a convex solid bounded by planes n·p ≤ k (outward normals).
@@ -120,7 +127,13 @@ fn cube_hit(o: DVec3, d: DVec3, h: f64) -> Option<Hit> {
         (DVec3::NEG_X, DVec3::Y)
     };
     let uv = DVec2::new((p.dot(u) / h + 1.0) * 0.5, (p.dot(v) / h + 1.0) * 0.5);
-    Some(Hit { t, p, n, uv })
+    Some(Hit {
+        t,
+        p,
+        n,
+        uv,
+        tangent: Some(u),
+    })
 }
 
 fn cylinder(o: DVec3, d: DVec3, r: f64, height: f64, caps: bool) -> Option<Hit> {
@@ -139,7 +152,13 @@ fn cylinder(o: DVec3, d: DVec3, r: f64, height: f64, caps: bool) -> Option<Hit> 
                 let n = DVec3::new(p.x, p.y, 0.0) / r;
                 if t > 0.0 && p.z.abs() <= half && n.dot(d) < 0.0 {
                     let uv = DVec2::new(p.y.atan2(p.x) / TAU + 0.5, p.z / height + 0.5);
-                    best = Some(Hit { t, p, n, uv });
+                    best = Some(Hit {
+                        t,
+                        p,
+                        n,
+                        uv,
+                        tangent: None,
+                    });
                     break;
                 }
             }
@@ -155,7 +174,13 @@ fn cylinder(o: DVec3, d: DVec3, r: f64, height: f64, caps: bool) -> Option<Hit> 
                     && best.as_ref().is_none_or(|b| t < b.t)
                 {
                     let uv = DVec2::new(0.5 + 0.5 * p.x / r, 0.5 + 0.5 * p.y / r);
-                    best = Some(Hit { t, p, n, uv });
+                    best = Some(Hit {
+                        t,
+                        p,
+                        n,
+                        uv,
+                        tangent: None,
+                    });
                 }
             }
         }
@@ -182,7 +207,13 @@ fn barrel(o: DVec3, d: DVec3, r: f64, height: f64) -> Option<Hit> {
     } else {
         DVec2::new(p.y.atan2(p.x) / TAU + 0.5, p.z / height + 0.5)
     };
-    Some(Hit { t, p, n, uv })
+    Some(Hit {
+        t,
+        p,
+        n,
+        uv,
+        tangent: None,
+    })
 }
 
 /// Sphere tracing of the torus's distance function, refined until the step is below 1e-12.
@@ -217,6 +248,7 @@ fn torus(o: DVec3, d: DVec3, major: f64, minor: f64) -> Option<Hit> {
                 p,
                 n,
                 uv,
+                tangent: None,
             });
         }
         t += dist;
