@@ -443,7 +443,12 @@ fn prepare(
     image_for: &mut dyn FnMut(&TextureSource) -> Result<usize>,
 ) -> Result<Prepared> {
     let effect_path = dir.join(&o.effect);
-    let effect = crate::Effect::open_with(&effect_path, &o.features, access)?;
+    // The variant the loader draws: the object's features and those its bound units imply.
+    let mut features = o.features.clone();
+    features.extend(crate::scene::implied_features(&effect_path, o));
+    features.sort();
+    features.dedup();
+    let effect = crate::Effect::open_with(&effect_path, &features, access)?;
     let name = effect.name().to_string();
     let uniform = |n: &str| -> Option<Value> {
         o.uniforms.get(n).cloned().or_else(|| {
@@ -495,8 +500,7 @@ fn prepare(
         "cube_envmap" | "cube_envmap_perpixel" => Shading::CubeReflection,
         "sphere_envmap" => Shading::SphereMapReflection,
         "gloss_map" => {
-            let features = crate::scene::implied_features(&effect_path, o);
-            let has = |f: &str| o.features.iter().chain(&features).any(|x| x == f);
+            let has = |f: &str| features.iter().any(|x| x == f);
             let strength = if has("GLOSS") {
                 let Some(source) = o.textures.get(&1) else {
                     return Err(Error::Invalid {

@@ -12,6 +12,7 @@ use std::sync::Arc;
 use effectc_compiler::effect::AttributeSemantic;
 use glam::{Mat4, Vec3, Vec4};
 
+use super::BakeDraw;
 use super::draw::GpuMesh;
 use crate::Gpu;
 use crate::error::{Error, Result};
@@ -88,14 +89,6 @@ pub struct LightBaker {
     bake_layout: wgpu::BindGroupLayout,
     fill: wgpu::RenderPipeline,
     fill_layout: wgpu::BindGroupLayout,
-}
-
-/// One light-mapped object: its mesh, where it is, and its uniform buffer.
-pub struct BakeDraw {
-    mesh: Arc<GpuMesh>,
-    pub model_to_world: Mat4,
-    buffer: wgpu::Buffer,
-    group: wgpu::BindGroup,
 }
 
 /// The light a bake adds up: ambient, and each light's (world position, colour).
@@ -222,14 +215,7 @@ impl LightBaker {
             });
         }
         gpu.scoped(label, "a light-mapped object", || {
-            let (buffer, group) =
-                super::uniform_group(gpu, &self.bake_layout, UNIFORM_BYTES, label);
-            BakeDraw {
-                mesh,
-                model_to_world: Mat4::IDENTITY,
-                buffer,
-                group,
-            }
+            super::OwnDraw::new(gpu, &self.bake_layout, UNIFORM_BYTES, mesh, label)
         })
     }
 

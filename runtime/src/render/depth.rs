@@ -9,6 +9,7 @@ use std::sync::Arc;
 use effectc_compiler::effect::AttributeSemantic;
 use glam::Mat4;
 
+use super::DepthDraw;
 use super::draw::GpuMesh;
 use crate::Gpu;
 use crate::error::{Error, Result};
@@ -27,14 +28,6 @@ const SHADER: &str = "
 pub struct DepthPipeline {
     pipeline: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
-}
-
-/// One object in a shadow map: its mesh, where it is, and its own model-to-clip buffer.
-pub struct DepthDraw {
-    mesh: Arc<GpuMesh>,
-    pub model_to_world: Mat4,
-    buffer: wgpu::Buffer,
-    group: wgpu::BindGroup,
 }
 
 impl DepthPipeline {
@@ -119,13 +112,7 @@ impl DepthPipeline {
             });
         }
         gpu.scoped(label, "a shadow caster", || {
-            let (buffer, group) = super::uniform_group(gpu, &self.layout, 64, label);
-            DepthDraw {
-                mesh,
-                model_to_world: Mat4::IDENTITY,
-                buffer,
-                group,
-            }
+            super::OwnDraw::new(gpu, &self.layout, 64, mesh, label)
         })
     }
 

@@ -25,8 +25,8 @@ mod pipeline;
 mod samplers;
 mod target;
 
-pub use bake::{BakeDraw, LightBaker, Lighting};
-pub use depth::{DepthDraw, DepthPipeline, SHADOW_FORMAT};
+pub use bake::{LightBaker, Lighting};
+pub use depth::{DepthPipeline, SHADOW_FORMAT};
 pub use draw::{Draw, GpuMesh};
 pub use mips::{MipGenerator, levels as mip_levels};
 pub use pass::{GL_FROM_WEBGPU_DEPTH, render, render_into};
@@ -34,29 +34,49 @@ pub use pipeline::Pipeline;
 pub use samplers::Samplers;
 pub use target::{Attachments, ColorFormat, Target};
 
-/// A uniform buffer of `size` bytes and the bind group of `layout` that binds it at binding 0:
-/// what each object of the runtime's own pipelines (shadow casters, light-mapped objects) owns.
-fn uniform_group(
-    gpu: &crate::Gpu,
-    layout: &wgpu::BindGroupLayout,
-    size: u64,
-    label: &str,
-) -> (wgpu::Buffer, wgpu::BindGroup) {
-    let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some(label),
-        size,
-        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some(label),
-        layout,
-        entries: &[wgpu::BindGroupEntry {
-            binding: 0,
-            resource: buffer.as_entire_binding(),
-        }],
-    });
-    (buffer, group)
+/// One object of the runtime's own pipelines (a shadow caster, a light-mapped object): its mesh,
+/// where it is, and a uniform buffer of its own bound at binding 0 of the pipeline's layout.
+pub struct OwnDraw {
+    mesh: std::sync::Arc<GpuMesh>,
+    pub model_to_world: glam::Mat4,
+    buffer: wgpu::Buffer,
+    group: wgpu::BindGroup,
+}
+
+/// Shadow casters and light-mapped objects are the same kind of draw.
+pub type DepthDraw = OwnDraw;
+pub type BakeDraw = OwnDraw;
+
+impl OwnDraw {
+    /// `mesh` with a uniform buffer of `size` bytes bound by `layout`.
+    fn new(
+        gpu: &crate::Gpu,
+        layout: &wgpu::BindGroupLayout,
+        size: u64,
+        mesh: std::sync::Arc<GpuMesh>,
+        label: &str,
+    ) -> OwnDraw {
+        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(label),
+            layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: buffer.as_entire_binding(),
+            }],
+        });
+        OwnDraw {
+            mesh,
+            model_to_world: glam::Mat4::IDENTITY,
+            buffer,
+            group,
+        }
+    }
 }
 
 /// Which compiled form of the shaders wgpu is given.
