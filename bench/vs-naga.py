@@ -8,9 +8,10 @@ same machine; prints the median wall time of each and its ratio to naga's.
 
 naga (`naga --input-kind glsl --shader-stage frag SHADER OUT.wgsl`; naga 30's CLI does not take
 the stage from a bare `.frag`) parses, validates and writes one WGSL file. `effectc compile
---force` also legalizes the GLSL, parses and validates the WGSL it wrote again, writes SPIR-V
-and a cache manifest, each file synced and renamed into place; `--target wgsl` leaves the
-SPIR-V out, the closer comparison. Two ways of running each:
+--force` also legalizes the GLSL, runs the effect checks and lints, writes SPIR-V
+and a cache manifest, each file renamed into place; `--target wgsl` leaves the SPIR-V out, the
+closer comparison, and `--verify` adds the read-back of the written WGSL (parsed and validated
+again, which naga's CLI does not do). Two ways of running each:
 
 - replace: every run writes into the same output folder (file), replacing the last run's
   outputs, as a rebuild does;
@@ -53,7 +54,7 @@ def main():
         if not os.path.exists(binary):
             sys.exit(f"no {binary}: build first (cargo build --release --bin effectc)")
         label = "effectc" if len(args.effectc) == 1 else f"effectc[{i}]"
-        for targets in ([], ["--target", "wgsl"]):
+        for targets in ([], ["--target", "wgsl"], ["--target", "wgsl", "--verify"]):
             commands[" ".join([label, *targets])] = (
                 lambda out, b=binary, t=targets: [b, "compile", "--force", *t, "-o", out, shader])
     scratch = tempfile.mkdtemp(prefix="vs-naga-")
@@ -73,12 +74,12 @@ def main():
         for i, binary in enumerate(args.effectc):
             print(f"effectc[{i}] = {binary}")
     print(f"{os.path.relpath(shader, ROOT)}, median wall time of {args.rounds} interleaved rounds")
-    print(f"{'outputs':<8} {'command':<27} {'median ms':>10} {'/ naga':>8}")
+    print(f"{'outputs':<8} {'command':<36} {'median ms':>10} {'/ naga':>8}")
     for mode in ("replace", "fresh"):
         base = statistics.median(times[(mode, "naga")])
         for name in commands:
             m = statistics.median(times[(mode, name)])
-            print(f"{mode:<8} {name:<27} {m * 1000:>10.2f} {m / base:>8.2f}")
+            print(f"{mode:<8} {name:<36} {m * 1000:>10.2f} {m / base:>8.2f}")
 
 
 if __name__ == "__main__":

@@ -79,6 +79,12 @@ struct CompileArgs {
     /// just before a power loss may come back empty, and the cache compiles it again).
     #[arg(long)]
     sync: bool,
+    /// Read each written WGSL file back, parsing and validating it again as wgpu and browsers
+    /// will (E0302, a check of naga's WGSL writer; about a quarter of a compile's time).
+    /// `effectc check` always does; `compile` does only with --verify, or where the WGSL
+    /// nests deeply enough to come near the WGSL parsers' limit (E0303).
+    #[arg(long)]
+    verify: bool,
 }
 
 #[derive(Subcommand)]
@@ -272,6 +278,11 @@ fn compile_all(
         deny_warnings: args.deny_warnings,
         access: access.clone(),
         strict_uniformity: args.strict_uniformity,
+        read_back: if output.is_none() || args.verify {
+            compiler::ReadBack::Always
+        } else {
+            compiler::ReadBack::WhenDeep
+        },
         ..Options::default()
     };
     let durability = if args.sync {

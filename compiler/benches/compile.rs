@@ -15,7 +15,7 @@ use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use effectc_compiler::diag::Sources;
 use effectc_compiler::effect::{self, Effect, Locator, StageSource};
 use effectc_compiler::glsl::{analyze, parse, rewrite};
-use effectc_compiler::{Options, Stage, Targets, backend, compile_effect, plan};
+use effectc_compiler::{Options, ReadBack, Stage, Targets, backend, compile_effect, plan};
 
 fn effects() -> Vec<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../effects");
@@ -161,7 +161,9 @@ fn bench(c: &mut Criterion) {
                 },
                 |mods| {
                     for (s, m, i) in mods {
-                        black_box(backend::emit(m, i, s, Targets::default()).is_ok());
+                        black_box(
+                            backend::emit(m, i, s, Targets::default(), ReadBack::Always).is_ok(),
+                        );
                     }
                     black_box(out.bundle.to_ron().len());
                 },

@@ -179,11 +179,46 @@ pub fn compile(
     module: Module,
     stage: Stage,
     targets: Targets,
+    read_back: ReadBack,
     printed: Option<&Printed>,
     file: usize,
 ) -> Result<Compiled, Vec<Diagnostic>> {
     let info = validate(&module, printed, file)?;
-    emit_located(module, info, stage, targets, printed, file)
+    emit_located(module, info, stage, targets, read_back, printed, file)
+}
+
+/// When the written WGSL is read back: parsed and validated again, as wgpu and browsers will
+/// read it. That re-reading checks naga's WGSL writer (E0302) and costs about a quarter of a
+/// compile; an expression nested too deeply for WGSL's parsers (E0303) is found either way.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ReadBack {
+    /// Every stage's WGSL.
+    #[default]
+    Always,
+    /// Only WGSL whose brackets nest deeply enough to come near the parsers' limit.
+    WhenDeep,
+}
+
+/// Bracket nesting (`(`, `[`, `{`) at which `ReadBack::WhenDeep` reads the WGSL back. naga's
+/// WGSL parser counts a level for each statement and each expression it enters, and every
+/// level past the first few opens a bracket, so text that nests brackets less deeply than
+/// this stays well clear of its 200.
+const DEEP_BRACKETS: usize = 64;
+
+/// Deepest bracket nesting of a WGSL text (naga writes no comments or strings).
+fn bracket_depth(wgsl: &str) -> usize {
+    let (mut depth, mut deepest) = (0usize, 0usize);
+    for b in wgsl.bytes() {
+        match b {
+            b'(' | b'[' | b'{' => {
+                depth += 1;
+                deepest = deepest.max(depth);
+            }
+            b')' | b']' | b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    deepest
 }
 
 /// Writes the targets of a validated module, an extra target's failure placed at the call it
@@ -193,15 +228,16 @@ pub fn emit_located(
     info: ModuleInfo,
     stage: Stage,
     targets: Targets,
+    read_back: ReadBack,
     printed: Option<&Printed>,
     file: usize,
 ) -> Result<Compiled, Vec<Diagnostic>> {
     if !(targets.glsl || targets.msl || targets.hlsl) {
-        return emit(module, info, stage, targets);
+        return emit(module, info, stage, targets, read_back);
     }
     // Kept to place an error of an extra target's writer (only when one is asked for).
     let copy = module.clone();
-    emit(module, info, stage, targets).map_err(|diags| {
+    emit(module, info, stage, targets, read_back).map_err(|diags| {
         diags
             .into_iter()
             .map(|d| {
@@ -278,13 +314,14 @@ pub fn validate(
     })
 }
 
-/// Writes WGSL (and checks it parses and validates again), and SPIR-V and the extra targets
+/// Writes WGSL (and reads it back as `read_back` says), and SPIR-V and the extra targets
 /// where they are asked for.
 pub fn emit(
     module: Module,
     info: ModuleInfo,
     stage: Stage,
     targets: Targets,
+    read_back: ReadBack,
 ) -> Result<Compiled, Vec<Diagnostic>> {
     let internal = |what: &str, e: &dyn std::fmt::Display| {
         vec![Diagnostic::error(
@@ -329,7 +366,9 @@ pub fn emit(
                 }
             })?;
     // The WGSL must itself parse and validate, as wgpu and browsers will read it.
-    round_trip(&wgsl, stage)?;
+    if read_back == ReadBack::Always || bracket_depth(&wgsl) >= DEEP_BRACKETS {
+        round_trip(&wgsl, stage)?;
+    }
     let (spirv, extra) = other_targets(&module, &info, stage, targets, &internal, &unsupported)?;
 
     Ok(Compiled {

@@ -33,12 +33,13 @@ fn sha256(bytes: &[u8]) -> String {
 
 fn options_key(options: &Options) -> String {
     format!(
-        "{:?} features={:?} deny_warnings={} access={:?} strict_uniformity={}",
+        "{:?} features={:?} deny_warnings={} access={:?} strict_uniformity={} read_back={:?}",
         options.targets,
         options.features,
         options.deny_warnings,
         options.access,
-        options.strict_uniformity
+        options.strict_uniformity,
+        options.read_back
     )
 }
 

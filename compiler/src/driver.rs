@@ -571,6 +571,7 @@ fn compile_stages(
             v.info,
             v.stage,
             options.targets,
+            options.read_back,
             v.legalized.as_ref(),
             v.file,
         );

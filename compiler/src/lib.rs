@@ -36,7 +36,7 @@ pub mod uniformity;
 use crate::diag::Code;
 use std::path::{Path, PathBuf};
 
-pub use backend::Targets;
+pub use backend::{ReadBack, Targets};
 pub use bundle::Bundle;
 pub use diag::{Diagnostic, Severity, Sources};
 
@@ -90,6 +90,9 @@ pub struct Options {
     /// Every float varying interpolated without perspective correction (`noperspective`, WGSL's
     /// `@interpolate(linear)`): the accuracy ladder's affine rung.
     pub affine_varyings: bool,
+    /// Whether the written WGSL is parsed and validated again (E0302): always, unless a caller
+    /// that wants naga's own speed (`effectc compile` without `--verify`) says otherwise.
+    pub read_back: ReadBack,
 }
 
 /// A successful compile: the files to write and what they describe.

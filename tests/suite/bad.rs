@@ -134,3 +134,22 @@ fn a_missing_file_and_a_usage_error_have_their_exit_codes() {
     assert_eq!(effectc(&["compile", "--no-such-flag", "x.ron"]).0, 2);
     assert_eq!(effectc(&["compile"]).0, 2);
 }
+
+/// `effectc compile` reads the written WGSL back only with `--verify`, but WGSL nested too
+/// deeply for the WGSL parsers is still read back and refused (E0303), as `check` refuses it.
+#[test]
+fn compile_without_verify_still_refuses_wgsl_nested_too_deeply() {
+    at_root();
+    let out = tempfile::tempdir().expect("temp dir");
+    let dir = out.path().to_string_lossy().into_owned();
+    let shader = "tests/bad/wgsl_too_deep/shader.frag";
+    for verify in [false, true] {
+        let mut args = vec!["compile", shader, "-o", dir.as_str(), "--color", "never"];
+        if verify {
+            args.push("--verify");
+        }
+        let (code, _, err) = effectc(&args);
+        assert_eq!(code, 1, "--verify {verify}: {err}");
+        assert!(err.contains("error[E0303]"), "--verify {verify}: {err}");
+    }
+}
