@@ -123,6 +123,8 @@ enum Command {
     Render(render::RenderArgs),
     /// Render a scene under each quality setting and measure error against the reference and time.
     Accuracy(render::AccuracyArgs),
+    /// Export a scene as a static WebGPU page (serve the folder, e.g. `python3 -m http.server`).
+    Web(render::WebArgs),
 }
 
 /// Runs the command line. `args` includes the program name.
@@ -196,6 +198,7 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
         Command::Accuracy(args) => {
             render::run_accuracy(&args, cli.allow_outside, out, reporter.err)
         }
+        Command::Web(args) => render::run_web(&args, cli.allow_outside, out, reporter.err),
         Command::Compile { args, output } => {
             compile_all(&args, Some(&output), &access, &mut reporter)
         }

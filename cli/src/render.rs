@@ -49,6 +49,49 @@ pub struct RenderArgs {
 /// Most frames one sprite sheet takes.
 const MAX_FRAMES: u32 = 64;
 
+#[derive(clap::Args)]
+pub struct WebArgs {
+    /// The scene file (.ron).
+    pub scene: PathBuf,
+    /// Output folder: index.html, effectc-web.js, plan.json, data.bin, shaders/.
+    #[arg(short, long)]
+    pub output: PathBuf,
+}
+
+/// `effectc web`: the scene's draw plan and the page that replays it, written atomically.
+pub fn run_web(
+    args: &WebArgs,
+    allow_outside: bool,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> u8 {
+    let result = (|| {
+        let options = effectc_runtime::web::Options { allow_outside };
+        let export = effectc_runtime::web::export(&args.scene, &options)?;
+        effectc_compiler::bundle::write_atomically(
+            &args.output,
+            &export.files,
+            effectc_compiler::bundle::Durability::Atomic,
+        )
+        .map_err(|e| effectc_runtime::Error::Write {
+            path: args.output.clone(),
+            message: e.to_string(),
+        })?;
+        let summary = format!(
+            "exported {} to {}: {} draws, {} pipelines, {} textures, {:.1} MiB of data\nview it: cd {} && python3 -m http.server, then open http://localhost:8000/",
+            args.scene.display(),
+            args.output.display(),
+            export.draws,
+            export.pipelines,
+            export.textures,
+            export.data_bytes as f64 / (1 << 20) as f64,
+            args.output.display()
+        );
+        Ok((summary, Vec::new()))
+    })();
+    finish(result, out, err)
+}
+
 pub fn run(args: &RenderArgs, allow_outside: bool, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
     finish(render(args, allow_outside), out, err)
 }

@@ -13,7 +13,8 @@
 //! in their module docs.
 //!
 //! Built on the pipeline, never imported by it: [`reference`], the CPU renderer that is the
-//! ground truth, and [`accuracy`], the ladder that measures GPU frames against it.
+//! ground truth, [`accuracy`], the ladder that measures GPU frames against it, and [`web`], scenes
+//! exported as WebGPU pages.
 
 pub mod accuracy;
 pub mod cube;
@@ -28,6 +29,7 @@ pub mod scene;
 pub mod texture;
 pub mod uniforms;
 pub mod units;
+pub mod web;
 
 pub use effect::Effect;
 pub use error::{Error, Result};

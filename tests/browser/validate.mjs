@@ -22,41 +22,14 @@
 // 1 a bad manifest or another failure; 2 Chromium cannot be started; 3 Chromium started and
 // WebGPU has no adapter. Chromium is /usr/bin/chromium unless $CHROMIUM names another.
 
-import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
-import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
 
-import { chromium } from 'playwright-core';
-
-const EXIT_FAILED = 1;
-const EXIT_NO_BROWSER = 2;
-const EXIT_NO_ADAPTER = 3;
-
-// Debian's chromium has WebGPU on the CPU through its bundled SwiftShader with these; the rest
-// keep a fresh profile from reaching the network.
-const CHROMIUM_ARGS = [
-  '--headless=new',
-  '--no-sandbox',
-  '--enable-unsafe-webgpu',
-  '--use-webgpu-adapter=swiftshader',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
+import { EXIT_FAILED, EXIT_NO_ADAPTER, Exit, launch, serve, withTimeout } from './chromium.mjs';
 
 // Browser start plus validation; SwiftShader compiles a pipeline in well under a second.
 const TIMEOUT_MS = 180_000;
-
-class Exit extends Error {
-  constructor(code, message) {
-    super(message);
-    this.code = code;
-  }
-}
 
 function readManifest(file) {
   if (!file) {
@@ -72,48 +45,6 @@ function readManifest(file) {
     throw new Exit(EXIT_FAILED, `${file} is not a manifest: it needs "modules" and "pipelines" lists`);
   }
   return manifest;
-}
-
-// A blank page on 127.0.0.1, which is a secure context, where WebGPU is exposed.
-function serveBlankPage() {
-  const server = http.createServer((_request, response) => {
-    response.writeHead(200, { 'content-type': 'text/html; charset=utf-8' });
-    response.end('<!doctype html><title>effectc WebGPU validation</title>');
-  });
-  return new Promise((resolve, reject) => {
-    server.once('error', reject);
-    server.listen(0, '127.0.0.1', () => resolve(server));
-  });
-}
-
-async function launch(executablePath, userDataDir) {
-  if (!fs.existsSync(executablePath)) {
-    throw new Exit(
-      EXIT_NO_BROWSER,
-      `no Chromium at ${executablePath} (install it with \`apt-get install -y chromium\`, or set $CHROMIUM)`,
-    );
-  }
-  try {
-    // Playwright's own switches stay out (ignoreDefaultArgs), so Chromium runs with exactly
-    // CHROMIUM_ARGS, the fresh profile, and the pipe Playwright talks over.
-    return await chromium.launch({
-      executablePath,
-      ignoreDefaultArgs: true,
-      args: [
-        ...CHROMIUM_ARGS,
-        `--user-data-dir=${userDataDir}`,
-        '--remote-debugging-pipe',
-        '--no-startup-window',
-      ],
-      timeout: 60_000,
-    });
-  } catch (e) {
-    const version = spawnSync(executablePath, ['--version'], { encoding: 'utf8' });
-    const about = version.stdout ? ` (${version.stdout.split('\n')[0].trim()})` : '';
-    // Playwright colours its call log.
-    const message = e.message.replace(/\x1b\[[0-9;]*m/g, '');
-    throw new Exit(EXIT_NO_BROWSER, `cannot start Chromium at ${executablePath}${about}: ${message}`);
-  }
 }
 
 // Runs in the page: every module and every pipeline, all in flight at once on one device.
@@ -217,19 +148,11 @@ async function validateInPage({ modules, pipelines }) {
   return result;
 }
 
-function withTimeout(promise, ms, what) {
-  let timer;
-  const timeout = new Promise((_, reject) => {
-    timer = setTimeout(() => reject(new Exit(EXIT_FAILED, `${what} took longer than ${ms / 1000} s`)), ms);
-  });
-  return Promise.race([promise, timeout]).finally(() => clearTimeout(timer));
-}
-
 async function main() {
   const manifest = readManifest(process.argv[2]);
   const executablePath = process.env.CHROMIUM || '/usr/bin/chromium';
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'effectc-chromium-'));
-  const server = await serveBlankPage();
+  const server = await serve(null);
   let browser;
   try {
     browser = await launch(executablePath, userDataDir);

@@ -259,8 +259,8 @@ fn no_file_is_too_long() {
 }
 
 /// The runtime's layers, lowest first, do not import the modules built on them: the reference
-/// renderer and the accuracy ladder use meshes, textures, scenes and the renderer, never the
-/// other way round.
+/// renderer, the accuracy ladder and the web export use meshes, textures, scenes and the
+/// renderer, never the other way round.
 #[test]
 fn the_runtime_layers_do_not_import_the_reference_or_the_ladder() {
     let root = at_root();
@@ -269,7 +269,7 @@ fn the_runtime_layers_do_not_import_the_reference_or_the_ladder() {
         "mesh", "texture", "units", "uniforms", "render", "scene", "gpu", "frame", "cube",
         "effect", "error",
     ];
-    let higher = ["reference", "accuracy"];
+    let higher = ["reference", "accuracy", "web"];
     for layer in lower {
         assert!(
             graph.keys().any(|m| m.first().is_some_and(|m| m == layer)),

@@ -15,8 +15,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-use effectc_compiler::effect::{BlendMode, CompareFunction, CullMode, TextureKind};
-use effectc_compiler::{Bundle, Failure, Options, Stage, compile_effect, compile_shader};
+use effectc_compiler::{Bundle, Failure, Options, compile_effect, compile_shader};
+use effectc_runtime::web::spell;
 use serde_json::{Value, json};
 
 use crate::common::{adapter_required, at_root};
@@ -25,10 +25,7 @@ const SCRIPT: &str = "tests/browser/validate.mjs";
 const RELAXED: &str = "diagnostic(off, derivative_uniformity);";
 const INSTALL: &str = "    apt-get install -y chromium\n    npm ci --prefix tests/browser";
 /// The script's exit status when Chromium starts and WebGPU gives it no adapter.
-const NO_ADAPTER: i32 = 3;
-/// The runtime's stride for every vertex buffer (`ATTRIBUTE_STRIDE` in
-/// runtime/src/render/pipeline.rs).
-const ATTRIBUTE_STRIDE: u32 = 16;
+pub const NO_ADAPTER: i32 = 3;
 
 #[test]
 fn chromium_webgpu_accepts_every_module_and_pipeline() {
@@ -149,7 +146,7 @@ fn chromium_webgpu_accepts_every_module_and_pipeline() {
 }
 
 /// Skips the test for want of `what`, or fails it where an adapter is required.
-fn unavailable(what: &str) {
+pub fn unavailable(what: &str) {
     assert!(
         !adapter_required(),
         "the browser test needs {what}; install with:\n{INSTALL}"
@@ -158,7 +155,7 @@ fn unavailable(what: &str) {
 }
 
 /// What the browser test lacks here, if anything.
-fn missing_tool() -> Option<String> {
+pub fn missing_tool() -> Option<String> {
     let node = Command::new("node").arg("--version").output();
     if !node.is_ok_and(|o| o.status.success()) {
         return Some("`node`".into());
@@ -231,7 +228,8 @@ impl Manifest {
             }
         };
         self.add_files(&source, &out.files);
-        match pipeline(&source, &out.bundle, |file| format!("{source}: {file}")) {
+        // The pipeline the runtime builds, drawing into its default target (one sample).
+        match spell::pipeline(&source, &out.bundle, 1, |file| format!("{source}: {file}")) {
             Ok(p) => self.pipelines.push(p),
             Err(e) => self.failures.push(format!("{source}: {e}")),
         }
@@ -281,163 +279,6 @@ fn snapshot_body(text: &str) -> Option<&str> {
         }
     }
     None
-}
-
-/// The render pipeline the runtime builds for `bundle` (`Pipeline::new` in
-/// runtime/src/render/pipeline.rs), drawing into its default target (RGBA8 sRGB, one sample), in
-/// WebGPU's JavaScript spelling. `module` names the manifest's module for one of the bundle's WGSL
-/// files.
-fn pipeline(name: &str, bundle: &Bundle, module: impl Fn(&str) -> String) -> Result<Value, String> {
-    let shader = |stage: Stage| {
-        bundle
-            .shaders
-            .iter()
-            .find(|s| s.stage == stage)
-            .ok_or_else(|| format!("the bundle has no {stage:?} shader"))
-    };
-    let (vertex, fragment) = (shader(Stage::Vertex)?, shader(Stage::Fragment)?);
-    // The runtime makes every binding visible to both stages.
-    let visibility = json!(["vertex", "fragment"]);
-    // (group, entry), as the runtime groups the bundle's slots.
-    let mut entries: Vec<(u32, Value)> = bundle
-        .uniform_block
-        .iter()
-        .map(|u| {
-            (
-                u.slot.group,
-                json!({
-                    "binding": u.slot.binding,
-                    "visibility": visibility,
-                    "buffer": { "type": "uniform", "minBindingSize": u.size },
-                }),
-            )
-        })
-        .collect();
-    for t in &bundle.textures {
-        let dimension = match t.kind {
-            TextureKind::Tex2D | TextureKind::Depth2D => "2d",
-            TextureKind::Cube | TextureKind::DepthCube => "cube",
-            TextureKind::Tex2DArray | TextureKind::Depth2DArray => "2d-array",
-        };
-        let (sample_type, sampler) = if t.kind.is_depth() {
-            ("depth", "comparison")
-        } else {
-            ("float", "filtering")
-        };
-        entries.push((
-            t.texture.group,
-            json!({
-                "binding": t.texture.binding,
-                "visibility": visibility,
-                "texture": { "sampleType": sample_type, "viewDimension": dimension, "multisampled": false },
-            }),
-        ));
-        entries.push((
-            t.sampler.group,
-            json!({
-                "binding": t.sampler.binding,
-                "visibility": visibility,
-                "sampler": { "type": sampler },
-            }),
-        ));
-    }
-    // One layout per group up to the highest, at least the binding model's two.
-    let groups = entries.iter().map(|(g, _)| g + 1).max().unwrap_or(0).max(2);
-    let layouts: Vec<Value> = (0..groups)
-        .map(|g| {
-            let group: Vec<&Value> = entries
-                .iter()
-                .filter(|(eg, _)| *eg == g)
-                .map(|(_, e)| e)
-                .collect();
-            json!({ "entries": group })
-        })
-        .collect();
-    let buffers: Vec<Value> = bundle
-        .vertex_inputs
-        .iter()
-        .map(|input| {
-            json!({
-                "arrayStride": ATTRIBUTE_STRIDE,
-                "stepMode": "vertex",
-                "attributes": [{
-                    // wgpu's `Float32x3` is WebGPU's `float32x3`.
-                    "format": input.format.to_lowercase(),
-                    "offset": 0,
-                    "shaderLocation": input.location,
-                }],
-            })
-        })
-        .collect();
-    let render = &bundle.render;
-    // As in the runtime: GL disables depth writes together with the depth test.
-    let (depth_compare, depth_write) = if render.depth_test {
-        (compare(render.depth_compare), render.depth_write)
-    } else {
-        ("always", false)
-    };
-    let cull = match render.cull {
-        CullMode::None => "none",
-        CullMode::Front => "front",
-        CullMode::Back => "back",
-    };
-    let mut target = json!({ "format": "rgba8unorm-srgb", "writeMask": 0xF });
-    if let Some(blend) = blend(render.blend) {
-        target["blend"] = blend;
-    }
-    Ok(json!({
-        "name": name,
-        "bindGroupLayouts": layouts,
-        "vertex": {
-            "module": module(&vertex.wgsl),
-            "entryPoint": vertex.entry_point,
-            "buffers": buffers,
-        },
-        "fragment": {
-            "module": module(&fragment.wgsl),
-            "entryPoint": fragment.entry_point,
-            "targets": [target],
-        },
-        "primitive": { "topology": "triangle-list", "frontFace": "ccw", "cullMode": cull },
-        // The runtime's depth attachment is always there, in Depth32Float.
-        "depthStencil": {
-            "format": "depth32float",
-            "depthWriteEnabled": depth_write,
-            "depthCompare": depth_compare,
-        },
-        "multisample": { "count": 1 },
-    }))
-}
-
-/// The runtime's blend states (wgpu's `ALPHA_BLENDING`, `PREMULTIPLIED_ALPHA_BLENDING` and its
-/// own additive one) in WebGPU's spelling.
-fn blend(mode: BlendMode) -> Option<Value> {
-    let component =
-        |src: &str, dst: &str| json!({ "srcFactor": src, "dstFactor": dst, "operation": "add" });
-    // wgpu's `BlendComponent::OVER`.
-    let over = component("one", "one-minus-src-alpha");
-    match mode {
-        BlendMode::Opaque => None,
-        BlendMode::Alpha => Some(json!({
-            "color": component("src-alpha", "one-minus-src-alpha"),
-            "alpha": over,
-        })),
-        BlendMode::Premultiplied => Some(json!({ "color": over, "alpha": over })),
-        BlendMode::Additive => Some(json!({ "color": component("one", "one"), "alpha": over })),
-    }
-}
-
-fn compare(function: CompareFunction) -> &'static str {
-    match function {
-        CompareFunction::Never => "never",
-        CompareFunction::Less => "less",
-        CompareFunction::Equal => "equal",
-        CompareFunction::LessEqual => "less-equal",
-        CompareFunction::Greater => "greater",
-        CompareFunction::NotEqual => "not-equal",
-        CompareFunction::GreaterEqual => "greater-equal",
-        CompareFunction::Always => "always",
-    }
 }
 
 /// A checked item's errors, one a line, then tint's notes on them (where a non-uniform value

@@ -23,3 +23,4 @@ mod spirv;
 mod stability;
 mod twins;
 mod uniformity;
+mod web;

@@ -113,7 +113,7 @@ codes! {
     FallThrough = "E0218", Unsupported, "a `switch` case that falls through to the next (WGSL has no fall-through; a `break` inside the case's braces is fine)";
     Frontend = "E0300", Naga, "an error found by naga's frontend (undefined names, wrong calls), shown at the user's line with the legalized line beside it";
     Validation = "E0301", Naga, "a naga validation error (a vec3 stored into a vec4…), at the user's statement";
-    WgslRoundTrip = "E0302", Naga, "the WGSL written does not parse or validate again (a compiler bug)";
+    WgslRoundTrip = "E0302", Naga, "the WGSL written does not parse or validate again (a compiler bug; read back by `effectc check`, `compile --verify` and every library compile)";
     TooDeep = "E0303", Naga, "an expression nested deeper than naga's (and wgpu's) WGSL parser accepts (200 levels)";
     TargetUnsupported = "E0304", Naga, "a requested extra target (GLSL, MSL, HLSL) that naga's writer cannot express, at the call it stops on (naga 30's MSL writer has no `inverse`; MSL is written for Metal 2.1)";
     Internal = "E0900", Internal, "an internal error: effectc produced something naga or effectc itself rejects";

@@ -27,11 +27,12 @@ mod target;
 
 pub use bake::{LightBaker, Lighting};
 pub use depth::{DepthPipeline, SHADOW_FORMAT};
-pub use draw::{Draw, GpuMesh};
+pub use draw::{Draw, GpuMesh, vertex_streams};
 pub use mips::{MipGenerator, levels as mip_levels};
-pub use pass::{GL_FROM_WEBGPU_DEPTH, render, render_into};
+pub use pass::{GL_FROM_WEBGPU_DEPTH, draw_state, render, render_into};
 pub use pipeline::Pipeline;
-pub use samplers::Samplers;
+pub(crate) use pipeline::{ATTRIBUTE_STRIDE, input_semantic};
+pub use samplers::{Samplers, sampler_descriptor};
 pub use target::{Attachments, ColorFormat, Target};
 
 /// One object of the runtime's own pipelines (a shadow caster, a light-mapped object): its mesh,

@@ -95,28 +95,45 @@ pub fn render(
     read_back(gpu, attachments)
 }
 
-/// Fills each draw's uniforms from the frame state (its own model matrix and material, a
-/// rotation-only view for a sky box, GL's clip depth where its vertex stage expects it) and
-/// queues their upload, which the next submission sees.
+/// Fills each draw's uniforms from the frame state ([`draw_state`]) and queues their upload,
+/// which the next submission sees.
 pub(crate) fn upload_uniforms(gpu: &Gpu, draws: &mut [Draw], frame_state: &uniforms::Frame) {
     for d in draws.iter_mut() {
-        let mut state = *frame_state;
-        state.model_to_world = d.model_to_world;
-        state.material = d.material;
-        if d.pipeline.effect.bundle.view == effectc_compiler::effect::ViewMode::RotationOnly {
-            state.world_to_view.w_axis = glam::Vec4::W;
-        }
-        if d.pipeline.effect.bundle.clip_depth == effectc_compiler::effect::ClipDepth::Gl {
-            // z_gl = 2 z − w: the GL-style projection a ported program would build; the vertex
-            // stage maps it back to WebGPU's range.
-            state.view_to_clip = GL_FROM_WEBGPU_DEPTH * state.view_to_clip;
-            state.light_world_to_clip = state.light_world_to_clip.map(|m| GL_FROM_WEBGPU_DEPTH * m);
-        }
+        let state = draw_state(
+            frame_state,
+            &d.pipeline.effect.bundle,
+            d.model_to_world,
+            d.material,
+        );
         d.uniforms.fill_semantics(&state);
         if let Some(buf) = &d.uniform_buffer {
             gpu.queue.write_buffer(buf, 0, d.uniforms.bytes());
         }
     }
+}
+
+/// The state one draw's semantics are filled from: the frame's, with the draw's own model
+/// matrix and material, a rotation-only view for a sky box, and GL's clip depth where its
+/// vertex stage expects it.
+pub fn draw_state(
+    frame_state: &uniforms::Frame,
+    bundle: &effectc_compiler::Bundle,
+    model_to_world: glam::Mat4,
+    material: uniforms::Material,
+) -> uniforms::Frame {
+    let mut state = *frame_state;
+    state.model_to_world = model_to_world;
+    state.material = material;
+    if bundle.view == effectc_compiler::effect::ViewMode::RotationOnly {
+        state.world_to_view.w_axis = glam::Vec4::W;
+    }
+    if bundle.clip_depth == effectc_compiler::effect::ClipDepth::Gl {
+        // z_gl = 2 z − w: the GL-style projection a ported program would build; the vertex
+        // stage maps it back to WebGPU's range.
+        state.view_to_clip = GL_FROM_WEBGPU_DEPTH * state.view_to_clip;
+        state.light_world_to_clip = state.light_world_to_clip.map(|m| GL_FROM_WEBGPU_DEPTH * m);
+    }
+    state
 }
 
 /// A render pass into `color` (resolved into the second view, for MSAA) and `depth`, both

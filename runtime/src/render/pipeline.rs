@@ -19,11 +19,14 @@ use crate::error::{Error, Result};
 
 /// Vertex attributes are uploaded as four floats each, one buffer per attribute; a pipeline
 /// reads as many components as the shader declares.
-pub(super) const ATTRIBUTE_STRIDE: u64 = 16;
+pub(crate) const ATTRIBUTE_STRIDE: u64 = 16;
 
 /// The vertex semantic a bundle input is fed from: its declared semantic, else its name if it
 /// is one of the standard names.
-fn input_semantic(name: &str, declared: Option<AttributeSemantic>) -> Option<AttributeSemantic> {
+pub(crate) fn input_semantic(
+    name: &str,
+    declared: Option<AttributeSemantic>,
+) -> Option<AttributeSemantic> {
     declared.or(match name {
         "position" => Some(AttributeSemantic::Position),
         "normal" => Some(AttributeSemantic::Normal),

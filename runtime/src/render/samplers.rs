@@ -51,6 +51,11 @@ impl Samplers {
 }
 
 fn create_sampler(gpu: &Gpu, s: &SamplerState) -> wgpu::Sampler {
+    gpu.device.create_sampler(&sampler_descriptor(s))
+}
+
+/// The wgpu sampler for a sampler state, with GL's rules where WebGPU differs.
+pub fn sampler_descriptor(s: &SamplerState) -> wgpu::SamplerDescriptor<'static> {
     let address = |w: WrapMode| match w {
         WrapMode::Repeat => wgpu::AddressMode::Repeat,
         WrapMode::MirroredRepeat => wgpu::AddressMode::MirrorRepeat,
@@ -72,7 +77,7 @@ fn create_sampler(gpu: &Gpu, s: &SamplerState) -> wgpu::Sampler {
         MinFilter::NearestMipmapLinear => (false, true, s.lod.max),
         MinFilter::LinearMipmapLinear => (true, true, s.lod.max),
     };
-    gpu.device.create_sampler(&wgpu::SamplerDescriptor {
+    wgpu::SamplerDescriptor {
         label: None,
         address_mode_u: address(s.wrap.s),
         address_mode_v: address(s.wrap.t),
@@ -89,7 +94,7 @@ fn create_sampler(gpu: &Gpu, s: &SamplerState) -> wgpu::Sampler {
         compare: s.compare.map(compare),
         anisotropy_clamp: s.anisotropy.clamp(1, 16) as u16,
         border_color: None,
-    })
+    }
 }
 
 /// The wgpu form of a depth or shadow-sampler comparison.

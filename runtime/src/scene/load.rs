@@ -142,24 +142,7 @@ impl Scene {
             msaa: options.msaa.unwrap_or(file.output.msaa),
         };
         let attachments = Attachments::new(gpu, target)?;
-        let mut objects = Vec::new();
-        if let Some(sky) = &file.skybox {
-            objects.push(Object {
-                name: "skybox".into(),
-                mesh: MeshSource::Cube { size: 2.0 },
-                effect: sky.effect.clone(),
-                features: vec![],
-                textures: BTreeMap::from([(0, sky.texture.clone())]),
-                uniforms: BTreeMap::new(),
-                transform: Transform::default(),
-                texgen: None,
-                seam_fix: true,
-                reduce_texcoords: false,
-                material: Default::default(),
-                motion: None,
-            });
-        }
-        objects.extend(file.objects.iter().cloned());
+        let objects = objects_of(&file);
 
         let mut loader = Loader {
             gpu,
@@ -237,6 +220,30 @@ impl Scene {
             time: 0.0,
         })
     }
+}
+
+/// The objects a scene draws, in drawing order: its sky box first (a cube of size 2 with the
+/// sky's effect and texture on unit 0), then its objects.
+pub fn objects_of(file: &SceneFile) -> Vec<Object> {
+    let mut objects = Vec::new();
+    if let Some(sky) = &file.skybox {
+        objects.push(Object {
+            name: "skybox".into(),
+            mesh: MeshSource::Cube { size: 2.0 },
+            effect: sky.effect.clone(),
+            features: vec![],
+            textures: BTreeMap::from([(0, sky.texture.clone())]),
+            uniforms: BTreeMap::new(),
+            transform: Transform::default(),
+            texgen: None,
+            seam_fix: true,
+            reduce_texcoords: false,
+            material: Default::default(),
+            motion: None,
+        });
+    }
+    objects.extend(file.objects.iter().cloned());
+    objects
 }
 
 /// The features an object's bindings call for: a texture bound to a unit that the effect

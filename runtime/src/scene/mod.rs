@@ -29,7 +29,7 @@ pub use file::{
     Motion, Object, Output, Rendered, SceneFile, Skybox, TextureSource, Transform,
 };
 pub(crate) use load::implied_features;
-pub use load::{LoadReport, Options, confine_files, confine_object};
+pub use load::{LoadReport, Options, confine_files, confine_object, objects_of};
 
 /// A scene with everything made on the GPU, ready to render any number of frames.
 pub struct Scene {
@@ -60,6 +60,27 @@ struct RenderedTextures {
     pass_draws: Vec<Vec<usize>>,
 }
 
+/// The state a scene's semantics are filled from at time 0 in a `width × height` frame: its
+/// camera and lights (no shadow map's light view: identity matrices).
+pub fn frame_state_of(file: &SceneFile, width: u32, height: u32) -> uniforms::Frame {
+    let cam = &file.camera;
+    let mut lights = [(Vec3::ZERO, Vec3::ZERO); 2];
+    for (slot, l) in lights.iter_mut().zip(&file.lights) {
+        *slot = (l.position.into(), l.color.into());
+    }
+    uniforms::Frame {
+        model_to_world: Mat4::IDENTITY,
+        world_to_view: cam.world_to_view(),
+        view_to_clip: cam.view_to_clip(width as f32 / height as f32),
+        camera_position: cam.position.into(),
+        lights,
+        light_world_to_clip: [Mat4::IDENTITY; 2],
+        time: 0.0,
+        viewport: (width as f32, height as f32),
+        material: Default::default(),
+    }
+}
+
 impl Scene {
     pub fn target(&self) -> Target {
         self.attachments.target()
@@ -68,28 +89,14 @@ impl Scene {
     /// The per-frame state the semantics are filled from.
     pub fn frame_state(&self) -> uniforms::Frame {
         let t = self.target();
-        let cam = &self.file.camera;
-        let mut lights = [(Vec3::ZERO, Vec3::ZERO); 2];
-        for (slot, l) in lights.iter_mut().zip(&self.file.lights) {
-            *slot = (l.position.into(), l.color.into());
-        }
-        let mut light_world_to_clip = [Mat4::IDENTITY; 2];
+        let mut state = frame_state_of(&self.file, t.width, t.height);
         for (light, m) in self.rendered.passes.iter().filter_map(|p| p.light_view()) {
-            if let Some(slot) = light_world_to_clip.get_mut(light as usize) {
+            if let Some(slot) = state.light_world_to_clip.get_mut(light as usize) {
                 *slot = m;
             }
         }
-        uniforms::Frame {
-            model_to_world: Mat4::IDENTITY,
-            world_to_view: cam.world_to_view(),
-            view_to_clip: cam.view_to_clip(t.width as f32 / t.height as f32),
-            camera_position: cam.position.into(),
-            lights,
-            light_world_to_clip,
-            time: self.time,
-            viewport: (t.width as f32, t.height as f32),
-            material: Default::default(),
-        }
+        state.time = self.time;
+        state
     }
 
     /// Renders one frame.
