@@ -113,7 +113,7 @@ impl Root {
         } else {
             dir.to_path_buf()
         };
-        let canonical = std::fs::canonicalize(&shown).unwrap_or_else(|_| absolute(&shown));
+        let canonical = crate::files::canonicalize(&shown).unwrap_or_else(|_| absolute(&shown));
         Root::with(shown, canonical)
     }
 
@@ -131,7 +131,7 @@ impl Root {
         let mut dir = own.canonical.as_path();
         let mut ups = PathBuf::new();
         loop {
-            if dir.join(ROOT_MARKER).is_file() {
+            if crate::files::is_file(&dir.join(ROOT_MARKER)) {
                 let shown = if ups.as_os_str().is_empty() {
                     own.shown.clone()
                 } else {
@@ -197,7 +197,7 @@ impl Root {
         // Not the lexical form: the system resolves `link/..` from where the link leads.
         let mut probe = absolute(joined);
         while self.contains(&probe) {
-            if let Ok(real) = std::fs::canonicalize(&probe) {
+            if let Ok(real) = crate::files::canonicalize(&probe) {
                 if !real.starts_with(&self.canonical) {
                     return Err(self.violation(shown, Rule::SymlinkEscape));
                 }
@@ -224,36 +224,12 @@ impl Root {
     }
 }
 
-/// Reads a whole regular file of at most `limit` bytes. Folders, devices and pipes are refused
-/// before they are opened (reading `/dev/zero` never ends; opening a pipe waits for a writer),
-/// and a file that grows past the limit while it is read is refused too.
+/// Reads a whole regular file of at most `limit` bytes ([`files::read`](crate::files::read)).
 ///
 /// # Errors
 /// The file is missing or unreadable, not a regular file, or over `limit` bytes.
 pub fn read_file(path: &Path, limit: u64) -> std::io::Result<Vec<u8>> {
-    use std::io::Read;
-    let meta = std::fs::metadata(path)?;
-    if !meta.is_file() {
-        return Err(std::io::Error::other(
-            "not a regular file (a folder, a device or a pipe)",
-        ));
-    }
-    let too_large = |size: u64| {
-        std::io::Error::other(format!(
-            "the file is {size} bytes; the limit is {limit} bytes"
-        ))
-    };
-    if meta.len() > limit {
-        return Err(too_large(meta.len()));
-    }
-    let mut bytes = Vec::with_capacity(usize::try_from(meta.len()).unwrap_or(0));
-    std::fs::File::open(path)?
-        .take(limit.saturating_add(1))
-        .read_to_end(&mut bytes)?;
-    if bytes.len() as u64 > limit {
-        return Err(too_large(bytes.len() as u64));
-    }
-    Ok(bytes)
+    crate::files::read(path, limit)
 }
 
 /// A folder that relative paths are read from, and the root they must stay inside.
@@ -286,30 +262,10 @@ impl Folder {
 }
 
 fn absolute(p: &Path) -> PathBuf {
-    std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf())
+    crate::files::absolute(p)
 }
 
-/// `a/./b/../c` → `a/c`, by the text alone.
-fn lexical(p: &Path) -> PathBuf {
-    let mut out = PathBuf::new();
-    for c in p.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir => match out.components().next_back() {
-                Some(Component::Normal(_)) => {
-                    out.pop();
-                }
-                Some(Component::RootDir | Component::Prefix(_)) => {}
-                _ => out.push(".."),
-            },
-            c => out.push(c),
-        }
-    }
-    if out.as_os_str().is_empty() {
-        out.push(".");
-    }
-    out
-}
+use crate::files::lexical;
 
 #[cfg(test)]
 mod tests {

@@ -788,7 +788,7 @@ fn same(a: &Diagnostic, b: &Diagnostic) -> bool {
 /// A source's name for the content hash: relative to the effect's folder, so the same effect
 /// hashes the same wherever the checkout lives.
 fn relative(p: &Path, dir: &Path) -> String {
-    let canonical = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
+    let canonical = crate::files::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
     p.strip_prefix(&canonical)
         .or_else(|_| p.strip_prefix(dir))
         .map(Path::to_path_buf)

@@ -22,6 +22,7 @@ pub mod confine;
 pub mod diag;
 mod driver;
 pub mod effect;
+pub mod files;
 pub mod glsl;
 mod ir;
 pub mod layer;

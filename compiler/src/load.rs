@@ -62,19 +62,19 @@ fn outside(v: &confine::Violation) -> Diagnostic {
 }
 
 pub(crate) fn read_text(path: &Path, limit: usize) -> Result<String, Diagnostic> {
-    let meta = std::fs::metadata(path).map_err(|e| {
+    let size = crate::files::len(path).map_err(|e| {
         Diagnostic::error(
             Code::Unreadable,
             format!("cannot read `{}`: {e}", path.display()),
         )
     })?;
-    if meta.len() > limit as u64 {
+    if size > limit as u64 {
         return Err(Diagnostic::error(
             Code::TooLarge,
             format!(
                 "`{}` is {} bytes; the limit is {limit} bytes",
                 path.display(),
-                meta.len()
+                size
             ),
         ));
     }
@@ -208,19 +208,19 @@ pub(crate) fn load_stage(
             })
         }
         (Language::Spirv, Some(p), _) => {
-            let meta = std::fs::metadata(p).map_err(|e| {
+            let size = crate::files::len(p).map_err(|e| {
                 Diagnostic::error(
                     Code::Unreadable,
                     format!("cannot read `{}`: {e}", p.display()),
                 )
             })?;
-            if meta.len() > limits::MAX_SOURCE_BYTES as u64 {
+            if size > limits::MAX_SOURCE_BYTES as u64 {
                 return Err(Diagnostic::error(
                     Code::TooLarge,
                     format!(
                         "`{}` is {} bytes; the limit is {} bytes",
                         p.display(),
-                        meta.len(),
+                        size,
                         limits::MAX_SOURCE_BYTES
                     ),
                 ));

@@ -15,6 +15,7 @@ mod effects;
 mod hostile;
 mod legalizer;
 mod passes;
+mod playground;
 mod ports;
 mod property;
 mod render;

@@ -39,7 +39,7 @@ pub(super) fn parse(
             if let Some(root) = root {
                 root.check(path, &path.display().to_string()).ok()?;
             }
-            let canonical = std::fs::canonicalize(path).ok()?;
+            let canonical = crate::files::canonicalize(path).ok()?;
             let bytes =
                 crate::confine::read_file(&canonical, limits::MAX_SOURCE_BYTES as u64).ok()?;
             let text = String::from_utf8(bytes).ok()?;

@@ -108,11 +108,11 @@ impl FileSystem for TrackedFs {
             *self.refused.borrow_mut() = Some(v);
             return Err(std::io::Error::other(message));
         }
-        std::fs::canonicalize(path)
+        crate::files::canonicalize(path)
     }
 
     fn exists(&self, path: &Path) -> bool {
-        path.exists()
+        crate::files::canonicalize(path).is_ok()
     }
 
     fn read(&self, path: &Path) -> Result<Cow<'_, str>, Self::Error> {
@@ -464,7 +464,7 @@ fn state(defines: &[String], keywords: &[&str]) -> ProcessorState {
 
 fn same_file(a: &Path, b: &Path) -> bool {
     a == b
-        || match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        || match (crate::files::canonicalize(a), crate::files::canonicalize(b)) {
             (Ok(x), Ok(y)) => x == y,
             _ => false,
         }
