@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use clap::{Parser, Subcommand, ValueEnum};
 
+mod playground;
 mod render;
 use effectc_compiler::{self as compiler, Diagnostic, Options, Output, Sources, Stage, Targets};
 
@@ -125,6 +126,9 @@ enum Command {
     Accuracy(render::AccuracyArgs),
     /// Export a scene as a static WebGPU page (serve the folder, e.g. `python3 -m http.server`).
     Web(render::WebArgs),
+    /// Write the playground: edit an effect's GLSL in the browser, see its diagnostics, WGSL and
+    /// frame (build the compiler for wasm first: `bash playground/build.sh`).
+    Playground(playground::PlaygroundArgs),
 }
 
 /// Runs the command line. `args` includes the program name.
@@ -199,6 +203,7 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
             render::run_accuracy(&args, cli.allow_outside, out, reporter.err)
         }
         Command::Web(args) => render::run_web(&args, cli.allow_outside, out, reporter.err),
+        Command::Playground(args) => playground::run(&args, out, reporter.err),
         Command::Compile { args, output } => {
             compile_all(&args, Some(&output), &access, &mut reporter)
         }
@@ -228,7 +233,7 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
                             }
                         }
                     } else {
-                        let _ = write!(out, "{}", table(&output));
+                        let _ = write!(out, "{}", output.bundle.reflection_table());
                     }
                     0
                 }
@@ -348,90 +353,6 @@ fn compile_all(
         );
     }
     u8::from(failed > 0)
-}
-
-/// The human-readable reflection table.
-fn table(out: &Output) -> String {
-    use std::fmt::Write as _;
-    let b = &out.bundle;
-    let mut s = String::new();
-    let _ = writeln!(s, "effect {}  ({})", b.name, b.compiler);
-    let _ = writeln!(s, "\ntextures");
-    let _ = writeln!(
-        s,
-        "  {:<4} {:<24} {:<6} {:<14} {:<14} {:<18} {:<7} stages",
-        "unit", "uniform", "kind", "texture", "sampler", "min/mag", "aniso"
-    );
-    for t in &b.textures {
-        let stages: Vec<&str> = t.stages.iter().map(|s| s.short()).collect();
-        let _ = writeln!(
-            s,
-            "  {:<4} {:<24} {:<6} {:<14} {:<14} {:<18} {:<7} {}",
-            t.unit,
-            t.uniform,
-            format!("{:?}", t.kind),
-            format!(
-                "@group({}) @binding({})",
-                t.texture.group, t.texture.binding
-            ),
-            format!("@binding({})", t.sampler.binding),
-            format!("{:?}/{:?}", t.sampler_state.min, t.sampler_state.mag),
-            t.sampler_state.anisotropy,
-            stages.join(",")
-        );
-    }
-    if let Some(u) = &b.uniform_block {
-        let _ = writeln!(
-            s,
-            "\nuniforms  @group({}) @binding({}), {} bytes (std140)",
-            u.slot.group, u.slot.binding, u.size
-        );
-        let _ = writeln!(
-            s,
-            "  {:<6} {:<6} {:<28} {:<8} semantic / default",
-            "offset", "size", "name", "type"
-        );
-        for m in &u.members {
-            let ty = match m.array {
-                Some(a) => format!("{}[{}]", m.ty, a.count),
-                None => m.ty.clone(),
-            };
-            let extra = match (&m.semantic, &m.default) {
-                (Some(sem), _) => format!("{sem:?}"),
-                (None, Some(d)) => format!("= {d:?}"),
-                _ => String::new(),
-            };
-            let _ = writeln!(
-                s,
-                "  {:<6} {:<6} {:<28} {:<8} {}",
-                m.offset, m.size, m.name, ty, extra
-            );
-        }
-    }
-    let _ = writeln!(s, "\nvertex inputs");
-    for v in &b.vertex_inputs {
-        let sem = v
-            .semantic
-            .map(|s| format!("{s:?}"))
-            .unwrap_or_else(|| "-".into());
-        let _ = writeln!(
-            s,
-            "  @location({}) {:<20} {:<10} {}",
-            v.location, v.name, v.format, sem
-        );
-    }
-    let _ = writeln!(s, "\nvaryings");
-    for v in &b.varyings {
-        let _ = writeln!(
-            s,
-            "  @location({}) {:<20} {:<8} {}",
-            v.location,
-            v.name,
-            v.ty,
-            v.interpolation.clone().unwrap_or_else(|| "smooth".into())
-        );
-    }
-    s
 }
 
 /// `effectc explain`: one code's class and meaning, or the whole table.

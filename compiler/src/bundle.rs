@@ -117,6 +117,93 @@ pub struct Varying {
 
 impl Bundle {
     /// The bundle as RON text; the same bundle always gives the same bytes.
+    /// `effectc reflect`'s table: units, bindings, the uniform layout, vertex inputs and
+    /// varyings.
+    pub fn reflection_table(&self) -> String {
+        use std::fmt::Write as _;
+        let b = self;
+        let mut s = String::new();
+        let _ = writeln!(s, "effect {}  ({})", b.name, b.compiler);
+        let _ = writeln!(s, "\ntextures");
+        let _ = writeln!(
+            s,
+            "  {:<4} {:<24} {:<6} {:<14} {:<14} {:<18} {:<7} stages",
+            "unit", "uniform", "kind", "texture", "sampler", "min/mag", "aniso"
+        );
+        for t in &b.textures {
+            let stages: Vec<&str> = t.stages.iter().map(|s| s.short()).collect();
+            let _ = writeln!(
+                s,
+                "  {:<4} {:<24} {:<6} {:<14} {:<14} {:<18} {:<7} {}",
+                t.unit,
+                t.uniform,
+                format!("{:?}", t.kind),
+                format!(
+                    "@group({}) @binding({})",
+                    t.texture.group, t.texture.binding
+                ),
+                format!("@binding({})", t.sampler.binding),
+                format!("{:?}/{:?}", t.sampler_state.min, t.sampler_state.mag),
+                t.sampler_state.anisotropy,
+                stages.join(",")
+            );
+        }
+        if let Some(u) = &b.uniform_block {
+            let _ = writeln!(
+                s,
+                "\nuniforms  @group({}) @binding({}), {} bytes (std140)",
+                u.slot.group, u.slot.binding, u.size
+            );
+            let _ = writeln!(
+                s,
+                "  {:<6} {:<6} {:<28} {:<8} semantic / default",
+                "offset", "size", "name", "type"
+            );
+            for m in &u.members {
+                let ty = match m.array {
+                    Some(a) => format!("{}[{}]", m.ty, a.count),
+                    None => m.ty.clone(),
+                };
+                let extra = match (&m.semantic, &m.default) {
+                    (Some(sem), _) => format!("{sem:?}"),
+                    (None, Some(d)) => format!("= {d:?}"),
+                    _ => String::new(),
+                };
+                let _ = writeln!(
+                    s,
+                    "  {:<6} {:<6} {:<28} {:<8} {}",
+                    m.offset, m.size, m.name, ty, extra
+                );
+            }
+        }
+        let _ = writeln!(s, "\nvertex inputs");
+        for v in &b.vertex_inputs {
+            let sem = v
+                .semantic
+                .map(|s| format!("{s:?}"))
+                .unwrap_or_else(|| "-".into());
+            let _ = writeln!(
+                s,
+                "  @location({}) {:<20} {:<10} {}",
+                v.location, v.name, v.format, sem
+            );
+        }
+        let _ = writeln!(s, "\nvaryings");
+        for v in &b.varyings {
+            let _ = writeln!(
+                s,
+                "  @location({}) {:<20} {:<8} {}",
+                v.location,
+                v.name,
+                v.ty,
+                v.interpolation.clone().unwrap_or_else(|| "smooth".into())
+            );
+        }
+        s
+    }
+}
+
+impl Bundle {
     pub fn to_ron(&self) -> String {
         let config = ron::ser::PrettyConfig::new()
             .indentor("    ".to_string())

@@ -16,25 +16,35 @@
 //! ground truth, [`accuracy`], the ladder that measures GPU frames against it, and [`web`], scenes
 //! exported as WebGPU pages.
 
+#[cfg(feature = "gpu")]
 pub mod accuracy;
 pub mod cube;
 pub mod effect;
 pub mod error;
 pub mod frame;
+#[cfg(feature = "gpu")]
 pub mod gpu;
 pub mod mesh;
+#[cfg(feature = "gpu")]
 pub mod reference;
+#[cfg(feature = "gpu")]
 pub mod render;
+pub mod sampling;
 pub mod scene;
 pub mod texture;
 pub mod uniforms;
+#[cfg(feature = "gpu")]
 pub mod units;
 pub mod web;
 
 pub use effect::Effect;
 pub use error::{Error, Result};
 pub use frame::{Frame, Pixels};
+#[cfg(feature = "gpu")]
 pub use gpu::{Backend, Gpu};
+#[cfg(feature = "gpu")]
 pub use render::{ColorFormat, Target, Via};
+#[cfg(feature = "gpu")]
 pub use scene::Scene;
+#[cfg(feature = "gpu")]
 pub use units::Units;

@@ -126,6 +126,7 @@ impl Texels {
 }
 
 /// The view of a texture of this kind.
+#[cfg(feature = "gpu")]
 pub fn view_dimension(kind: TextureKind) -> wgpu::TextureViewDimension {
     match kind {
         TextureKind::Tex2D | TextureKind::Depth2D => wgpu::TextureViewDimension::D2,
@@ -686,6 +687,7 @@ fn glyph_at(text: &str, s: f32, t: f32) -> bool {
 
 /// A texture on the GPU, with what it was made from kept for reports and checks.
 #[derive(Debug)]
+#[cfg(feature = "gpu")]
 pub struct Texture {
     pub kind: TextureKind,
     pub width: u32,
@@ -697,6 +699,7 @@ pub struct Texture {
     pub view: wgpu::TextureView,
 }
 
+#[cfg(feature = "gpu")]
 impl Texture {
     /// Uploads every level of every layer as `Rgba8UnormSrgb`.
     ///

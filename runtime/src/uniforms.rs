@@ -52,6 +52,38 @@ impl Default for Material {
     }
 }
 
+/// WebGPU's clip depth (0 ≤ z ≤ w) to GL's (−w ≤ z ≤ w): z ↦ 2z − w.
+pub const GL_FROM_WEBGPU_DEPTH: glam::Mat4 = glam::Mat4::from_cols(
+    glam::Vec4::X,
+    glam::Vec4::Y,
+    glam::Vec4::new(0.0, 0.0, 2.0, 0.0),
+    glam::Vec4::new(0.0, 0.0, -1.0, 1.0),
+);
+
+/// The state one draw's semantics are filled from: the frame's, with the draw's own model
+/// matrix and material, a rotation-only view for a sky box, and GL's clip depth where its
+/// vertex stage expects it.
+pub fn draw_state(
+    frame_state: &Frame,
+    bundle: &effectc_compiler::Bundle,
+    model_to_world: glam::Mat4,
+    material: Material,
+) -> Frame {
+    let mut state = *frame_state;
+    state.model_to_world = model_to_world;
+    state.material = material;
+    if bundle.view == effectc_compiler::effect::ViewMode::RotationOnly {
+        state.world_to_view.w_axis = glam::Vec4::W;
+    }
+    if bundle.clip_depth == effectc_compiler::effect::ClipDepth::Gl {
+        // z_gl = 2 z − w: the GL-style projection a ported program would build; the vertex
+        // stage maps it back to WebGPU's range.
+        state.view_to_clip = GL_FROM_WEBGPU_DEPTH * state.view_to_clip;
+        state.light_world_to_clip = state.light_world_to_clip.map(|m| GL_FROM_WEBGPU_DEPTH * m);
+    }
+    state
+}
+
 /// GL's `gl_LightModel.ambient` default.
 const LIGHT_MODEL_AMBIENT: Vec4 = Vec4::new(0.2, 0.2, 0.2, 1.0);
 

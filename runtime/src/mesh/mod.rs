@@ -7,6 +7,7 @@
 //! The round shapes have their axis (and the sphere its poles) along z, which is the axis the
 //! texgen effects of the library use; a scene turns them upright with its transform.
 
+mod streams;
 mod texgen;
 
 use std::f32::consts::{PI, TAU};
@@ -17,6 +18,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 
+pub use streams::{ATTRIBUTE_STRIDE, input_semantic, vertex_streams};
 pub use texgen::{TexGen, texgen_uv};
 
 /// Largest vertex (and index) count of one mesh.

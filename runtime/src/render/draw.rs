@@ -9,14 +9,13 @@ use std::sync::Arc;
 
 use effectc_compiler::bundle::TextureBinding;
 use effectc_compiler::effect::AttributeSemantic;
-use glam::{Vec2, Vec4};
 
 use super::pipeline::Pipeline;
 use super::samplers::Samplers;
 use crate::Gpu;
 use crate::effect::Effect;
 use crate::error::{Error, Result};
-use crate::mesh::Mesh;
+use crate::mesh::{Mesh, vertex_streams};
 use crate::uniforms::Uniforms;
 use crate::units::Units;
 
@@ -63,63 +62,6 @@ impl GpuMesh {
             }
         })
     }
-}
-
-/// A mesh as the GPU reads it: one stream of four floats per vertex for every attribute
-/// semantic a shader may read (normals and tangents computed where the mesh lacks them; GL's
-/// current colour, secondary colour and fog coordinate where it has none), and its indices.
-pub fn vertex_streams(mesh: &Mesh) -> (Vec<(AttributeSemantic, Vec<Vec4>)>, Vec<u32>) {
-    let mut mesh = mesh.clone();
-    if mesh.normals.is_none() {
-        mesh.compute_normals();
-    }
-    if mesh.tangents.is_none() {
-        mesh.compute_tangents();
-    }
-    let mut streams = Vec::new();
-    streams.push((
-        AttributeSemantic::Position,
-        mesh.positions.iter().map(|p| p.extend(1.0)).collect(),
-    ));
-    if let Some(n) = &mesh.normals {
-        streams.push((
-            AttributeSemantic::Normal,
-            n.iter().map(|v| v.extend(0.0)).collect(),
-        ));
-    }
-    let uv4 =
-        |t: &[Vec2]| -> Vec<Vec4> { t.iter().map(|v| Vec4::new(v.x, v.y, 0.0, 1.0)).collect() };
-    if let Some(t) = &mesh.texcoords {
-        let uv = uv4(t);
-        // GL's gl_MultiTexCoord2–7 read the mesh's first set too; set 1 reads the light-map
-        // layout where the mesh has one.
-        let own_set1 = mesh
-            .texcoords1
-            .as_ref()
-            .is_some_and(|t| t.len() == mesh.positions.len());
-        for set in 1..8 {
-            if let Some(s) = AttributeSemantic::tex_coord(set)
-                && !(set == 1 && own_set1)
-            {
-                streams.push((s, uv.clone()));
-            }
-        }
-        streams.push((AttributeSemantic::TexCoord, uv));
-    }
-    if let Some(t) = &mesh.texcoords1
-        && t.len() == mesh.positions.len()
-    {
-        streams.push((AttributeSemantic::TexCoord1, uv4(t)));
-    }
-    if let Some(t) = &mesh.tangents {
-        streams.push((AttributeSemantic::Tangent, t.clone()));
-    }
-    let n = mesh.positions.len();
-    streams.push((AttributeSemantic::Color, vec![Vec4::ONE; n]));
-    // GL's initial current secondary colour and fog coordinate.
-    streams.push((AttributeSemantic::SecondaryColor, vec![Vec4::W; n]));
-    streams.push((AttributeSemantic::FogCoord, vec![Vec4::ZERO; n]));
-    (streams, mesh.indices)
 }
 
 /// One object ready to draw: pipeline, mesh, bound units and its uniform buffer.

@@ -25,13 +25,13 @@ mod pipeline;
 mod samplers;
 mod target;
 
+pub use crate::uniforms::{GL_FROM_WEBGPU_DEPTH, draw_state};
 pub use bake::{LightBaker, Lighting};
 pub use depth::{DepthPipeline, SHADOW_FORMAT};
-pub use draw::{Draw, GpuMesh, vertex_streams};
+pub use draw::{Draw, GpuMesh};
 pub use mips::{MipGenerator, levels as mip_levels};
-pub use pass::{GL_FROM_WEBGPU_DEPTH, draw_state, render, render_into};
+pub use pass::{render, render_into};
 pub use pipeline::Pipeline;
-pub(crate) use pipeline::{ATTRIBUTE_STRIDE, input_semantic};
 pub use samplers::{Samplers, sampler_descriptor};
 pub use target::{Attachments, ColorFormat, Target};
 

@@ -10,15 +10,7 @@ use super::target::{Attachments, ColorFormat};
 use crate::Gpu;
 use crate::error::{Error, Result};
 use crate::frame::{Frame, Pixels};
-use crate::uniforms;
-
-/// WebGPU's clip depth (0 ≤ z ≤ w) to GL's (−w ≤ z ≤ w): z ↦ 2z − w.
-pub const GL_FROM_WEBGPU_DEPTH: glam::Mat4 = glam::Mat4::from_cols(
-    glam::Vec4::X,
-    glam::Vec4::Y,
-    glam::Vec4::new(0.0, 0.0, 2.0, 0.0),
-    glam::Vec4::new(0.0, 0.0, -1.0, 1.0),
-);
+use crate::uniforms::{self, draw_state};
 
 /// Renders the draws in order into the attachments, cleared to `clear` (linear RGBA), and
 /// reads the frame back.
@@ -110,30 +102,6 @@ pub(crate) fn upload_uniforms(gpu: &Gpu, draws: &mut [Draw], frame_state: &unifo
             gpu.queue.write_buffer(buf, 0, d.uniforms.bytes());
         }
     }
-}
-
-/// The state one draw's semantics are filled from: the frame's, with the draw's own model
-/// matrix and material, a rotation-only view for a sky box, and GL's clip depth where its
-/// vertex stage expects it.
-pub fn draw_state(
-    frame_state: &uniforms::Frame,
-    bundle: &effectc_compiler::Bundle,
-    model_to_world: glam::Mat4,
-    material: uniforms::Material,
-) -> uniforms::Frame {
-    let mut state = *frame_state;
-    state.model_to_world = model_to_world;
-    state.material = material;
-    if bundle.view == effectc_compiler::effect::ViewMode::RotationOnly {
-        state.world_to_view.w_axis = glam::Vec4::W;
-    }
-    if bundle.clip_depth == effectc_compiler::effect::ClipDepth::Gl {
-        // z_gl = 2 z − w: the GL-style projection a ported program would build; the vertex
-        // stage maps it back to WebGPU's range.
-        state.view_to_clip = GL_FROM_WEBGPU_DEPTH * state.view_to_clip;
-        state.light_world_to_clip = state.light_world_to_clip.map(|m| GL_FROM_WEBGPU_DEPTH * m);
-    }
-    state
 }
 
 /// A render pass into `color` (resolved into the second view, for MSAA) and `depth`, both

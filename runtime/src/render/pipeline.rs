@@ -16,26 +16,7 @@ use super::target::{ColorFormat, DEPTH_FORMAT, Target};
 use crate::Gpu;
 use crate::effect::Effect;
 use crate::error::{Error, Result};
-
-/// Vertex attributes are uploaded as four floats each, one buffer per attribute; a pipeline
-/// reads as many components as the shader declares.
-pub(crate) const ATTRIBUTE_STRIDE: u64 = 16;
-
-/// The vertex semantic a bundle input is fed from: its declared semantic, else its name if it
-/// is one of the standard names.
-pub(crate) fn input_semantic(
-    name: &str,
-    declared: Option<AttributeSemantic>,
-) -> Option<AttributeSemantic> {
-    declared.or(match name {
-        "position" => Some(AttributeSemantic::Position),
-        "normal" => Some(AttributeSemantic::Normal),
-        "texcoord" => Some(AttributeSemantic::TexCoord),
-        "tangent" => Some(AttributeSemantic::Tangent),
-        "color" => Some(AttributeSemantic::Color),
-        _ => None,
-    })
-}
+use crate::mesh::{ATTRIBUTE_STRIDE, input_semantic};
 
 /// A render pipeline for one effect and one target format.
 pub struct Pipeline {

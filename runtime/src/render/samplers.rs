@@ -7,7 +7,7 @@
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
-use effectc_compiler::effect::{CompareFunction, MagFilter, MinFilter, SamplerState, WrapMode};
+use effectc_compiler::effect::{CompareFunction, SamplerState, WrapMode};
 
 use crate::Gpu;
 
@@ -54,8 +54,9 @@ fn create_sampler(gpu: &Gpu, s: &SamplerState) -> wgpu::Sampler {
     gpu.device.create_sampler(&sampler_descriptor(s))
 }
 
-/// The wgpu sampler for a sampler state, with GL's rules where WebGPU differs.
+/// The wgpu sampler for a sampler state ([`sampling`](crate::sampling::sampling)).
 pub fn sampler_descriptor(s: &SamplerState) -> wgpu::SamplerDescriptor<'static> {
+    let s = crate::sampling::sampling(s);
     let address = |w: WrapMode| match w {
         WrapMode::Repeat => wgpu::AddressMode::Repeat,
         WrapMode::MirroredRepeat => wgpu::AddressMode::MirrorRepeat,
@@ -68,31 +69,22 @@ pub fn sampler_descriptor(s: &SamplerState) -> wgpu::SamplerDescriptor<'static> 
             wgpu::FilterMode::Nearest
         }
     };
-    let (min, mip, lod_max) = match s.min {
-        // Without a mipmap filter GL samples the base level only.
-        MinFilter::Nearest => (false, false, 0.0),
-        MinFilter::Linear => (true, false, 0.0),
-        MinFilter::NearestMipmapNearest => (false, false, s.lod.max),
-        MinFilter::LinearMipmapNearest => (true, false, s.lod.max),
-        MinFilter::NearestMipmapLinear => (false, true, s.lod.max),
-        MinFilter::LinearMipmapLinear => (true, true, s.lod.max),
-    };
     wgpu::SamplerDescriptor {
         label: None,
-        address_mode_u: address(s.wrap.s),
-        address_mode_v: address(s.wrap.t),
-        address_mode_w: address(s.wrap.r),
-        mag_filter: filter(s.mag == MagFilter::Linear),
-        min_filter: filter(min),
-        mipmap_filter: if mip {
+        address_mode_u: address(s.wrap[0]),
+        address_mode_v: address(s.wrap[1]),
+        address_mode_w: address(s.wrap[2]),
+        mag_filter: filter(s.mag_linear),
+        min_filter: filter(s.min_linear),
+        mipmap_filter: if s.mipmap_linear {
             wgpu::MipmapFilterMode::Linear
         } else {
             wgpu::MipmapFilterMode::Nearest
         },
-        lod_min_clamp: s.lod.min.min(lod_max),
-        lod_max_clamp: lod_max,
+        lod_min_clamp: s.lod_min,
+        lod_max_clamp: s.lod_max,
         compare: s.compare.map(compare),
-        anisotropy_clamp: s.anisotropy.clamp(1, 16) as u16,
+        anisotropy_clamp: s.anisotropy,
         border_color: None,
     }
 }

@@ -5,20 +5,20 @@
 //!
 //! Consumes a [`SceneFile`] and [`Options`]; produces a [`Scene`] and its [`LoadReport`].
 
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use effectc_compiler::confine::{Access, Folder, read_file};
+use effectc_compiler::confine::{Access, Folder};
 use effectc_compiler::effect::{MagFilter, MinFilter};
 
 use super::Scene;
-use super::file::{Object, Rendered, SceneFile, TextureSource, Transform};
+use super::file::{Object, Rendered, SceneFile, TextureSource};
+use super::objects::{confine_object, implied_features, objects_of};
 use super::passes::{Pass, RenderTarget, Sphere};
 use crate::Gpu;
 use crate::effect::Effect;
 use crate::error::{Error, Result};
-use crate::mesh::MeshSource;
 use crate::render::{
     Attachments, BakeDraw, ColorFormat, DepthDraw, DepthPipeline, Draw, GpuMesh, LightBaker,
     MipGenerator, Pipeline, Samplers, Target, Via,
@@ -57,26 +57,6 @@ impl Options {
     pub fn access(&self) -> Access {
         Access::allowing_outside(self.allow_outside)
     }
-}
-
-/// Checks every path an object names (effect, texture files, OBJ mesh) against the scene's
-/// root before anything is opened.
-///
-/// # Errors
-/// The first path outside the root, with the rule it breaks.
-pub fn confine_object(folder: &Folder, o: &Object) -> Result<()> {
-    confine_files(folder, o.files())
-}
-
-/// Checks paths as written in a scene against its root.
-///
-/// # Errors
-/// The first path outside the root, with the rule it breaks.
-pub fn confine_files<'a>(folder: &Folder, names: impl IntoIterator<Item = &'a str>) -> Result<()> {
-    for n in names {
-        folder.resolve(n).map_err(Error::outside)?;
-    }
-    Ok(())
 }
 
 /// What loading compiled.
@@ -220,57 +200,6 @@ impl Scene {
             time: 0.0,
         })
     }
-}
-
-/// The objects a scene draws, in drawing order: its sky box first (a cube of size 2 with the
-/// sky's effect and texture on unit 0), then its objects.
-pub fn objects_of(file: &SceneFile) -> Vec<Object> {
-    let mut objects = Vec::new();
-    if let Some(sky) = &file.skybox {
-        objects.push(Object {
-            name: "skybox".into(),
-            mesh: MeshSource::Cube { size: 2.0 },
-            effect: sky.effect.clone(),
-            features: vec![],
-            textures: BTreeMap::from([(0, sky.texture.clone())]),
-            uniforms: BTreeMap::new(),
-            transform: Transform::default(),
-            texgen: None,
-            seam_fix: true,
-            reduce_texcoords: false,
-            material: Default::default(),
-            motion: None,
-        });
-    }
-    objects.extend(file.objects.iter().cloned());
-    objects
-}
-
-/// The features an object's bindings call for: a texture bound to a unit that the effect
-/// declares only with feature `F` enables `F` (binding a gloss map selects the `GLOSS`
-/// variant). Read from the effect file; a bundle, compiled already, implies nothing.
-pub(crate) fn implied_features(effect: &Path, o: &Object) -> Vec<String> {
-    if crate::effect::is_bundle(effect) {
-        return Vec::new();
-    }
-    let Some(text) = read_file(effect, effectc_compiler::limits::MAX_EFFECT_BYTES as u64)
-        .ok()
-        .and_then(|b| String::from_utf8(b).ok())
-    else {
-        return Vec::new();
-    };
-    let mut sources = effectc_compiler::Sources::new();
-    let file = sources.add(effect.display().to_string(), text.clone());
-    let Ok(decl) = effectc_compiler::effect::parse(&text, file) else {
-        // The compile reports the problem, with its position.
-        return Vec::new();
-    };
-    decl.textures
-        .values()
-        .filter(|t| o.textures.contains_key(&t.unit))
-        .filter_map(|t| t.feature.clone())
-        .filter(|f| !f.starts_with('!'))
-        .collect()
 }
 
 /// The effect files in a folder: `.ron` files (not bundles) whose first item is `Effect(`, so a
@@ -536,7 +465,11 @@ impl Loader<'_> {
     /// The scene's passes, once every object is loaded: for each rendered texture, the draws
     /// of the objects it shows (all but the one it is rendered from, where `exclude_self`),
     /// with pipelines for its faces; and what the frame needs to decide which passes to draw.
-    fn passes(&mut self, kept: &[&Object], draws: &[Draw]) -> Result<super::RenderedTextures> {
+    fn passes(
+        &mut self,
+        kept: &[&Object],
+        draws: &[Draw],
+    ) -> Result<super::loaded::RenderedTextures> {
         let samples_of = |o: &Object, targets: &[RenderTarget]| -> BTreeSet<usize> {
             o.textures
                 .values()
@@ -624,7 +557,7 @@ impl Loader<'_> {
                 }
             });
         }
-        Ok(super::RenderedTextures {
+        Ok(super::loaded::RenderedTextures {
             passes,
             samples,
             spheres,

@@ -107,29 +107,48 @@ function bindGroupLayout(device, layout) {
 // device (mapAsync, onSubmittedWorkDone) reject with "A valid external Instance reference no
 // longer exists"; the frame is the same.
 export async function start(canvas, { base = '.', present = 'webgpu' } = {}) {
-  if (!navigator.gpu) {
-    throw new Error('This browser has no WebGPU (navigator.gpu is missing): use a recent Chrome, Edge or Firefox, served over http://localhost or https.');
-  }
   const plan = await fetchOk(`${base}/plan.json`, 'json');
-  if (plan.format !== FORMAT) {
-    throw new Error(`plan.json is "${plan.format}", not "${FORMAT}": export the scene again with this effectc`);
-  }
-  const adapter = await navigator.gpu.requestAdapter();
-  if (!adapter) throw new Error('WebGPU gives no adapter on this machine.');
-  const device = await adapter.requestDevice();
-  const errors = [];
-  device.addEventListener('uncapturederror', (event) => errors.push(event.error.message));
+  checkFormat(plan);
   const [data, codes] = await Promise.all([
     fetchOk(`${base}/data.bin`, 'binary'),
     Promise.all(plan.modules.map((m) => fetchOk(`${base}/${m.file}`, 'text'))),
   ]);
+  return play(canvas, plan, data, codes, { present });
+}
+
+function checkFormat(plan) {
+  if (plan.format !== FORMAT) {
+    throw new Error(`plan.json is "${plan.format}", not "${FORMAT}": export the scene again with this effectc`);
+  }
+}
+
+// A device on the default adapter, or an Error saying why there is none.
+export async function requestDevice() {
+  if (!navigator.gpu) {
+    throw new Error('This browser has no WebGPU (navigator.gpu is missing): use a recent Chrome, Edge or Firefox, served over http://localhost or https.');
+  }
+  const adapter = await navigator.gpu.requestAdapter();
+  if (!adapter) throw new Error('WebGPU gives no adapter on this machine.');
+  const device = await adapter.requestDevice();
+  // Chrome's promises on the device (mapAsync, onSubmittedWorkDone) fail once the adapter is
+  // collected: the device keeps it.
+  device.effectcAdapter = adapter;
+  return device;
+}
+
+// Plays a plan already in hand: `data` its data.bin (an ArrayBuffer), `codes` the WGSL of its
+// modules in order. `device` is made when not given (the playground shares one).
+export async function play(canvas, plan, data, codes, { present = 'webgpu', device = null } = {}) {
+  checkFormat(plan);
   if (data.byteLength !== plan.dataBytes) {
     throw new Error(`data.bin holds ${data.byteLength} bytes, the plan ${plan.dataBytes}: export the scene again`);
   }
+  device ??= await requestDevice();
+  const errors = [];
+  device.pushErrorScope('validation');
   const player = new Player(canvas, plan, device, data, codes, errors, present);
-  // Chrome's promises on the device (mapAsync, onSubmittedWorkDone) fail once the adapter is
-  // collected: the player keeps it.
-  player.adapter = adapter;
+  const error = await device.popErrorScope();
+  if (error) errors.push(error.message);
   return player;
 }
 
@@ -138,6 +157,8 @@ class Player {
     this.plan = plan;
     this.device = device;
     this.errors = errors;
+    this.onError = (event) => errors.push(event.error.message);
+    device.addEventListener('uncapturederror', this.onError);
     this.canvas = canvas;
     canvas.width = plan.width;
     canvas.height = plan.height;
@@ -341,18 +362,25 @@ class Player {
     this.canvas.addEventListener('pointerdown', (e) => { last = [e.clientX, e.clientY]; this.canvas.setPointerCapture(e.pointerId); });
     this.canvas.addEventListener('pointerup', () => { last = null; });
     this.canvas.addEventListener('pointermove', (e) => {
-      if (!last) return;
+      if (!last || this.detached) return;
       const [dx, dy] = [e.clientX - last[0], e.clientY - last[1]];
       last = [e.clientX, e.clientY];
       this.orbit(dx * 0.01, dy * 0.01);
     });
     this.canvas.addEventListener('wheel', (e) => {
+      if (this.detached) return;
       e.preventDefault();
       const cam = this.camera;
       const k = Math.exp(Math.sign(e.deltaY) * 0.1);
       cam.position = add(cam.target, scale(sub(cam.position, cam.target), k));
       this.render();
     }, { passive: false });
+  }
+
+  // Stops listening for the device's errors (a player replaced by another on the same device).
+  detach() {
+    this.device.removeEventListener('uncapturederror', this.onError);
+    this.detached = true;
   }
 
   // The current frame drawn into a texture and read back: RGBA8 sRGB, rows top first, as the

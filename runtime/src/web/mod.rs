@@ -61,7 +61,16 @@ pub struct Options {
 /// The scene does not load (as [`Scene::load`](crate::Scene::load) would fail), or it samples
 /// a rendered texture (a pass), which pages do not replay yet.
 pub fn export(path: &Path, options: &Options) -> Result<Export> {
-    let file = SceneFile::read(path)?;
+    export_scene(SceneFile::read(path)?, path, options)
+}
+
+/// As [`export`], for a scene already read; `path` locates its relative files (in memory too:
+/// the playground exports its scene from the files it holds, see
+/// [`files::in_memory`](effectc_compiler::files::in_memory)).
+///
+/// # Errors
+/// As [`export`].
+pub fn export_scene(file: SceneFile, path: &Path, options: &Options) -> Result<Export> {
     let access = Access::allowing_outside(options.allow_outside);
     let folder = Folder::of_file(path, &access);
     let mut plan = Plan {
@@ -262,7 +271,7 @@ impl Plan<'_> {
         }
 
         let model = o.model_at(0.0);
-        let draw_state = crate::render::draw_state(state, b, model, o.material);
+        let draw_state = crate::uniforms::draw_state(state, b, model, o.material);
         let mut uniforms = Uniforms::new(&name, b.uniform_block.as_ref());
         for (uniform, value) in &o.uniforms {
             uniforms.set(uniform, value)?;
@@ -286,7 +295,7 @@ impl Plan<'_> {
         let mesh = self.mesh(o)?;
         let mut vertex_buffers = Vec::new();
         for input in &b.vertex_inputs {
-            let semantic = crate::render::input_semantic(&input.name, input.semantic);
+            let semantic = crate::mesh::input_semantic(&input.name, input.semantic);
             let stream = semantic.and_then(|s| mesh.streams.iter().find(|(m, _)| *m == s));
             let Some((_, chunk)) = stream else {
                 return Err(Error::VertexInput {
@@ -445,7 +454,7 @@ impl Plan<'_> {
         if o.reduce_texcoords {
             mesh.reduce_texcoords();
         }
-        let (streams, indices) = crate::render::vertex_streams(&mesh);
+        let (streams, indices) = crate::mesh::vertex_streams(&mesh);
         let streams = streams
             .into_iter()
             .map(|(s, data)| (s, self.chunk(bytemuck::cast_slice(&data))))

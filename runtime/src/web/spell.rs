@@ -7,11 +7,13 @@
 
 use effectc_compiler::Bundle;
 use effectc_compiler::Stage;
-use effectc_compiler::effect::{BlendMode, CompareFunction, CullMode, SamplerState, TextureKind};
+use effectc_compiler::effect::{
+    BlendMode, CompareFunction, CullMode, SamplerState, TextureKind, WrapMode,
+};
 use serde_json::{Value, json};
 
 /// The runtime's stride for every vertex buffer: one stream of four floats per attribute.
-pub const ATTRIBUTE_STRIDE: u64 = crate::render::ATTRIBUTE_STRIDE;
+pub const ATTRIBUTE_STRIDE: u64 = crate::mesh::ATTRIBUTE_STRIDE;
 
 /// The render pipeline the runtime builds for `bundle` ([`Pipeline::new`](crate::render::Pipeline)),
 /// drawing into an RGBA8 sRGB target with `samples` samples per pixel, in WebGPU's JavaScript
@@ -177,35 +179,28 @@ pub fn compare(function: CompareFunction) -> &'static str {
     }
 }
 
-/// A sampler state as the runtime makes it ([`sampler_descriptor`](crate::render::sampler_descriptor)),
-/// as a `GPUSamplerDescriptor`.
+/// A sampler state as the runtime makes it ([`sampling`](crate::sampling::sampling)), as a
+/// `GPUSamplerDescriptor`.
 pub fn sampler(s: &SamplerState) -> Value {
-    let d = crate::render::sampler_descriptor(s);
-    let address = |a: wgpu::AddressMode| match a {
-        wgpu::AddressMode::Repeat => "repeat",
-        wgpu::AddressMode::MirrorRepeat => "mirror-repeat",
-        _ => "clamp-to-edge",
+    let d = crate::sampling::sampling(s);
+    let address = |w: WrapMode| match w {
+        WrapMode::Repeat => "repeat",
+        WrapMode::MirroredRepeat => "mirror-repeat",
+        WrapMode::ClampToEdge => "clamp-to-edge",
     };
-    let filter = |f: wgpu::FilterMode| match f {
-        wgpu::FilterMode::Linear => "linear",
-        wgpu::FilterMode::Nearest => "nearest",
-    };
-    let mipmap = match d.mipmap_filter {
-        wgpu::MipmapFilterMode::Linear => "linear",
-        wgpu::MipmapFilterMode::Nearest => "nearest",
-    };
+    let filter = |linear: bool| if linear { "linear" } else { "nearest" };
     let mut v = json!({
-        "addressModeU": address(d.address_mode_u),
-        "addressModeV": address(d.address_mode_v),
-        "addressModeW": address(d.address_mode_w),
-        "magFilter": filter(d.mag_filter),
-        "minFilter": filter(d.min_filter),
-        "mipmapFilter": mipmap,
-        "lodMinClamp": d.lod_min_clamp,
-        "lodMaxClamp": d.lod_max_clamp,
-        "maxAnisotropy": d.anisotropy_clamp,
+        "addressModeU": address(d.wrap[0]),
+        "addressModeV": address(d.wrap[1]),
+        "addressModeW": address(d.wrap[2]),
+        "magFilter": filter(d.mag_linear),
+        "minFilter": filter(d.min_linear),
+        "mipmapFilter": filter(d.mipmap_linear),
+        "lodMinClamp": d.lod_min,
+        "lodMaxClamp": d.lod_max,
+        "maxAnisotropy": d.anisotropy,
     });
-    if let Some(c) = s.compare {
+    if let Some(c) = d.compare {
         v["compare"] = json!(compare(c));
     }
     v

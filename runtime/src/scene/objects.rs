@@ -1,0 +1,85 @@
+//! A scene's objects as the runtime draws them, before anything is made on the GPU: the sky box
+//! made an object, the paths each names checked against the scene's root, and the features its
+//! bound units imply.
+//!
+//! Consumes a [`SceneFile`]; produces [`Object`]s.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use effectc_compiler::confine::{Folder, read_file};
+
+use super::file::{Object, SceneFile, Transform};
+use crate::error::{Error, Result};
+use crate::mesh::MeshSource;
+
+/// Checks every path an object names (effect, texture files, OBJ mesh) against the scene's
+/// root before anything is opened.
+///
+/// # Errors
+/// The first path outside the root, with the rule it breaks.
+pub fn confine_object(folder: &Folder, o: &Object) -> Result<()> {
+    confine_files(folder, o.files())
+}
+
+/// Checks paths as written in a scene against its root.
+///
+/// # Errors
+/// The first path outside the root, with the rule it breaks.
+pub fn confine_files<'a>(folder: &Folder, names: impl IntoIterator<Item = &'a str>) -> Result<()> {
+    for n in names {
+        folder.resolve(n).map_err(Error::outside)?;
+    }
+    Ok(())
+}
+
+/// The objects a scene draws, in drawing order: its sky box first (a cube of size 2 with the
+/// sky's effect and texture on unit 0), then its objects.
+pub fn objects_of(file: &SceneFile) -> Vec<Object> {
+    let mut objects = Vec::new();
+    if let Some(sky) = &file.skybox {
+        objects.push(Object {
+            name: "skybox".into(),
+            mesh: MeshSource::Cube { size: 2.0 },
+            effect: sky.effect.clone(),
+            features: vec![],
+            textures: BTreeMap::from([(0, sky.texture.clone())]),
+            uniforms: BTreeMap::new(),
+            transform: Transform::default(),
+            texgen: None,
+            seam_fix: true,
+            reduce_texcoords: false,
+            material: Default::default(),
+            motion: None,
+        });
+    }
+    objects.extend(file.objects.iter().cloned());
+    objects
+}
+
+/// The features an object's bindings call for: a texture bound to a unit that the effect
+/// declares only with feature `F` enables `F` (binding a gloss map selects the `GLOSS`
+/// variant). Read from the effect file; a bundle, compiled already, implies nothing.
+pub(crate) fn implied_features(effect: &Path, o: &Object) -> Vec<String> {
+    if crate::effect::is_bundle(effect) {
+        return Vec::new();
+    }
+    let Some(text) = read_file(effect, effectc_compiler::limits::MAX_EFFECT_BYTES as u64)
+        .ok()
+        .and_then(|b| String::from_utf8(b).ok())
+    else {
+        return Vec::new();
+    };
+    let mut sources = effectc_compiler::Sources::new();
+    let file = sources.add(effect.display().to_string(), text.clone());
+    let Ok(decl) = effectc_compiler::effect::parse(&text, file) else {
+        // The compile reports the problem, with its position.
+        return Vec::new();
+    };
+    decl.textures
+        .values()
+        .filter(|t| o.textures.contains_key(&t.unit))
+        .filter_map(|t| t.feature.clone())
+        .filter(|f| !f.starts_with('!'))
+        .collect()
+}
