@@ -66,8 +66,19 @@ pub fn run_web(
     err: &mut dyn Write,
 ) -> u8 {
     let result = (|| {
-        let options = effectc_runtime::web::Options { allow_outside };
-        let export = effectc_runtime::web::export(&args.scene, &options)?;
+        let file = scene::SceneFile::read(&args.scene)?;
+        // Rendered textures are drawn by the runtime and read back: only they need a GPU.
+        let mut options = effectc_runtime::web::Options {
+            allow_outside,
+            ..Default::default()
+        };
+        if effectc_runtime::web::has_passes(&file) {
+            let gpu = Gpu::new(Backend::Auto)?;
+            let passes = effectc_runtime::web::render_passes(&gpu, &args.scene, allow_outside)?;
+            options.rendered = passes.rendered;
+            options.light_world_to_clip = passes.light_world_to_clip;
+        }
+        let export = effectc_runtime::web::export_scene(file, &args.scene, &options)?;
         effectc_compiler::bundle::write_atomically(
             &args.output,
             &export.files,

@@ -21,11 +21,11 @@ const SCRIPT: &str = "tests/browser/scenes.mjs";
 /// The orbit the page is given (radians about the camera's up vector, then about its right).
 const ORBIT: (f32, f32) = (-0.25, 0.1);
 
-/// The scenes exported, by name, with their files: the demo scenes without rendered textures
-/// (those in effects/scenes/passes have passes, which pages do not replay yet), and the scenes
-/// of tests/web, which read every view-dependent semantic the page fills again.
+/// The scenes exported, by name, with their files: every demo scene (those with rendered
+/// textures as `passes/NAME`: the runtime draws their textures and the export carries them), and
+/// the scenes of tests/web, which read every view-dependent semantic the page fills again.
 fn scenes() -> Vec<(String, String)> {
-    let in_dir = |dir: &str| -> Vec<(String, String)> {
+    let in_dir = |dir: &str, prefix: &str| -> Vec<(String, String)> {
         let mut found: Vec<(String, String)> = std::fs::read_dir(at_root().join(dir))
             .expect("a scenes folder")
             .filter_map(|e| e.ok())
@@ -33,14 +33,15 @@ fn scenes() -> Vec<(String, String)> {
                 let n = e.file_name().to_string_lossy().into_owned();
                 let scene = n.strip_suffix(".ron")?;
                 (dir != "tests/web" || scene.ends_with("_scene"))
-                    .then(|| (scene.to_string(), format!("{dir}/{n}")))
+                    .then(|| (format!("{prefix}{scene}"), format!("{dir}/{n}")))
             })
             .collect();
         found.sort();
         found
     };
-    let mut all = in_dir("effects/scenes");
-    all.extend(in_dir("tests/web"));
+    let mut all = in_dir("effects/scenes", "");
+    all.extend(in_dir("effects/scenes/passes", "passes/"));
+    all.extend(in_dir("tests/web", ""));
     all
 }
 
@@ -65,6 +66,10 @@ fn bounds(scene: &str) -> (f32, f32) {
         "steep_wall" => (0.025, 0.09),
         // (0.0097 / 0.096, 0.0095 / 0.089) The tiled detail map's fine lines, minified.
         "multitexture" => (0.015, 0.15),
+        // (0.011–0.016 / 0.031–0.130; the shadowed scenes 0.006 / 0.031) Rendered textures: drawn
+        // by the runtime (lavapipe) for the page, then sampled by SwiftShader; a dynamic map's
+        // reflection and a view's minified screen carry both rasterizers' edges.
+        s if s.starts_with("passes/") => (0.025, 0.2),
         // (at most 0.0076 / 0.051) Textured objects under ordinary minification; lighting.
         _ => (0.012, 0.075),
     }
@@ -217,12 +222,15 @@ fn every_demo_scene_renders_in_chromium_as_with_wgpu() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// A scene with rendered textures is refused with a message that says why.
+/// Without its rendered textures (what a GPU draws for `effectc web`, and what the playground in
+/// a browser has not), a scene with passes is refused with a message that says why.
 #[test]
-fn a_scene_with_passes_is_refused_with_a_reason() {
-    let dir = tempfile::tempdir().expect("temp dir");
-    let out = dir.path().to_string_lossy().into_owned();
-    let (code, _, stderr) = effectc(&["web", "effects/scenes/passes/mirror_balls.ron", "-o", &out]);
-    assert_eq!(code, 1, "{stderr}");
-    assert!(stderr.contains("rendered texture"), "{stderr}");
+fn a_scene_with_passes_needs_its_rendered_textures() {
+    at_root();
+    let path = Path::new("effects/scenes/passes/mirror_balls.ron");
+    let e = effectc_runtime::web::export(path, &Default::default())
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
+    assert!(e.contains("only a GPU draws"), "{e}");
 }

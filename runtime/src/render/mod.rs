@@ -12,7 +12,8 @@
 //! - `pass.rs`: [`render`], the render pass over the draws and the readback;
 //! - `depth.rs`: [`DepthPipeline`], depth-only drawing for shadow maps;
 //! - `bake.rs`: [`LightBaker`], light maps baked in a mesh's light-map layout;
-//! - `mips.rs`: [`MipGenerator`], rendered textures' mip chains made on the GPU.
+//! - `mips.rs`: [`MipGenerator`], rendered textures' mip chains made on the GPU;
+//! - `readback.rs`: [`read_back_texels`], a texture's every level read back.
 //!
 //! This file holds [`Via`], the shader form wgpu is given.
 
@@ -22,6 +23,7 @@ mod draw;
 mod mips;
 mod pass;
 mod pipeline;
+mod readback;
 mod samplers;
 mod target;
 
@@ -32,6 +34,7 @@ pub use draw::{Draw, GpuMesh};
 pub use mips::{MipGenerator, levels as mip_levels};
 pub use pass::{render, render_into};
 pub use pipeline::Pipeline;
+pub use readback::texels as read_back_texels;
 pub use samplers::{Samplers, sampler_descriptor};
 pub use target::{Attachments, ColorFormat, Target};
 

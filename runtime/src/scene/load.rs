@@ -198,6 +198,7 @@ impl Scene {
             passes_drawn: Vec::new(),
             objects,
             time: 0.0,
+            every_pass: false,
         })
     }
 }

@@ -29,6 +29,8 @@ pub struct Scene {
     pub(super) objects: Vec<Object>,
     /// The scene's time, in seconds ([`Scene::set_time`]).
     pub(super) time: f32,
+    /// Every rendered texture drawn each frame, seen or not ([`Scene::draw_every_pass`]).
+    pub(super) every_pass: bool,
 }
 
 /// The scene's rendered textures and what decides which a frame draws.
@@ -73,10 +75,11 @@ impl Scene {
         let r = &mut self.rendered;
         if !r.passes.is_empty() {
             let world_to_clip = state.view_to_clip * state.world_to_view;
+            let every = self.every_pass;
             let visible: Vec<bool> = r
                 .spheres
                 .iter()
-                .map(|s| s.is_none_or(|s| passes::in_view(world_to_clip, s)))
+                .map(|s| every || s.is_none_or(|s| passes::in_view(world_to_clip, s)))
                 .collect();
             // What each pass sees: a cube map every direction, a view what is in its frustum.
             let seen: Vec<Vec<usize>> = r
@@ -160,6 +163,30 @@ impl Scene {
     /// Points the camera elsewhere (for tests and tools that look around a loaded scene).
     pub fn set_camera(&mut self, camera: Camera) {
         self.file.camera = camera;
+    }
+
+    /// Makes every later frame draw every rendered texture some object samples, whether or not
+    /// the camera sees that object (a texture exported for a page whose camera moves).
+    pub fn draw_every_pass(&mut self) {
+        self.every_pass = true;
+    }
+
+    /// Each rendered texture as the last frame left it, read back from the GPU.
+    ///
+    /// # Errors
+    /// The readback failed.
+    pub fn rendered_texels(
+        &self,
+        gpu: &Gpu,
+    ) -> Result<Vec<(super::file::Rendered, crate::texture::Texels)>> {
+        self.rendered
+            .passes
+            .iter()
+            .map(|p| {
+                let texels = render::read_back_texels(gpu, &p.target.texture)?;
+                Ok((p.target.source.clone(), texels))
+            })
+            .collect()
     }
 
     pub fn draws(&self) -> &[Draw] {

@@ -70,8 +70,10 @@ impl RenderTarget {
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
                 format: wgpu::TextureFormat::Rgba8UnormSrgb,
+                // COPY_SRC: `effectc web` reads rendered textures back into its draw plan.
                 usage: wgpu::TextureUsages::TEXTURE_BINDING
-                    | wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    | wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::COPY_SRC,
                 view_formats: &[],
             });
             let faces = (0..layers)
@@ -143,8 +145,10 @@ impl RenderTarget {
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
                 format: render::SHADOW_FORMAT,
+                // COPY_SRC: `effectc web` reads rendered textures back into its draw plan.
                 usage: wgpu::TextureUsages::TEXTURE_BINDING
-                    | wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    | wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::COPY_SRC,
                 view_formats: &[],
             });
             let view = texture.create_view(&Default::default());

@@ -26,7 +26,7 @@ use serde_json::{Value, json};
 
 use crate::effect::Effect;
 use crate::error::{Error, Result};
-use crate::scene::{Object, SceneFile, TextureSource};
+use crate::scene::{Object, Rendered, SceneFile, TextureSource};
 use crate::texture::Texels;
 use crate::uniforms::Uniforms;
 
@@ -48,11 +48,55 @@ pub struct Export {
     pub data_bytes: usize,
 }
 
-/// How to export: the folders the scene may read.
+/// How to export: the folders the scene may read, and its rendered textures.
 #[derive(Clone, Debug, Default)]
 pub struct Options {
     /// Let the scene and its effects read files outside the scene's folder.
     pub allow_outside: bool,
+    /// The scene's rendered textures (dynamic cube maps, views, shadow and light maps), drawn
+    /// by the runtime and read back ([`render_passes`]): the page shows them as they are at time
+    /// 0. Each depends on the scene's objects and lights, never on the camera, so they stay right
+    /// while the page's camera orbits.
+    pub rendered: Vec<(Rendered, Texels)>,
+    /// World to the clip space of each light's shadow map (the `LightWorldToClip` semantics),
+    /// from the same rendering; identity where a light has no shadow map.
+    pub light_world_to_clip: [glam::Mat4; 2],
+}
+
+/// What [`render_passes`] drew: the rendered textures and the shadow maps' light views.
+pub struct Passes {
+    pub rendered: Vec<(Rendered, Texels)>,
+    pub light_world_to_clip: [glam::Mat4; 2],
+}
+
+/// Whether a scene samples rendered textures, which only a GPU can draw for its export.
+pub fn has_passes(file: &SceneFile) -> bool {
+    let rendered = |t: &TextureSource| matches!(t, TextureSource::Rendered(_));
+    file.skybox.as_ref().is_some_and(|s| rendered(&s.texture))
+        || file
+            .objects
+            .iter()
+            .any(|o| o.textures.values().any(rendered))
+}
+
+/// A scene's rendered textures as its first frame draws them, every one of them whether the
+/// scene's camera sees it or not, read back for [`Options::rendered`].
+///
+/// # Errors
+/// The scene does not load or render.
+#[cfg(feature = "gpu")]
+pub fn render_passes(gpu: &crate::Gpu, path: &Path, allow_outside: bool) -> Result<Passes> {
+    let options = crate::scene::Options {
+        allow_outside,
+        ..Default::default()
+    };
+    let mut scene = crate::Scene::load(gpu, path, &options)?;
+    scene.draw_every_pass();
+    scene.render(gpu)?;
+    Ok(Passes {
+        rendered: scene.rendered_texels(gpu)?,
+        light_world_to_clip: scene.frame_state().light_world_to_clip,
+    })
 }
 
 /// Resolves the scene at `path` into a draw plan and the page that replays it.
@@ -75,6 +119,7 @@ pub fn export_scene(file: SceneFile, path: &Path, options: &Options) -> Result<E
     let folder = Folder::of_file(path, &access);
     let mut plan = Plan {
         folder: &folder,
+        rendered: &options.rendered,
         access,
         data: Vec::new(),
         modules: Vec::new(),
@@ -89,7 +134,8 @@ pub fn export_scene(file: SceneFile, path: &Path, options: &Options) -> Result<E
         samples: file.output.msaa,
     };
     let (width, height) = (file.output.width, file.output.height);
-    let state = crate::scene::frame_state_of(&file, width, height);
+    let mut state = crate::scene::frame_state_of(&file, width, height);
+    state.light_world_to_clip = options.light_world_to_clip;
     let mut draws = Vec::new();
     for o in crate::scene::objects_of(&file) {
         let d = plan.draw(&o, &state).map_err(|e| e.in_object(&o.name))?;
@@ -162,6 +208,7 @@ pub fn export_scene(file: SceneFile, path: &Path, options: &Options) -> Result<E
 /// The plan as it is built: the binary data and the tables the draws index.
 struct Plan<'a> {
     folder: &'a Folder,
+    rendered: &'a [(Rendered, Texels)],
     access: Access,
     /// `data.bin`: every chunk 4-byte aligned (WebGPU's `writeBuffer` needs that).
     data: Vec<u8>,
@@ -376,22 +423,30 @@ impl Plan<'_> {
 
     /// A texture's levels in `data.bin`, made once per (source, mipmaps).
     fn texture(&mut self, source: &TextureSource, mipmaps: bool) -> Result<(usize, TextureKind)> {
-        if let TextureSource::Rendered(r) = source {
-            return Err(Error::Invalid {
-                message: format!(
-                    "samples a rendered texture ({r:?}); web pages do not replay passes yet, so scenes with rendered textures cannot be exported"
-                ),
-            });
-        }
         let key = (format!("{source:?}"), mipmaps);
         if let Some(t) = self.texture_keys.get(&key) {
             return Ok(*t);
         }
-        let texels = source.load(&self.folder.dir)?;
-        let texels = if mipmaps {
-            texels.with_mipmaps()
-        } else {
-            texels
+        let texels = match source {
+            TextureSource::Rendered(r) => {
+                let Some((_, texels)) = self.rendered.iter().find(|(s, _)| s == r) else {
+                    return Err(Error::Invalid {
+                        message: format!(
+                            "samples a rendered texture ({r:?}), which only a GPU draws: export the scene where wgpu finds an adapter"
+                        ),
+                    });
+                };
+                // As drawn: a rendered texture has the mip chain the runtime made for it.
+                texels.clone()
+            }
+            _ => {
+                let texels = source.load(&self.folder.dir)?;
+                if mipmaps {
+                    texels.with_mipmaps()
+                } else {
+                    texels
+                }
+            }
         };
         let value = self.texels(&texels, &key.0);
         self.textures.push(value);
