@@ -19,6 +19,8 @@ try {
   await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 120_000 });
   const compile = await page.evaluate((n) => {
     const p = window.effectcPlayground;
+    // Warm-up: V8 compiles the wasm in tiers; the first calls run the baseline code.
+    for (let i = 0; i < 3; i++) p.compileAll();
     const out = {};
     for (const name of p.effects()) out[name] = p.timeCompiles(name, n);
     return out;

@@ -3,10 +3,12 @@
 median of 100 in-page compiles (the playground's wasm build, headless Chromium) and of 100
 in-process native compiles (`compiler/examples/compile_times`, release), run interleaved in
 rounds so both see the same machine; and the showcase export's time from navigation to its first
-frame.
+frame. Chromium's performance.now() has a 0.1 ms step in a page that is not cross-origin
+isolated, so the page's medians come in steps of 0.1 ms.
 
     cargo build --release -p effectc-compiler --example compile_times
-    cargo build --release -p effectc && bash playground/build.sh
+    cargo build --release -p effectc
+    bash playground/build.sh
     python3 bench/in-page.py [--rounds N]
 """
 import argparse

@@ -108,3 +108,46 @@ pub fn validate_outputs(files: &[(String, Vec<u8>)], what: &str) {
         }
     }
 }
+
+/// The files under `dir` that name the checkout's absolute path or load anything from the
+/// network (`src`, `href`, `import … from`, `fetch` or CSS `url` of an `http(s)://` address): a
+/// folder written for the web must work copied anywhere and offline.
+pub fn not_self_contained(dir: &Path) -> Vec<String> {
+    let root = at_root().display().to_string();
+    let network = [
+        "src=\"http",
+        "src='http",
+        "href=\"http",
+        "href='http",
+        "from 'http",
+        "from \"http",
+        "fetch('http",
+        "fetch(\"http",
+        "fetch(`http",
+        "url(http",
+        "import('http",
+    ];
+    let mut wrong = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d).into_iter().flatten().flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                stack.push(path);
+                continue;
+            }
+            let bytes = std::fs::read(&path).unwrap_or_default();
+            let text = String::from_utf8_lossy(&bytes);
+            if text.contains(&root) {
+                wrong.push(format!(
+                    "{} names the checkout's path {root}",
+                    path.display()
+                ));
+            }
+            if let Some(n) = network.iter().find(|n| text.contains(*n)) {
+                wrong.push(format!("{} loads from the network ({n}…)", path.display()));
+            }
+        }
+    }
+    wrong
+}

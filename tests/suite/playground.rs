@@ -118,6 +118,8 @@ fn the_playground_compiles_and_draws_every_effect_in_chromium_as_the_cli() {
         &pkg.to_string_lossy(),
     ]);
     assert_eq!(code, 0, "{stderr}");
+    let wrong = crate::common::not_self_contained(&root);
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 
     // The mistake: a cube map sampled with a 2D coordinate, in the sky box's fragment stage.
     let fragment = std::fs::read_to_string("effects/skybox.frag").expect("skybox.frag");

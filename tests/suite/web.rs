@@ -129,6 +129,8 @@ fn every_demo_scene_renders_in_chromium_as_with_wgpu() {
         let (code, stdout, stderr) = effectc(&["web", scene, "-o", &out]);
         assert_eq!(code, 0, "effectc web {scene}: {stderr}");
         assert!(stdout.contains("draws"), "{stdout}");
+        let wrong = crate::common::not_self_contained(Path::new(&out));
+        assert!(wrong.is_empty(), "{}", wrong.join("\n"));
     }
     let orbit = format!("{},{}", ORBIT.0, ORBIT.1);
     let run = Command::new("node")
