@@ -3,19 +3,12 @@
 // prints { "compile": { NAME: [ms, …] }, "firstFrame": [ms, …] }: COUNT in-page compiles of
 // every library effect, and the showcase export's time from navigation to its first frame
 // (five page loads).
-import fs from 'node:fs';
-import os from 'node:os';
-import path from 'node:path';
-
-import { launch, serve } from '../tests/browser/chromium.mjs';
+import { withBrowser } from '../tests/browser/chromium.mjs';
 
 const [playground, showcase, count = '100'] = process.argv.slice(2);
-const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'effectc-chromium-'));
-const servers = [await serve(playground), await serve(showcase)];
-const browser = await launch(process.env.CHROMIUM || '/usr/bin/chromium', userDataDir);
-try {
+await withBrowser([playground, showcase], async (browser, [play, scene]) => {
   const page = await browser.newPage();
-  await page.goto(`http://127.0.0.1:${servers[0].address().port}/?present=2d`);
+  await page.goto(`${play}/?present=2d`);
   await page.waitForFunction(() => document.body.dataset.state === 'ready', null, { timeout: 120_000 });
   const compile = await page.evaluate((n) => {
     const p = window.effectcPlayground;
@@ -29,14 +22,10 @@ try {
   for (let i = 0; i < 5; i++) {
     const tab = await browser.newPage();
     const started = Date.now();
-    await tab.goto(`http://127.0.0.1:${servers[1].address().port}/?present=2d`);
+    await tab.goto(`${scene}/?present=2d`);
     await tab.waitForFunction(() => document.body.dataset.state !== 'loading', null, { timeout: 120_000 });
     firstFrame.push(Date.now() - started);
     await tab.close();
   }
   process.stdout.write(`${JSON.stringify({ compile, firstFrame })}\n`);
-} finally {
-  await browser.close();
-  for (const s of servers) s.close();
-  fs.rmSync(userDataDir, { recursive: true, force: true });
-}
+});

@@ -20,6 +20,12 @@ pub const MAX_UNITS: u32 = 16;
 /// block is laid out.
 pub const MAX_UNIFORMS: usize = 1024;
 /// Stack for the compiling thread: deeply nested expressions recurse in parsers.
+#[cfg(not(target_family = "wasm"))]
 pub const STACK_BYTES: usize = 256 << 20;
+/// In wasm the stack is taken from the heap, which never shrinks: 256 MiB there would be the
+/// page's memory for good, and its first compile would wait for it. wasm keeps only the locals
+/// whose address is taken on this stack (the engine keeps the rest), so far less goes as far.
+#[cfg(target_family = "wasm")]
+pub const STACK_BYTES: usize = 32 << 20;
 /// Size of the uniform block: WebGPU's default maxUniformBufferBindingSize.
 pub const MAX_UNIFORM_BYTES: u32 = 65536;

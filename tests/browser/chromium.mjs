@@ -5,6 +5,7 @@
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import http from 'node:http';
+import os from 'node:os';
 import path from 'node:path';
 
 import { chromium } from 'playwright-core';
@@ -115,4 +116,33 @@ export function serve(root) {
     server.once('error', reject);
     server.listen(0, '127.0.0.1', () => resolve(server));
   });
+}
+
+// Serves each of `roots` (null: a blank page), starts Chromium with a fresh profile, and runs
+// `f(browser, urls)` with each root's address; everything is stopped and removed afterwards.
+export async function withBrowser(roots, f) {
+  const executablePath = process.env.CHROMIUM || '/usr/bin/chromium';
+  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'effectc-chromium-'));
+  const servers = [];
+  let browser;
+  try {
+    for (const root of roots) servers.push(await serve(root));
+    browser = await launch(executablePath, userDataDir);
+    return await f(browser, servers.map((s) => `http://127.0.0.1:${s.address().port}`));
+  } finally {
+    await browser?.close();
+    for (const s of servers) s.close();
+    fs.rmSync(userDataDir, { recursive: true, force: true });
+  }
+}
+
+// Runs a script's `main`, turning an Exit into its status and anything else into EXIT_FAILED,
+// with the message on stderr.
+export async function run(name, main) {
+  try {
+    await main();
+  } catch (e) {
+    process.stderr.write(`${name}: ${e.message}\n`);
+    process.exitCode = e instanceof Exit ? e.code : EXIT_FAILED;
+  }
 }

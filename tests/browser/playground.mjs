@@ -15,10 +15,9 @@
 // Exit status as validate.mjs.
 
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 
-import { EXIT_FAILED, EXIT_NO_ADAPTER, Exit, launch, serve, withTimeout } from './chromium.mjs';
+import { EXIT_FAILED, EXIT_NO_ADAPTER, Exit, run, withBrowser, withTimeout } from './chromium.mjs';
 
 const TIMEOUT_MS = 240_000;
 
@@ -26,15 +25,10 @@ async function main() {
   const [root, plantFile] = process.argv.slice(2);
   if (!root || !plantFile) throw new Exit(EXIT_FAILED, 'usage: node tests/browser/playground.mjs ROOT PLANT.json');
   const plant = JSON.parse(fs.readFileSync(plantFile, 'utf8'));
-  const executablePath = process.env.CHROMIUM || '/usr/bin/chromium';
-  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'effectc-chromium-'));
-  const server = await serve(root);
-  let browser;
-  try {
-    browser = await launch(executablePath, userDataDir);
+  await withBrowser([root], async (browser, [url]) => {
     const page = await browser.newPage();
     const started = Date.now();
-    await page.goto(`http://127.0.0.1:${server.address().port}/?present=2d`);
+    await page.goto(`${url}/?present=2d`);
     await page.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.state), null, { timeout: TIMEOUT_MS });
     const startMs = Date.now() - started;
     const startState = await page.evaluate(() => ({ state: document.body.dataset.state, status: document.getElementById('status').textContent }));
@@ -75,16 +69,7 @@ async function main() {
     }
     delete result.frames;
     process.stdout.write(`${JSON.stringify({ startMs, ...result })}\n`);
-  } finally {
-    await browser?.close();
-    server.close();
-    fs.rmSync(userDataDir, { recursive: true, force: true });
-  }
+  });
 }
 
-try {
-  await main();
-} catch (e) {
-  process.stderr.write(`playground.mjs: ${e.message}\n`);
-  process.exitCode = e instanceof Exit ? e.code : EXIT_FAILED;
-}
+await run('playground.mjs', main);

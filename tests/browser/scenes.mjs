@@ -18,10 +18,9 @@
 // 3 no WebGPU adapter.
 
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 
-import { EXIT_FAILED, EXIT_NO_ADAPTER, Exit, launch, serve, withTimeout } from './chromium.mjs';
+import { EXIT_FAILED, EXIT_NO_ADAPTER, Exit, run, withBrowser, withTimeout } from './chromium.mjs';
 
 // One scene: page load, pipeline compiles on SwiftShader, the readback.
 const SCENE_TIMEOUT_MS = 120_000;
@@ -77,18 +76,12 @@ async function main() {
   if (!root || names.length === 0) {
     throw new Exit(EXIT_FAILED, 'usage: node tests/browser/scenes.mjs [--orbit YAW,PITCH] ROOT NAME...');
   }
-  const executablePath = process.env.CHROMIUM || '/usr/bin/chromium';
-  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'effectc-chromium-'));
-  const server = await serve(root);
-  let browser;
-  try {
-    browser = await launch(executablePath, userDataDir);
+  await withBrowser([root], async (browser, [url]) => {
     const page = await browser.newPage();
-    const port = server.address().port;
     const scenes = [];
     let adapter = null;
     for (const name of names) {
-      const result = await withTimeout(readScene(page, `http://127.0.0.1:${port}/${name}/?present=2d`, orbit), SCENE_TIMEOUT_MS, `scene ${name}`);
+      const result = await withTimeout(readScene(page, `${url}/${name}/?present=2d`, orbit), SCENE_TIMEOUT_MS, `scene ${name}`);
       adapter ??= result.adapter;
       if (!result.adapter) throw new Exit(EXIT_NO_ADAPTER, `no WebGPU adapter in Chromium (${result.message})`);
       delete result.adapter;
@@ -102,16 +95,7 @@ async function main() {
       scenes.push({ name, ...result });
     }
     process.stdout.write(`${JSON.stringify({ adapter, scenes })}\n`);
-  } finally {
-    await browser?.close();
-    server.close();
-    fs.rmSync(userDataDir, { recursive: true, force: true });
-  }
+  });
 }
 
-try {
-  await main();
-} catch (e) {
-  process.stderr.write(`scenes.mjs: ${e.message}\n`);
-  process.exitCode = e instanceof Exit ? e.code : EXIT_FAILED;
-}
+await run('scenes.mjs', main);

@@ -23,10 +23,8 @@
 // WebGPU has no adapter. Chromium is /usr/bin/chromium unless $CHROMIUM names another.
 
 import fs from 'node:fs';
-import os from 'node:os';
-import path from 'node:path';
 
-import { EXIT_FAILED, EXIT_NO_ADAPTER, Exit, launch, serve, withTimeout } from './chromium.mjs';
+import { EXIT_FAILED, EXIT_NO_ADAPTER, Exit, run, withBrowser, withTimeout } from './chromium.mjs';
 
 // Browser start plus validation; SwiftShader compiles a pipeline in well under a second.
 const TIMEOUT_MS = 180_000;
@@ -150,14 +148,9 @@ async function validateInPage({ modules, pipelines }) {
 
 async function main() {
   const manifest = readManifest(process.argv[2]);
-  const executablePath = process.env.CHROMIUM || '/usr/bin/chromium';
-  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'effectc-chromium-'));
-  const server = await serve(null);
-  let browser;
-  try {
-    browser = await launch(executablePath, userDataDir);
+  await withBrowser([null], async (browser, [url]) => {
     const page = await browser.newPage();
-    await page.goto(`http://127.0.0.1:${server.address().port}/`);
+    await page.goto(`${url}/`);
     const result = await withTimeout(
       page.evaluate(validateInPage, manifest),
       TIMEOUT_MS,
@@ -167,16 +160,7 @@ async function main() {
       throw new Exit(EXIT_NO_ADAPTER, `no WebGPU adapter in Chromium: ${result.noAdapter}`);
     }
     process.stdout.write(`${JSON.stringify(result, null, 2)}\n`);
-  } finally {
-    await browser?.close();
-    server.close();
-    fs.rmSync(userDataDir, { recursive: true, force: true });
-  }
+  });
 }
 
-try {
-  await main();
-} catch (e) {
-  process.stderr.write(`validate.mjs: ${e.message}\n`);
-  process.exitCode = e instanceof Exit ? e.code : EXIT_FAILED;
-}
+await run('validate.mjs', main);

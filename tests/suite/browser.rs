@@ -308,3 +308,23 @@ fn text(value: &Value) -> String {
         .as_str()
         .map_or_else(|| value.to_string(), str::to_string)
 }
+
+/// Runs a browser script (`node SCRIPT ARGS...`) and reads the JSON it prints; `None` when
+/// Chromium finds no WebGPU adapter and the test may skip (in CI it fails instead).
+pub fn run_script(script: &str, args: &[&std::ffi::OsStr]) -> Option<Value> {
+    let run = Command::new("node")
+        .arg(script)
+        .args(args)
+        .output()
+        .expect("node runs");
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    if run.status.code() == Some(NO_ADAPTER) {
+        unavailable(&format!("WebGPU adapter ({})", stderr.trim()));
+        return None;
+    }
+    assert!(run.status.success(), "{script} failed:\n{stderr}");
+    Some(
+        serde_json::from_slice(&run.stdout)
+            .unwrap_or_else(|e| panic!("{script} wrote no JSON ({e}):\n{stderr}")),
+    )
+}

@@ -92,7 +92,7 @@ fn a_mistake_in_memory_is_reported_at_its_line_as_on_the_disk() {
 /// (`bash playground/build.sh`; `.ci/run` builds it) besides the browser.
 #[test]
 fn the_playground_compiles_and_draws_every_effect_in_chromium_as_the_cli() {
-    use crate::browser::{NO_ADAPTER, missing_tool, unavailable};
+    use crate::browser::{missing_tool, unavailable};
     at_root();
     if let Some(what) = missing_tool() {
         unavailable(&what);
@@ -131,20 +131,10 @@ fn the_playground_compiles_and_draws_every_effect_in_chromium_as_the_cli() {
     let plant = dir.path().join("plant.json");
     let body = serde_json::json!({ "effect": "skybox", "editor": "fragment", "text": planted });
     std::fs::write(&plant, body.to_string()).expect("write the plant");
-    let run = std::process::Command::new("node")
-        .arg("tests/browser/playground.mjs")
-        .arg(&root)
-        .arg(&plant)
-        .output()
-        .expect("node runs");
-    let stderr = String::from_utf8_lossy(&run.stderr);
-    if run.status.code() == Some(NO_ADAPTER) {
-        unavailable(&format!("WebGPU adapter ({})", stderr.trim()));
+    let args = [root.as_os_str(), plant.as_os_str()];
+    let Some(result) = crate::browser::run_script("tests/browser/playground.mjs", &args) else {
         return;
-    }
-    assert!(run.status.success(), "playground.mjs failed:\n{stderr}");
-    let result: serde_json::Value =
-        serde_json::from_slice(&run.stdout).unwrap_or_else(|e| panic!("no JSON ({e}):\n{stderr}"));
+    };
 
     let mut failures = Vec::new();
     let library = crate::effects::library();

@@ -7,14 +7,12 @@
 //! Without node, Chromium or an adapter the test skips (fails in CI), as the browser test does.
 
 use std::path::Path;
-use std::process::Command;
 
 use effectc_runtime::scene::{self, Camera};
 use effectc_runtime::{Frame, Pixels, Scene};
 use glam::Vec3;
-use serde_json::Value;
 
-use crate::browser::{NO_ADAPTER, missing_tool, unavailable};
+use crate::browser::{missing_tool, unavailable};
 use crate::common::{at_root, effectc};
 
 const SCRIPT: &str = "tests/browser/scenes.mjs";
@@ -133,21 +131,12 @@ fn every_demo_scene_renders_in_chromium_as_with_wgpu() {
         assert!(wrong.is_empty(), "{}", wrong.join("\n"));
     }
     let orbit = format!("{},{}", ORBIT.0, ORBIT.1);
-    let run = Command::new("node")
-        .arg(SCRIPT)
-        .args(["--orbit", &orbit])
-        .arg(dir.path())
-        .args(names.iter().map(|n| n.as_str()))
-        .output()
-        .expect("node runs");
-    let stderr = String::from_utf8_lossy(&run.stderr);
-    if run.status.code() == Some(NO_ADAPTER) {
-        unavailable(&format!("WebGPU adapter ({})", stderr.trim()));
+    let mut args: Vec<&std::ffi::OsStr> =
+        vec!["--orbit".as_ref(), orbit.as_ref(), dir.path().as_os_str()];
+    args.extend(names.iter().map(|n| std::ffi::OsStr::new(n.as_str())));
+    let Some(result) = crate::browser::run_script(SCRIPT, &args) else {
         return;
-    }
-    assert!(run.status.success(), "{SCRIPT} failed:\n{stderr}");
-    let result: Value = serde_json::from_slice(&run.stdout)
-        .unwrap_or_else(|e| panic!("{SCRIPT} wrote no JSON ({e}):\n{stderr}"));
+    };
     let pages = result["scenes"].as_array().cloned().unwrap_or_default();
     assert_eq!(pages.len(), names.len(), "{result}");
 

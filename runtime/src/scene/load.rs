@@ -417,20 +417,11 @@ impl Loader<'_> {
 
     /// An object's mesh on the GPU, and the radius of its bounding sphere about its origin.
     fn mesh(&mut self, o: &Object) -> Result<(Arc<GpuMesh>, f32)> {
-        let key = format!(
-            "{:?} {:?} {} {}",
-            o.mesh, o.texgen, o.seam_fix, o.reduce_texcoords
-        );
+        let key = o.mesh_key();
         if let Some(m) = self.meshes.get(&key) {
             return Ok(m.clone());
         }
-        let mut mesh = o.mesh.build(&self.folder.dir)?;
-        if let Some(g) = o.texgen {
-            mesh.generate_texcoords(g, o.seam_fix);
-        }
-        if o.reduce_texcoords {
-            mesh.reduce_texcoords();
-        }
+        let mesh = o.build_mesh(&self.folder.dir)?;
         let radius = mesh
             .positions
             .iter()

@@ -83,3 +83,29 @@ pub(crate) fn implied_features(effect: &Path, o: &Object) -> Vec<String> {
         .filter(|f| !f.starts_with('!'))
         .collect()
 }
+
+impl Object {
+    /// The mesh this object draws, as the runtime and the web export build it: its shape, its
+    /// generated texture coordinates (with the seam fix) and their reduction.
+    ///
+    /// # Errors
+    /// The mesh cannot be built (a bad OBJ file, a degenerate shape).
+    pub fn build_mesh(&self, dir: &Path) -> Result<crate::mesh::Mesh> {
+        let mut mesh = self.mesh.build(dir)?;
+        if let Some(g) = self.texgen {
+            mesh.generate_texcoords(g, self.seam_fix);
+        }
+        if self.reduce_texcoords {
+            mesh.reduce_texcoords();
+        }
+        Ok(mesh)
+    }
+
+    /// What makes two objects' meshes the same mesh.
+    pub fn mesh_key(&self) -> String {
+        format!(
+            "{:?} {:?} {} {}",
+            self.mesh, self.texgen, self.seam_fix, self.reduce_texcoords
+        )
+    }
+}

@@ -495,20 +495,11 @@ impl Plan<'_> {
 
     /// An object's mesh streams in `data.bin`, made once per (mesh, texgen, seam fix, reduce).
     fn mesh(&mut self, o: &Object) -> Result<MeshChunks> {
-        let key = format!(
-            "{:?} {:?} {} {}",
-            o.mesh, o.texgen, o.seam_fix, o.reduce_texcoords
-        );
+        let key = o.mesh_key();
         if let Some(m) = self.meshes.get(&key) {
             return Ok(m.clone());
         }
-        let mut mesh = o.mesh.build(&self.folder.dir)?;
-        if let Some(g) = o.texgen {
-            mesh.generate_texcoords(g, o.seam_fix);
-        }
-        if o.reduce_texcoords {
-            mesh.reduce_texcoords();
-        }
+        let mesh = o.build_mesh(&self.folder.dir)?;
         let (streams, indices) = crate::mesh::vertex_streams(&mesh);
         let streams = streams
             .into_iter()
