@@ -9,7 +9,9 @@
 //     "compiled": { NAME: { ok, wgsl: { vert, frag }, rendered, ms } },   every effect as shipped
 //     "drawn": { NAME: { state, message, nonBackground, errors } },       each chosen and drawn
 //     "planted": the compile result of the mistake (diagnostics, rendered),
-//     "times": [ms, …] }                100 in-page compiles of the `texture` effect
+//     "times": [ms, …],                 100 in-page compiles of the `texture` effect
+//     "edited": { changed, pixels, ok } } the sky box's frame after swapping its colours in
+//                                         skybox.frag: how many pixels changed
 // Frames are written to ROOT/frames/NAME.rgba (RGBA8, rows top first).
 //
 // Exit status as validate.mjs.
@@ -55,11 +57,22 @@ async function main() {
         }
         drawn[name] = entry;
       }
+      // An edit that compiles (the sky box's colours swapped) must change the frame.
+      await p.choose('skybox');
+      const before = await p.player().readPixels();
+      const original = document.getElementById('fragment-text').value;
+      await p.edit('fragment', original.replace('texture(skybox, direction).rgb', 'texture(skybox, direction).bgr'));
+      const after = await p.player().readPixels();
+      let changed = 0;
+      for (let i = 0; i < before.length; i += 4) {
+        if (before[i] !== after[i] || before[i + 2] !== after[i + 2]) changed++;
+      }
+      const edited = { changed, pixels: before.length / 4, ok: p.last().ok };
       await p.choose(plant.effect);
       const planted = await p.edit(plant.editor, plant.text);
       const marked = [...document.querySelectorAll('.gutter .error')].map((e) => Number(e.textContent));
       const times = p.timeCompiles('texture', 100);
-      return { compiled, drawn, frames, planted, marked, times };
+      return { compiled, drawn, frames, planted, marked, times, edited };
     }, plant), TIMEOUT_MS, 'the playground run');
     fs.mkdirSync(path.join(root, 'frames'), { recursive: true });
     for (const [name, f] of Object.entries(result.frames)) {
