@@ -16,6 +16,10 @@ if [ "$have" != "$want" ]; then
   exit 1
 fi
 target_dir="${CARGO_TARGET_DIR:-target}"
+# Panic messages carry source paths: the checkout's and cargo's folders are written relative,
+# so the package names no absolute path of the machine that built it.
+cargo_home="${CARGO_HOME:-$HOME/.cargo}"
+export CARGO_ENCODED_RUSTFLAGS="--remap-path-prefix=$PWD=.$(printf '\x1f')--remap-path-prefix=$cargo_home=cargo"
 cargo build -p effectc-playground --target wasm32-unknown-unknown --release
 wasm-bindgen --target web --no-typescript --out-dir "$out" \
   "$target_dir/wasm32-unknown-unknown/release/effectc_playground.wasm"

@@ -109,11 +109,16 @@ pub fn validate_outputs(files: &[(String, Vec<u8>)], what: &str) {
     }
 }
 
-/// The files under `dir` that name the checkout's absolute path or load anything from the
-/// network (`src`, `href`, `import … from`, `fetch` or CSS `url` of an `http(s)://` address): a
-/// folder written for the web must work copied anywhere and offline.
+/// The files under `dir` that name the checkout's absolute path or the home folder (where
+/// cargo keeps the crates' sources), or load anything from the network (`src`, `href`, `import …
+/// from`, `fetch` or CSS `url` of an `http(s)://` address): a folder written for the web must
+/// work copied anywhere and offline, and say nothing of the machine that made it.
 pub fn not_self_contained(dir: &Path) -> Vec<String> {
     let root = at_root().display().to_string();
+    let home = std::env::var("HOME")
+        .ok()
+        .filter(|h| h.len() > 1)
+        .map(|h| format!("{}/", h.trim_end_matches('/')));
     let network = [
         "src=\"http",
         "src='http",
