@@ -9,7 +9,8 @@
 // `present`) for each NAME, one page after the
 // other, waiting for the page to say it is ready (`<body data-state="ready">`) or failed
 // ("error", with its message shown in the page). Produces on stdout:
-//   { "adapter", "scenes": [{ "name", "state", "message", "width", "height", "loadMs" }] }
+//   { "adapter", "scenes": [{ "name", "state", "message", "width", "height", "loadMs" }],
+//     "withoutWebgpu": { "state", "message" } }   the first page where navigator.gpu is missing
 // where a frame is RGBA8 sRGB, rows top first, and `loadMs` the time from the start of
 // navigation to the page being ready. With --orbit, orbited.rgba is the frame after
 // `player.orbit(YAW, PITCH)`, which fills the view-dependent uniforms again in the page.
@@ -94,7 +95,16 @@ async function main() {
       }
       scenes.push({ name, ...result });
     }
-    process.stdout.write(`${JSON.stringify({ adapter, scenes })}\n`);
+    // The first page again, in a browser without WebGPU: it must say so, not stay blank.
+    const bare = await browser.newPage();
+    await bare.addInitScript(() => Object.defineProperty(navigator, 'gpu', { value: undefined }));
+    await bare.goto(`${url}/${names[0]}/`);
+    await bare.waitForFunction(() => document.body.dataset.state !== 'loading', null, { timeout: SCENE_TIMEOUT_MS });
+    const withoutWebgpu = await bare.evaluate(() => ({
+      state: document.body.dataset.state,
+      message: document.getElementById('status').textContent,
+    }));
+    process.stdout.write(`${JSON.stringify({ adapter, scenes, withoutWebgpu })}\n`);
   });
 }
 

@@ -141,6 +141,14 @@ fn every_demo_scene_renders_in_chromium_as_with_wgpu() {
     assert_eq!(pages.len(), names.len(), "{result}");
 
     let mut failures = Vec::new();
+    let bare = &result["withoutWebgpu"];
+    if bare["state"] != "error"
+        || !bare["message"]
+            .as_str()
+            .is_some_and(|m| m.contains("no WebGPU"))
+    {
+        failures.push(format!("a page without WebGPU says: {bare}"));
+    }
     let mut measured = Vec::new();
     for ((name, scene), page) in scenes.iter().zip(&pages) {
         if page["state"] != "ready" {
