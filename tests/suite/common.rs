@@ -149,6 +149,9 @@ pub fn not_self_contained(dir: &Path) -> Vec<String> {
                     path.display()
                 ));
             }
+            if let Some(h) = home.as_ref().filter(|h| text.contains(h.as_str())) {
+                wrong.push(format!("{} names the home folder {h}", path.display()));
+            }
             if let Some(n) = network.iter().find(|n| text.contains(*n)) {
                 wrong.push(format!("{} loads from the network ({n}…)", path.display()));
             }

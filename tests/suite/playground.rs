@@ -237,7 +237,7 @@ fn the_playground_compiles_and_draws_every_effect_in_chromium_as_the_cli() {
     // The README's walk-through: an edit of the sky box's fragment stage shows in the frame.
     let edited = &result["edited"];
     let (changed, pixels) = (edited["changed"].as_u64(), edited["pixels"].as_u64());
-    if edited["ok"] != true || !changed.zip(pixels).is_some_and(|(c, p)| c * 2 > p) {
+    if edited["ok"] != true || changed.zip(pixels).is_none_or(|(c, p)| c * 2 <= p) {
         failures.push(format!(
             "swapping the sky's colours in skybox.frag: {edited}"
         ));
