@@ -306,7 +306,19 @@ fn accuracy(args: &AccuracyArgs, allow_outside: bool) -> effectc_runtime::Result
         samples: args.samples,
         allow_outside,
     };
-    let (rows, truth) = accuracy::run(&gpu, &args.scene, &options)?;
+    // The ladder renders many settings: a bar on stderr while it runs (drawn only on a terminal).
+    let bar = indicatif::ProgressBar::new(0);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} settings  {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let result = accuracy::run_with_progress(&gpu, &args.scene, &options, &mut |p| {
+        bar.set_length(p.total as u64);
+        bar.set_position(p.done as u64);
+        bar.set_message(p.next.to_string());
+    });
+    bar.finish_and_clear();
+    let (rows, truth) = result?;
     let title = format!(
         "{}: error against time ({})",
         args.scene
@@ -325,6 +337,11 @@ fn accuracy(args: &AccuracyArgs, allow_outside: bool) -> effectc_runtime::Result
         &[
             ("accuracy.csv".into(), accuracy::csv(&rows).into_bytes()),
             ("accuracy.svg".into(), svg.into_bytes()),
+            (
+                "summary.txt".into(),
+                accuracy::summary(&rows, &args.scene.display().to_string(), &gpu.describe())
+                    .into_bytes(),
+            ),
         ],
         effectc_compiler::bundle::Durability::Atomic,
     )
@@ -343,8 +360,9 @@ fn accuracy(args: &AccuracyArgs, allow_outside: bool) -> effectc_runtime::Result
         "wall time of render and readback"
     };
     Ok(format!(
-        "{}\nmeasured on {}; frame time: median of {} frames, {timing}; reference: {}×{} samples per pixel\nwrote {}/accuracy.csv, accuracy.svg, reference.png\n",
+        "{}{}\nmeasured on {}; frame time: median of {} frames, {timing}; reference: {}×{} samples per pixel\nwrote {}/accuracy.csv, accuracy.svg, summary.txt, reference.png\n",
         accuracy::table(&rows),
+        accuracy::recommendation(&rows),
         gpu.describe(),
         args.frames,
         options.samples,

@@ -412,7 +412,36 @@ fn effect_stem(effect: &str) -> String {
 /// The scene or a setting's variant cannot be loaded or rendered, or the reference does not
 /// model the scene.
 pub fn run(gpu: &Gpu, path: &Path, options: &Options) -> Result<(Vec<Row>, Frame)> {
+    run_with_progress(gpu, path, options, &mut |_| {})
+}
+
+/// How far the ladder is: settings measured of all, and the one measured next.
+#[derive(Clone, Debug)]
+pub struct Progress<'a> {
+    pub done: usize,
+    pub total: usize,
+    /// The setting about to be measured (`"reference"` while the reference renders).
+    pub next: &'a str,
+}
+
+/// As [`run`], telling `progress` before the reference and before each setting.
+///
+/// # Errors
+/// As [`run`].
+pub fn run_with_progress(
+    gpu: &Gpu,
+    path: &Path,
+    options: &Options,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<(Vec<Row>, Frame)> {
     let file = SceneFile::read(path)?;
+    let settings = settings(&file);
+    let total = settings.len();
+    progress(Progress {
+        done: 0,
+        total,
+        next: "reference",
+    });
     let reference_options = reference::Options {
         samples: options.samples,
         allow_outside: options.allow_outside,
@@ -423,7 +452,12 @@ pub fn run(gpu: &Gpu, path: &Path, options: &Options) -> Result<(Vec<Row>, Frame
     let mut deep_truth = None;
     let mut rows = Vec::new();
     let has_passes = timed_by_wall_clock(&file);
-    for s in settings(&file) {
+    for (done, s) in settings.into_iter().enumerate() {
+        progress(Progress {
+            done,
+            total,
+            next: &s.name,
+        });
         let truth = match s.against {
             Against::Scene => &truth,
             Against::Pattern => {
@@ -550,6 +584,58 @@ pub fn pareto(rows: &[Row]) -> Vec<usize> {
             })
         })
         .collect()
+}
+
+/// The setting to pick: the cheapest of those within 10 % of the best error (FLIP mean).
+pub fn recommend(rows: &[Row]) -> Option<usize> {
+    let best = rows
+        .iter()
+        .map(|r| r.flip_mean)
+        .filter(|f| f.is_finite())
+        .fold(f64::INFINITY, f64::min);
+    (0..rows.len())
+        .filter(|&i| rows[i].flip_mean <= best * 1.1)
+        .min_by(|&a, &b| rows[a].frame_ms.total_cmp(&rows[b].frame_ms))
+}
+
+/// The one-line recommendation `effectc accuracy` prints.
+pub fn recommendation(rows: &[Row]) -> String {
+    let best = rows
+        .iter()
+        .map(|r| r.flip_mean)
+        .fold(f64::INFINITY, f64::min);
+    match recommend(rows) {
+        Some(i) => format!(
+            "recommended: {} (FLIP {:.5}, within 10 % of the best {best:.5}; {:.2}× the cheapest setting's time)",
+            rows[i].setting, rows[i].flip_mean, rows[i].relative_time
+        ),
+        None => "recommended: nothing (no setting was measured)".into(),
+    }
+}
+
+/// The CSV's companion summary (`summary.txt`): the Pareto frontier, cheapest first, and the
+/// recommendation, with what measured them.
+pub fn summary(rows: &[Row], scene: &str, measured_on: &str) -> String {
+    let mut front = pareto(rows);
+    front.sort_by(|&a, &b| rows[a].frame_ms.total_cmp(&rows[b].frame_ms));
+    let mut s = format!(
+        "scene: {scene}
+measured on: {measured_on}
+
+Pareto frontier (no other setting is both faster and more accurate), cheapest first:
+"
+    );
+    for i in front {
+        let r = &rows[i];
+        s.push_str(&format!(
+            "  {:<24} FLIP {:.5}  {:.4} ms  {:.2}×\n",
+            r.setting, r.flip_mean, r.frame_ms, r.relative_time
+        ));
+    }
+    s.push('\n');
+    s.push_str(&recommendation(rows));
+    s.push('\n');
+    s
 }
 
 /// The table as printed by `effectc accuracy`, Pareto-optimal settings starred.

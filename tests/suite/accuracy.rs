@@ -281,6 +281,16 @@ fn effectc_accuracy_writes_the_csv_and_the_plot() {
     let svg = std::fs::read_to_string(dir.path().join("accuracy.svg")).expect("accuracy.svg");
     assert!(svg.starts_with("<svg") && svg.contains("Pareto frontier") && svg.contains("aniso16"));
     assert!(stdout.contains("on the Pareto frontier"), "{stdout}");
+    // The recommendation, printed and in the summary beside the CSV.
+    let recommended = stdout
+        .lines()
+        .find(|l| l.starts_with("recommended: "))
+        .unwrap_or_else(|| panic!("no recommendation in:\n{stdout}"));
+    let summary = std::fs::read_to_string(dir.path().join("summary.txt")).expect("summary.txt");
+    assert!(
+        summary.contains("Pareto frontier") && summary.contains(recommended),
+        "{summary}"
+    );
     // A scene the reference does not model is a clear error: bump mapping on a sphere, whose
     // tangents the reference does not have exactly.
     let scene = dir.path().join("bumpy_ball.ron");
@@ -677,4 +687,30 @@ fn a_bounce_buys_accuracy_and_no_bias_shows_acne() {
         acne.flip_mean,
         biased.flip_mean
     );
+}
+
+/// The recommendation is the cheapest setting within 10 % of the best error, and on the frontier.
+#[test]
+fn the_ladder_recommends_the_cheapest_setting_within_a_tenth_of_the_best_error() {
+    use effectc_runtime::accuracy::{Row, pareto, recommend};
+    let row = |setting: &str, flip_mean: f64, frame_ms: f64| Row {
+        setting: setting.into(),
+        flip_mean,
+        psnr_db: 0.0,
+        max_error: 0.0,
+        frame_ms,
+        relative_time: 0.0,
+    };
+    let rows = vec![
+        row("nearest", 0.30, 1.0),
+        row("trilinear", 0.052, 1.2),
+        row("aniso16", 0.050, 2.0),
+        row("msaa4", 0.049, 4.0),
+        row("slow_and_bad", 0.40, 5.0),
+    ];
+    // Best 0.049; within 10 %: up to 0.0539 — trilinear is the cheapest of those.
+    assert_eq!(recommend(&rows), Some(1));
+    let front = pareto(&rows);
+    assert!(front.contains(&1) && !front.contains(&4), "{front:?}");
+    assert_eq!(recommend(&[]), None);
 }
