@@ -71,6 +71,9 @@ pub struct Row {
     pub frame_ms: f64,
     /// `frame_ms` over the cheapest setting's.
     pub relative_time: f64,
+    /// An earlier setting whose frame is byte for byte this one's: on this adapter the two do
+    /// not differ (lavapipe draws every anisotropy level alike).
+    pub same_as: Option<String>,
 }
 
 /// How the ladder is measured.
@@ -452,6 +455,8 @@ pub fn run_with_progress(
     let mut deep_truth = None;
     let mut rows = Vec::new();
     let has_passes = timed_by_wall_clock(&file);
+    // Each frame's size and hash, with its setting, to tell which settings draw the same frame.
+    let mut seen: Vec<((u32, u32, u64), String)> = Vec::new();
     for (done, s) in settings.into_iter().enumerate() {
         progress(Progress {
             done,
@@ -503,6 +508,18 @@ pub fn run_with_progress(
         }
         times.sort_by(f64::total_cmp);
         let (flip_mean, psnr_db, max_error) = compare(truth, &frame);
+        let bytes = frame.to_rgba8();
+        let key = (frame.width, frame.height, {
+            use std::hash::{Hash, Hasher};
+            let mut h = std::collections::hash_map::DefaultHasher::new();
+            bytes.hash(&mut h);
+            h.finish()
+        });
+        let same_as = seen
+            .iter()
+            .find(|(k, _)| *k == key)
+            .map(|(_, name): &(_, String)| name.clone());
+        seen.push((key, s.name.clone()));
         rows.push(Row {
             setting: s.name,
             flip_mean,
@@ -510,6 +527,7 @@ pub fn run_with_progress(
             max_error,
             frame_ms: times[times.len() / 2],
             relative_time: 0.0,
+            same_as,
         });
     }
     let cheapest = rows
@@ -598,6 +616,38 @@ pub fn recommend(rows: &[Row]) -> Option<usize> {
         .min_by(|&a, &b| rows[a].frame_ms.total_cmp(&rows[b].frame_ms))
 }
 
+/// Which settings this adapter draws alike (`(= other)` in the table): one line per group, or
+/// one saying every setting's frame is its own. The anisotropy levels are named apart, since an
+/// adapter whose levels all look the same says nothing about what more filtering costs.
+pub fn same_frames(rows: &[Row]) -> String {
+    let mut groups: Vec<(String, Vec<String>)> = Vec::new();
+    for r in rows {
+        if let Some(first) = &r.same_as {
+            match groups.iter_mut().find(|(f, _)| f == first) {
+                Some((_, others)) => others.push(r.setting.clone()),
+                None => groups.push((first.clone(), vec![r.setting.clone()])),
+            }
+        }
+    }
+    let aniso: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.setting.starts_with("aniso"))
+        .collect();
+    let distinct = aniso.iter().filter(|r| r.same_as.is_none()).count();
+    let mut s = String::new();
+    if !aniso.is_empty() {
+        s.push_str(&format!(
+            "anisotropy: {} levels, {distinct} distinct frame{} on this adapter\n",
+            aniso.len(),
+            if distinct == 1 { "" } else { "s" }
+        ));
+    }
+    for (first, others) in groups {
+        s.push_str(&format!("same frame as {first}: {}\n", others.join(", ")));
+    }
+    s
+}
+
 /// The one-line recommendation `effectc accuracy` prints.
 pub fn recommendation(rows: &[Row]) -> String {
     let best = rows
@@ -633,6 +683,7 @@ Pareto frontier (no other setting is both faster and more accurate), cheapest fi
         ));
     }
     s.push('\n');
+    s.push_str(&same_frames(rows));
     s.push_str(&recommendation(rows));
     s.push('\n');
     s
@@ -647,17 +698,22 @@ pub fn table(rows: &[Row]) -> String {
     );
     for (i, r) in rows.iter().enumerate() {
         s.push_str(&format!(
-            "{:<24} {:>9.5} {:>8.2} {:>9.4} {:>9.4} {:>7.2}×{}\n",
+            "{:<24} {:>9.5} {:>8.2} {:>9.4} {:>9.4} {:>7.2}×{}{}\n",
             r.setting,
             r.flip_mean,
             r.psnr_db,
             r.max_error,
             r.frame_ms,
             r.relative_time,
-            if front.contains(&i) { " *" } else { "" }
+            if front.contains(&i) { " *" } else { "" },
+            r.same_as
+                .as_ref()
+                .map(|o| format!("  (= {o})"))
+                .unwrap_or_default()
         ));
     }
     s.push_str("* on the Pareto frontier: no other setting is both faster and more accurate\n");
+    s.push_str(&same_frames(rows));
     s
 }
 

@@ -281,6 +281,18 @@ fn effectc_accuracy_writes_the_csv_and_the_plot() {
     let svg = std::fs::read_to_string(dir.path().join("accuracy.svg")).expect("accuracy.svg");
     assert!(svg.starts_with("<svg") && svg.contains("Pareto frontier") && svg.contains("aniso16"));
     assert!(stdout.contains("on the Pareto frontier"), "{stdout}");
+    // Whether this adapter separates the anisotropy levels is reported (lavapipe: one frame).
+    let aniso = stdout
+        .lines()
+        .find(|l| l.starts_with("anisotropy: 4 levels, "))
+        .unwrap_or_else(|| panic!("no anisotropy report in:\n{stdout}"));
+    let distinct: usize = aniso
+        .trim_start_matches("anisotropy: 4 levels, ")
+        .split(' ')
+        .next()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(0);
+    assert!((1..=4).contains(&distinct), "{aniso}");
     // The recommendation, printed and in the summary beside the CSV.
     let recommended = stdout
         .lines()
@@ -700,6 +712,7 @@ fn the_ladder_recommends_the_cheapest_setting_within_a_tenth_of_the_best_error()
         max_error: 0.0,
         frame_ms,
         relative_time: 0.0,
+        same_as: None,
     };
     let rows = vec![
         row("nearest", 0.30, 1.0),
@@ -713,4 +726,18 @@ fn the_ladder_recommends_the_cheapest_setting_within_a_tenth_of_the_best_error()
     let front = pareto(&rows);
     assert!(front.contains(&1) && !front.contains(&4), "{front:?}");
     assert_eq!(recommend(&[]), None);
+
+    // Settings whose frames are byte for byte the same are named together.
+    let mut same = rows.clone();
+    same.push(Row {
+        setting: "aniso4".into(),
+        same_as: Some("aniso16".into()),
+        ..row("aniso4", 0.050, 2.0)
+    });
+    let report = effectc_runtime::accuracy::same_frames(&same);
+    assert!(
+        report.contains("anisotropy: 2 levels, 1 distinct frame on this adapter"),
+        "{report}"
+    );
+    assert!(report.contains("same frame as aniso16: aniso4"), "{report}");
 }
