@@ -99,7 +99,8 @@ impl Default for Options {
 
 /// Every setting that applies to the scene: the ten filtering settings always; per-vertex
 /// against per-fragment reflection, cube against sphere map, perspective against affine
-/// interpolation, MSAA and texture sizes where the scene's effects and textures allow.
+/// interpolation, MSAA, texture sizes and the texgen seam fix on and off where the scene's
+/// effects, textures and meshes allow.
 pub fn settings(file: &SceneFile) -> Vec<Setting> {
     let base = scene::Options::default();
     let mut out = Vec::new();
@@ -264,6 +265,18 @@ pub fn settings(file: &SceneFile) -> Vec<Setting> {
                     base,
                 )
             });
+        }
+    }
+    // The texgen seam fix (the lecture's: a triangle whose texture coordinates wrap round the
+    // seam gets its own vertices, so it does not interpolate across the whole texture), on
+    // against off, where an object generates its coordinates.
+    if file.objects.iter().any(|o| o.texgen.is_some()) {
+        for (name, fix) in [("seam_fix", true), ("no_seam_fix", false)] {
+            let mut f = file.clone();
+            for o in f.objects.iter_mut().filter(|o| o.texgen.is_some()) {
+                o.seam_fix = fix;
+            }
+            out.push(with(name, f, base));
         }
     }
     out.extend(rendered_settings(file));

@@ -741,3 +741,23 @@ fn the_ladder_recommends_the_cheapest_setting_within_a_tenth_of_the_best_error()
     );
     assert!(report.contains("same frame as aniso16: aniso4"), "{report}");
 }
+
+/// The texgen seam fix is a rung of the ladder where an object generates its coordinates, and
+/// only there.
+#[test]
+fn the_ladder_has_the_seam_fix_on_and_off_where_texgen_is_used() {
+    let names = |scene: &str| -> Vec<String> {
+        let file = effectc_runtime::scene::SceneFile::read(&at_root().join(scene)).expect("scene");
+        effectc_runtime::accuracy::settings(&file)
+            .into_iter()
+            .map(|s| s.name)
+            .collect()
+    };
+    let seam = names("effects/scenes/texgen_seam.ron");
+    assert!(
+        seam.iter().any(|n| n == "seam_fix") && seam.iter().any(|n| n == "no_seam_fix"),
+        "{seam:?}"
+    );
+    let plain = names("effects/scenes/checker_horizon.ron");
+    assert!(!plain.iter().any(|n| n.contains("seam")), "{plain:?}");
+}
