@@ -267,6 +267,24 @@ pub fn settings(file: &SceneFile) -> Vec<Setting> {
             });
         }
     }
+    // The level-of-detail clamp on trilinear filtering: the base level only (what a texture
+    // without mipmaps looks like, aliasing), the finest level skipped (blurrier, cheaper to
+    // fetch), and no level past the third (the far field keeps more detail than it should).
+    for (name, min, max) in [
+        ("lod_max0", 0.0, 0.0),
+        ("lod_min1", 1.0, 32.0),
+        ("lod_max2", 0.0, 2.0),
+    ] {
+        out.push(with(
+            name,
+            file.clone(),
+            scene::Options {
+                filter: Some((MinFilter::LinearMipmapLinear, MagFilter::Linear, 1)),
+                lod: Some(effectc_compiler::effect::LodClamp { min, max }),
+                ..base
+            },
+        ));
+    }
     // The texgen seam fix (the lecture's: a triangle whose texture coordinates wrap round the
     // seam gets its own vertices, so it does not interpolate across the whole texture), on
     // against off, where an object generates its coordinates.

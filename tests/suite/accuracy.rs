@@ -275,6 +275,9 @@ fn effectc_accuracy_writes_the_csv_and_the_plot() {
         "texture64",
         "texture256",
         "texture1024",
+        "lod_max0",
+        "lod_min1",
+        "lod_max2",
     ] {
         assert!(settings.contains(&s), "{s} missing from {settings:?}");
     }

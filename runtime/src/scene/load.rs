@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use effectc_compiler::confine::{Access, Folder};
-use effectc_compiler::effect::{MagFilter, MinFilter};
+use effectc_compiler::effect::{LodClamp, MagFilter, MinFilter};
 
 use super::Scene;
 use super::file::{Object, Rendered, SceneFile, TextureSource};
@@ -38,6 +38,9 @@ pub struct Options {
     /// Replaces every colour texture's filters (min, mag, anisotropy), keeping wrap and LOD clamp;
     /// mip chains are made for every texture. For accuracy ladders.
     pub filter: Option<(MinFilter, MagFilter, u32)>,
+    /// Replaces every colour texture's level-of-detail clamp, making mip chains for every
+    /// texture. For accuracy ladders.
+    pub lod: Option<LodClamp>,
     /// Interpolates every float varying without perspective correction: each effect is
     /// compiled with [`effectc_compiler::Options::affine_varyings`] (`@interpolate(linear)` in
     /// the WGSL, `NoPerspective` in the SPIR-V). A bundle cannot be recompiled so: an object
@@ -130,6 +133,7 @@ impl Scene {
             access: options.access(),
             via: options.via,
             filter: options.filter,
+            lod: options.lod,
             affine: options.affine,
             pipelines: HashMap::new(),
             textures: HashMap::new(),
@@ -258,6 +262,7 @@ struct Loader<'a> {
     access: Access,
     via: Via,
     filter: Option<(MinFilter, MagFilter, u32)>,
+    lod: Option<LodClamp>,
     affine: bool,
     /// By (effect, features, target, mirrored view).
     pipelines: HashMap<(PathBuf, Vec<String>, Target, bool), Arc<Pipeline>>,
@@ -367,6 +372,17 @@ impl Loader<'_> {
                 t.sampler_state.min = min;
                 t.sampler_state.mag = mag;
                 t.sampler_state.anisotropy = anisotropy;
+                t.mipmaps = true;
+            }
+        }
+        if let Some(lod) = self.lod {
+            for t in compiled
+                .bundle
+                .textures
+                .iter_mut()
+                .filter(|t| !t.kind.is_depth())
+            {
+                t.sampler_state.lod = lod;
                 t.mipmaps = true;
             }
         }
