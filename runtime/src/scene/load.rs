@@ -360,28 +360,21 @@ impl Loader<'_> {
             ..Default::default()
         };
         let mut compiled = Effect::open_with_options(&path, &options)?;
-        if let Some((min, mag, anisotropy)) = self.filter {
-            // A depth texture's comparison sampler belongs to its technique (a shadow map's
-            // PCF), not to texture filtering: it keeps its state.
-            for t in compiled
-                .bundle
-                .textures
-                .iter_mut()
-                .filter(|t| !t.kind.is_depth())
-            {
+        // The ladder's overrides. A depth texture's comparison sampler belongs to its technique
+        // (a shadow map's PCF), not to texture filtering: it keeps its state.
+        for t in compiled
+            .bundle
+            .textures
+            .iter_mut()
+            .filter(|t| !t.kind.is_depth())
+        {
+            if let Some((min, mag, anisotropy)) = self.filter {
                 t.sampler_state.min = min;
                 t.sampler_state.mag = mag;
                 t.sampler_state.anisotropy = anisotropy;
                 t.mipmaps = true;
             }
-        }
-        if let Some(lod) = self.lod {
-            for t in compiled
-                .bundle
-                .textures
-                .iter_mut()
-                .filter(|t| !t.kind.is_depth())
-            {
+            if let Some(lod) = self.lod {
                 t.sampler_state.lod = lod;
                 t.mipmaps = true;
             }
