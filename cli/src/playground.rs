@@ -140,6 +140,7 @@ fn library(dir: &Path) -> Result<Value, String> {
         .filter(|p| p.extension().is_some_and(|x| x == "ron"))
         .collect();
     paths.sort();
+    let folder = std::fs::canonicalize(dir).map_err(|e| e.to_string())?;
     for path in paths {
         let Ok(out) = compile_effect(&path, &Options::default()) else {
             continue;
@@ -147,7 +148,6 @@ fn library(dir: &Path) -> Result<Value, String> {
         let Some(name) = path.file_name().map(|n| n.to_string_lossy().into_owned()) else {
             continue;
         };
-        let folder = std::fs::canonicalize(dir).map_err(|e| e.to_string())?;
         let mut texts = serde_json::Map::new();
         for (p, bytes) in &out.read {
             let p = std::fs::canonicalize(p).unwrap_or_else(|_| p.clone());

@@ -72,9 +72,10 @@ pub fn run_web(
             allow_outside,
             ..Default::default()
         };
-        if effectc_runtime::web::has_passes(&file) {
+        if file.has_rendered_textures() {
             let gpu = Gpu::new(Backend::Auto)?;
-            let passes = effectc_runtime::web::render_passes(&gpu, &args.scene, allow_outside)?;
+            let passes =
+                effectc_runtime::web::render_passes(&gpu, &file, &args.scene, allow_outside)?;
             options.rendered = passes.rendered;
             options.light_world_to_clip = passes.light_world_to_clip;
         }

@@ -426,11 +426,7 @@ fn rendered_settings(file: &SceneFile) -> Vec<Setting> {
 /// again each frame: a scene with rendered textures (GPU timestamps cover the frame's own pass,
 /// not the passes before it).
 pub fn timed_by_wall_clock(file: &SceneFile) -> bool {
-    file.objects.iter().any(|o| {
-        o.textures
-            .values()
-            .any(|t| matches!(t, TextureSource::Rendered(_)))
-    })
+    file.has_rendered_textures()
 }
 
 fn effect_stem(effect: &str) -> String {

@@ -33,7 +33,6 @@ pub mod sampling;
 pub mod scene;
 pub mod texture;
 pub mod uniforms;
-#[cfg(feature = "gpu")]
 pub mod units;
 pub mod web;
 

@@ -7,13 +7,16 @@
 //! Consumes [`Texture`]s; produces, per draw, the texture of each of the effect's units, or
 //! the error that names the effect, unit and uniform.
 
+#[cfg(feature = "gpu")]
 use std::collections::BTreeMap;
+#[cfg(feature = "gpu")]
 use std::sync::Arc;
 
 use effectc_compiler::bundle::TextureBinding;
 use effectc_compiler::effect::TextureKind;
 
 use crate::error::{Error, Result};
+#[cfg(feature = "gpu")]
 use crate::texture::Texture;
 
 /// Texture units 0..MAX_UNITS, as GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS bounds them; 16 is what
@@ -21,6 +24,7 @@ use crate::texture::Texture;
 pub const MAX_UNITS: u32 = 16;
 
 /// The unit table.
+#[cfg(feature = "gpu")]
 #[derive(Clone, Default)]
 pub struct Units {
     bound: BTreeMap<u32, Arc<Texture>>,
@@ -37,6 +41,7 @@ fn kind_name(k: TextureKind) -> &'static str {
     }
 }
 
+#[cfg(feature = "gpu")]
 impl Units {
     pub fn new() -> Units {
         Units::default()
@@ -80,22 +85,8 @@ impl Units {
         bindings
             .iter()
             .map(|b| {
-                let Some(t) = self.bound.get(&b.unit) else {
-                    return Err(Error::UnboundUnit {
-                        effect: effect.into(),
-                        unit: b.unit,
-                        uniform: b.uniform.clone(),
-                    });
-                };
-                if t.kind != b.kind {
-                    return Err(Error::WrongTextureKind {
-                        effect: effect.into(),
-                        unit: b.unit,
-                        uniform: b.uniform.clone(),
-                        expected: kind_name(b.kind).into(),
-                        found: kind_name(t.kind).into(),
-                    });
-                }
+                let t = self.bound.get(&b.unit).ok_or_else(|| unbound(effect, b))?;
+                check_kind(effect, b, t.kind)?;
                 Ok(t.clone())
             })
             .collect()
@@ -107,23 +98,63 @@ impl Units {
     /// # Errors
     /// A bound unit the effect does not have.
     pub fn check_all_used(&self, effect: &str, bindings: &[TextureBinding]) -> Result<()> {
-        for unit in self.bound.keys() {
-            if !bindings.iter().any(|b| b.unit == *unit) {
-                let available: Vec<String> = bindings
-                    .iter()
-                    .map(|b| format!("{} `{}`", b.unit, b.uniform))
-                    .collect();
-                return Err(Error::NoSuchUnit {
-                    effect: effect.into(),
-                    unit: *unit,
-                    available: if available.is_empty() {
-                        "none".into()
-                    } else {
-                        available.join(", ")
-                    },
-                });
-            }
-        }
-        Ok(())
+        check_declared(effect, self.bound.keys().copied(), bindings)
     }
+}
+
+/// The error for one of the effect's units with nothing bound to it.
+pub fn unbound(effect: &str, b: &TextureBinding) -> Error {
+    Error::UnboundUnit {
+        effect: effect.into(),
+        unit: b.unit,
+        uniform: b.uniform.clone(),
+    }
+}
+
+/// Checks one of the effect's units against the kind of texture bound to it, as a draw is
+/// bound; the web export checks its plans the same way.
+///
+/// # Errors
+/// A texture of the other kind (a 2D texture on a cube unit).
+pub fn check_kind(effect: &str, b: &TextureBinding, kind: TextureKind) -> Result<()> {
+    if kind != b.kind {
+        return Err(Error::WrongTextureKind {
+            effect: effect.into(),
+            unit: b.unit,
+            uniform: b.uniform.clone(),
+            expected: kind_name(b.kind).into(),
+            found: kind_name(kind).into(),
+        });
+    }
+    Ok(())
+}
+
+/// Checks that every bound unit is one the effect has: binding to a unit nothing samples is
+/// almost always a wrong unit number.
+///
+/// # Errors
+/// A bound unit the effect does not have.
+pub fn check_declared(
+    effect: &str,
+    bound: impl IntoIterator<Item = u32>,
+    bindings: &[TextureBinding],
+) -> Result<()> {
+    for unit in bound {
+        if !bindings.iter().any(|b| b.unit == unit) {
+            let available: Vec<String> = bindings
+                .iter()
+                .map(|b| format!("{} `{}`", b.unit, b.uniform))
+                .collect();
+            return Err(Error::NoSuchUnit {
+                effect: effect.into(),
+                unit,
+                available: if available.is_empty() {
+                    "none".into()
+                } else {
+                    available.join(", ")
+                },
+            });
+        }
+    }
+    Ok(())
 }

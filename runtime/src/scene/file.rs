@@ -473,6 +473,16 @@ impl Transform {
 }
 
 impl SceneFile {
+    /// Whether anything samples a rendered texture (a pass), which only a GPU can draw.
+    pub fn has_rendered_textures(&self) -> bool {
+        let rendered = |t: &TextureSource| matches!(t, TextureSource::Rendered(_));
+        self.skybox.as_ref().is_some_and(|s| rendered(&s.texture))
+            || self
+                .objects
+                .iter()
+                .any(|o| o.textures.values().any(rendered))
+    }
+
     /// Numbers that would make a frame of NaNs or no frame at all: anything not finite, a
     /// camera looking nowhere or along its up vector, a field of view or depth range that
     /// cannot be projected.

@@ -69,28 +69,24 @@ pub struct Passes {
     pub light_world_to_clip: [glam::Mat4; 2],
 }
 
-/// Whether a scene samples rendered textures, which only a GPU can draw for its export.
-pub fn has_passes(file: &SceneFile) -> bool {
-    let rendered = |t: &TextureSource| matches!(t, TextureSource::Rendered(_));
-    file.skybox.as_ref().is_some_and(|s| rendered(&s.texture))
-        || file
-            .objects
-            .iter()
-            .any(|o| o.textures.values().any(rendered))
-}
-
 /// A scene's rendered textures as its first frame draws them, every one of them whether the
-/// scene's camera sees it or not, read back for [`Options::rendered`].
+/// scene's camera sees it or not, read back for [`Options::rendered`]. `path` locates the
+/// scene's relative files.
 ///
 /// # Errors
 /// The scene does not load or render.
 #[cfg(feature = "gpu")]
-pub fn render_passes(gpu: &crate::Gpu, path: &Path, allow_outside: bool) -> Result<Passes> {
+pub fn render_passes(
+    gpu: &crate::Gpu,
+    file: &SceneFile,
+    path: &Path,
+    allow_outside: bool,
+) -> Result<Passes> {
     let options = crate::scene::Options {
         allow_outside,
         ..Default::default()
     };
-    let mut scene = crate::Scene::load(gpu, path, &options)?;
+    let mut scene = crate::Scene::from_file(gpu, file.clone(), path, &options)?;
     scene.draw_every_pass();
     scene.render(gpu)?;
     Ok(Passes {
@@ -262,25 +258,8 @@ impl Plan<'_> {
         let b = &effect.bundle;
         let name = effect.name().to_string();
 
-        // Texture units, checked as `Units` checks them.
-        for unit in o.textures.keys() {
-            if !b.textures.iter().any(|t| t.unit == *unit) {
-                let available: Vec<String> = b
-                    .textures
-                    .iter()
-                    .map(|t| format!("{} `{}`", t.unit, t.uniform))
-                    .collect();
-                return Err(Error::NoSuchUnit {
-                    effect: name,
-                    unit: *unit,
-                    available: if available.is_empty() {
-                        "none".into()
-                    } else {
-                        available.join(", ")
-                    },
-                });
-            }
-        }
+        // Texture units, checked as a draw's are.
+        crate::units::check_declared(&name, o.textures.keys().copied(), &b.textures)?;
         let mut bindings = Vec::new();
         if let Some(u) = &b.uniform_block {
             bindings.push(
@@ -289,22 +268,10 @@ impl Plan<'_> {
         }
         for t in &b.textures {
             let Some(source) = o.textures.get(&t.unit) else {
-                return Err(Error::UnboundUnit {
-                    effect: name,
-                    unit: t.unit,
-                    uniform: t.uniform.clone(),
-                });
+                return Err(crate::units::unbound(&name, t));
             };
             let (texture, kind) = self.texture(source, t.mipmaps)?;
-            if kind != t.kind {
-                return Err(Error::WrongTextureKind {
-                    effect: name,
-                    unit: t.unit,
-                    uniform: t.uniform.clone(),
-                    expected: format!("{:?}", t.kind),
-                    found: format!("{kind:?}"),
-                });
-            }
+            crate::units::check_kind(&name, t, kind)?;
             let sampler = spell::sampler(&t.sampler_state);
             let sampler = match self.samplers.iter().position(|s| *s == sampler) {
                 Some(i) => i,
