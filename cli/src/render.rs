@@ -37,6 +37,14 @@ pub struct RenderArgs {
     /// The reference's samples per pixel are N × N.
     #[arg(long, default_value_t = 8)]
     samples: u32,
+    /// With --reference: intersect the built-in shapes' ideal surfaces (true sphere, torus,
+    /// cylinder, exact normals) instead of the triangles the GPU draws.
+    #[arg(long)]
+    ideal_shapes: bool,
+    /// Supersampling: render N times the size each way and average each N × N block in linear
+    /// light (wgpu only; the reference has --samples).
+    #[arg(long, default_value_t = 1)]
+    supersample: u32,
     /// Frames to render, at times 0, T/N, 2T/N, … seconds: with N > 1 the PNG is a sprite
     /// sheet, the frames left to right.
     #[arg(long, default_value_t = 1)]
@@ -45,6 +53,9 @@ pub struct RenderArgs {
     #[arg(long, default_value_t = 1.0)]
     time: f32,
 }
+
+/// The largest supersampling factor (a 256² frame at 16 is 4096²).
+const MAX_SUPERSAMPLE: u32 = 16;
 
 /// Most frames one sprite sheet takes.
 const MAX_FRAMES: u32 = 64;
@@ -142,6 +153,7 @@ fn render(
             width: args.width,
             height: args.height,
             allow_outside,
+            ideal_shapes: args.ideal_shapes,
         };
         let frame = effectc_runtime::reference::render(&file, &args.scene, &options)?;
         frame.save_png(&args.output)?;
@@ -158,11 +170,26 @@ fn render(
             Vec::new(),
         ));
     }
+    let k = args.supersample;
+    if !(1..=MAX_SUPERSAMPLE).contains(&k) {
+        return Err(effectc_runtime::Error::Invalid {
+            message: format!("--supersample {k}: 1 to {MAX_SUPERSAMPLE}"),
+        });
+    }
+    let (width, height) = if k > 1 {
+        let out = scene::SceneFile::read(&args.scene)?.output;
+        (
+            Some(args.width.unwrap_or(out.width) * k),
+            Some(args.height.unwrap_or(out.height) * k),
+        )
+    } else {
+        (args.width, args.height)
+    };
     let gpu = Gpu::new(args.backend)?;
     let options = scene::Options {
         via: args.via,
-        width: args.width,
-        height: args.height,
+        width,
+        height,
         msaa: args.msaa,
         lenient: !args.strict,
         allow_outside,
@@ -181,7 +208,7 @@ fn render(
     let mut drawn = Vec::new();
     for i in 0..args.frames {
         scene.set_time(args.time * i as f32 / args.frames as f32);
-        frames.push(scene.render(&gpu)?);
+        frames.push(scene.render(&gpu)?.reduce(k)?);
         drawn.push(scene.passes_drawn().len());
     }
     let frame = sprite_sheet(&frames);

@@ -472,9 +472,11 @@ pub fn run_with_progress(
         total,
         next: "reference",
     });
+    // Against the ideal, so that tessellation, per-vertex evaluation and the seam have a cost.
     let reference_options = reference::Options {
         samples: options.samples,
         allow_outside: options.allow_outside,
+        ideal_shapes: true,
         ..Default::default()
     };
     let truth = reference::render(&file, path, &reference_options)?;

@@ -42,6 +42,53 @@ impl Frame {
         }
     }
 
+    /// The frame `k` times smaller each way, each pixel the mean of its k × k block in linear
+    /// light (a box filter, as the reference integrates a pixel): a frame rendered at k times
+    /// the size, supersampled. Encoded as it came (RGBA8 sRGB, or RGBA32F).
+    ///
+    /// # Errors
+    /// `k` is 0, or does not divide both dimensions.
+    pub fn reduce(&self, k: u32) -> Result<Frame> {
+        if k == 0 || !self.width.is_multiple_of(k) || !self.height.is_multiple_of(k) {
+            return Err(Error::Invalid {
+                message: format!(
+                    "a {}×{} frame cannot be reduced by {k}: the factor must divide both sides",
+                    self.width, self.height
+                ),
+            });
+        }
+        let (w, h) = (self.width / k, self.height / k);
+        let mut sums = vec![0f64; (w * h * 4) as usize];
+        for y in 0..self.height {
+            for x in 0..self.width {
+                let Some(p) = self.linear(x, y) else { continue };
+                let i = (((y / k) * w + x / k) * 4) as usize;
+                for (s, v) in sums[i..i + 4].iter_mut().zip(p) {
+                    *s += f64::from(v);
+                }
+            }
+        }
+        let n = f64::from(k * k);
+        let mean = sums.iter().map(|s| (s / n) as f32);
+        let pixels = match self.pixels {
+            Pixels::Rgba32F(_) => Pixels::Rgba32F(mean.collect()),
+            Pixels::Rgba8(_) => Pixels::Rgba8(
+                mean.enumerate()
+                    .map(|(i, v)| {
+                        let v = if i % 4 == 3 { v } else { linear_to_srgb(v) };
+                        (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+                    })
+                    .collect(),
+            ),
+        };
+        Ok(Frame {
+            width: w,
+            height: h,
+            pixels,
+            gpu_ms: self.gpu_ms,
+        })
+    }
+
     /// The pixel at (x, y) as linear-light floats.
     pub fn linear(&self, x: u32, y: u32) -> Option<[f32; 4]> {
         if x >= self.width || y >= self.height {
@@ -97,5 +144,29 @@ impl Frame {
             path: path.to_path_buf(),
             message: e.to_string(),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reduce_averages_blocks_in_linear_light() {
+        // Black and white sRGB pixels average to linear 0.5, which is sRGB 188, not 128.
+        let frame = Frame {
+            width: 2,
+            height: 2,
+            pixels: Pixels::Rgba8(vec![
+                0, 0, 0, 255, 255, 255, 255, 255, 0, 0, 0, 255, 255, 255, 255, 255,
+            ]),
+            gpu_ms: None,
+        };
+        let one = frame.reduce(2).expect("2 divides 2");
+        assert_eq!((one.width, one.height), (1, 1));
+        assert_eq!(one.pixels, Pixels::Rgba8(vec![188, 188, 188, 255]));
+        assert!(frame.reduce(3).is_err());
+        assert!(frame.reduce(0).is_err());
+        assert_eq!(frame.reduce(1).expect("1"), frame);
     }
 }

@@ -6,161 +6,161 @@ use effectc_runtime::{ColorFormat, Frame, Scene, Via, reference, scene};
 use crate::common::at_root;
 use crate::render::{flip_frames, gpu};
 
-/// The scenes the reference models (the rendered textures' too: mirrors, shadow maps and light
-/// maps traced), with the FLIP bound of the GPU frame against it
+/// Every demo scene (the rendered textures' too: mirrors, shadow maps and light maps traced),
+/// with the FLIP bound of its GPU frame, one sample per pixel, against the reference
 /// (mean, 99th percentile): about 1.5 times what lavapipe measured (in the comment), so that a
-/// real regression fails while another rasterizer passes. The GPU filters with mip levels where
-/// the reference integrates the footprint (6 × 6 samples), and tessellates what the reference
-/// intersects exactly; each line says what dominates.
+/// real regression fails while another rasterizer passes. Both trace the same triangles; at one
+/// sample per pixel what is left is the scene's own filtering, mip levels chosen isotropically
+/// where the reference integrates the footprint (8 × 8 jittered samples), so each line says
+/// what dominates. Supersampled, every frame must agree within [`SUPERSAMPLED_MEAN`].
 const AGREEMENT: &[(&str, f32, f32, &str)] = &[
-    // measured 0.0131, 0.055
+    // measured 0.0132, 0.055
     (
         "skybox",
         0.02,
         0.1,
         "bilinear against supersampled texels at the labels' edges",
     ),
-    // measured 0.0261, 0.241
+    // measured 0.0262, 0.245
     (
         "texture",
         0.04,
         0.35,
         "trilinear blur of the grid lines on the receding faces",
     ),
-    // measured 0.0218, 0.252
+    // measured 0.0218, 0.251
     (
         "texgen_planar",
         0.035,
         0.35,
         "trilinear blur of the grid lines",
     ),
-    // measured 0.0239, 0.331
+    // measured 0.0224, 0.328
     (
         "texgen_cylindrical",
         0.035,
         0.45,
-        "48 flat segments against the true cylinder",
+        "48 flat segments: the cylinder's texture minified towards its silhouette",
     ),
-    // measured 0.0216, 0.274
+    // measured 0.0172, 0.225
     (
         "texgen_spherical",
-        0.035,
-        0.4,
+        0.03,
+        0.35,
         "the pole, where the GPU's derivatives pick a coarse level",
     ),
-    // measured 0.0285, 0.232
+    // measured 0.0165, 0.122
     (
         "cube_envmap",
-        0.045,
-        0.35,
-        "per-vertex reflection on a 24 × 12 sphere, the effect's own approximation",
+        0.025,
+        0.2,
+        "the sky's horizon band, minified in the ball's reflection",
     ),
-    // measured 0.0246, 0.213
+    // measured 0.0165, 0.118
     (
         "cube_envmap_perpixel",
-        0.04,
-        0.3,
-        "interpolated normals of a 24 × 12 sphere",
+        0.025,
+        0.2,
+        "the sky's horizon band, minified in the ball's reflection",
     ),
-    // measured 0.0193, 0.277
+    // measured 0.0173, 0.274
     (
         "sphere_envmap",
         0.03,
         0.4,
         "the torus's tessellation and the sphere map's rim",
     ),
-    // measured 0.0073, 0.116
+    // measured 0.0072, 0.115
     (
         "bump_map",
         0.015,
         0.2,
         "the height map's central differences read at the mip level the GPU picks, against the base level",
     ),
-    // measured 0.0151, 0.148
+    // measured 0.0120, 0.130
     (
         "multitexture",
-        0.025,
-        0.25,
+        0.02,
+        0.2,
         "the tiled detail map, trilinear with 4× anisotropy on the GPU, against supersampling",
     ),
-    // measured 0.0166, 0.208
+    // measured 0.0139, 0.185
     (
         "multitexture_light",
-        0.025,
-        0.3,
+        0.022,
+        0.28,
         "the twilight band's smoothstep of the lighting on the sphere's interpolated normals",
     ),
-    // measured 0.0063, 0.053
+    // measured 0.0056, 0.046
     (
         "gloss_map",
-        0.012,
-        0.1,
+        0.01,
+        0.08,
         "Blinn-Phong on the spheres' interpolated normals, and the gloss map's bumps under the highlight",
     ),
-    // measured 0.0328, 0.124
+    // measured 0.0250, 0.088
     (
         "showcase",
-        0.05,
-        0.2,
+        0.04,
+        0.15,
         "every effect at once and small on screen: trilinear blur and the tessellated shapes' silhouettes",
     ),
-    // measured 0.0204, 0.297
+    // measured 0.0186, 0.287
     (
         "checker_horizon",
         0.03,
         0.45,
         "isotropic trilinear filtering of the checker towards the horizon (the ladder's minification case)",
     ),
-    // measured 0.0728, 0.509
+    // measured 0.0695, 0.515
     (
         "steep_wall",
         0.11,
         0.75,
         "isotropic trilinear blur of the grid at a grazing angle (the ladder's anisotropy case: aniso16 halves it)",
     ),
-    // measured 0.0706, 0.891
+    // measured 0.0314, 0.291
     (
         "texgen_seam",
-        0.11,
-        1.0,
-        "the broken sphere's seam streak, which the scene shows on purpose and the reference does not have (so the 99th percentile is not bounded; the mean is)",
+        0.05,
+        0.45,
+        "trilinear blur of the grid on both spheres; the broken sphere's seam streak is in the reference too (texgen is per vertex)",
     ),
-    // measured 0.0221, 0.236
+    // measured 0.0214, 0.230
     (
         "passes/mirror_balls",
         0.035,
         0.35,
         "the maps seen from each ball's centre where the reference reflects from the surface point (the neighbour's parallax), and 48 × 24 spheres",
     ),
-    // measured 0.0232, 0.222
+    // measured 0.0226, 0.217
     (
         "passes/mirror_balls_moving",
         0.035,
         0.35,
         "the same parallax, with the cube between the balls",
     ),
-    // measured 0.0281, 0.225
+    // measured 0.0282, 0.223
     (
         "passes/unseen_map",
         0.045,
         0.35,
         "the ground's checker minified to the horizon, and the map's parallax",
     ),
-    // measured 0.0121, 0.148
+    // measured 0.0126, 0.151
     (
         "passes/shadowed_plane",
         0.02,
         0.25,
         "the shadow map's PCF edge, a texel wide, against the shadow ray's hard one",
     ),
-    // measured 0.0194, 0.252
+    // measured 0.0201, 0.271
     (
         "passes/shadowed_gloss",
         0.03,
         0.4,
         "PCF edges, and the gloss map's bumps under the highlight",
     ),
-    // measured 0.0770, 0.295
     // measured 0.0202, 0.164
     (
         "passes/monitor",
@@ -168,6 +168,7 @@ const AGREEMENT: &[(&str, f32, f32, &str)] = &[
         0.25,
         "the view's 128² texture, mipmapped on the GPU, against the reference's own render of the view",
     ),
+    // measured 0.0765, 0.296
     (
         "passes/light_room",
         0.115,
@@ -190,24 +191,55 @@ pub fn reference_frame(name: &str, samples: u32) -> Frame {
     .unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
+/// The scenes whose ground truth needs more than the defaults: (scene, supersampling of the GPU
+/// frame, the reference's N). At a grazing angle one pixel covers hundreds of texels along the
+/// wall, so both need more samples to converge.
+const DENSER: &[(&str, u32, u32)] = &[("steep_wall", 8, 16), ("passes/light_room", 8, 12)];
+
 #[test]
 fn gpu_frames_agree_with_the_reference() {
     let Some(gpu) = gpu() else { return };
     let mut failures = Vec::new();
     for (name, max_mean, max_p99, why) in AGREEMENT {
+        let (k, n) = DENSER
+            .iter()
+            .find(|d| d.0 == *name)
+            .map_or((4, 8), |d| (d.1, d.2));
         let path = at_root().join(format!("effects/scenes/{name}.ron"));
-        let frame = Scene::load(gpu, &path, &Default::default())
-            .and_then(|mut s| s.render(gpu))
-            .unwrap_or_else(|e| panic!("{name}: {e}"));
-        let truth = reference_frame(name, 6);
-        let (mean, p99) = flip_frames(&truth, &frame);
-        eprintln!("{name}: GPU against reference: FLIP mean {mean:.4}, p99 {p99:.4}");
+        let file = scene::SceneFile::read(&path).expect("scene");
+        let render = |k: u32| {
+            let options = scene::Options {
+                width: Some(file.output.width * k),
+                height: Some(file.output.height * k),
+                ..Default::default()
+            };
+            Scene::load(gpu, &path, &options)
+                .and_then(|mut s| s.render(gpu))
+                .and_then(|f| f.reduce(k))
+                .unwrap_or_else(|e| panic!("{name}: {e}"))
+        };
+        let truth = reference_frame(name, n);
+        // One sample per pixel, the scene's own samplers: what the ladder's figures start from.
+        let (mean, p99) = flip_frames(&truth, &render(1));
+        // Supersampled, the filters' own error is gone: what is left is the effect's mathematics.
+        let (ss_mean, ss_p99) = flip_frames(&truth, &render(k));
+        eprintln!(
+            "{name}: GPU against reference: FLIP mean {mean:.4}, p99 {p99:.4}; {k}×{k} supersampled: mean {ss_mean:.4}, p99 {ss_p99:.4}"
+        );
         if mean > *max_mean || p99 > *max_p99 {
             failures.push(format!("{name}: FLIP mean {mean:.4} (bound {max_mean}), p99 {p99:.4} (bound {max_p99}); the bound allows for {why}"));
+        }
+        if ss_mean > SUPERSAMPLED_MEAN {
+            failures.push(format!(
+                "{name}: {k}×{k} supersampled, FLIP mean {ss_mean:.4} (bound {SUPERSAMPLED_MEAN})"
+            ));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// Every GPU frame, supersampled, agrees with the reference at least this well.
+const SUPERSAMPLED_MEAN: f32 = 0.02;
 
 /// Every component finite.
 pub fn assert_finite(frame: &Frame, what: &str) {
@@ -306,8 +338,9 @@ fn effectc_accuracy_writes_the_csv_and_the_plot() {
         summary.contains("Pareto frontier") && summary.contains(recommended),
         "{summary}"
     );
-    // A scene the reference does not model is a clear error: bump mapping on a sphere, whose
-    // tangents the reference does not have exactly.
+    // A scene the ladder's reference does not model is a clear error: bump mapping on the
+    // ideal sphere, whose tangents the reference does not have exactly (`render --reference`
+    // draws it on the mesh's triangles, with the mesh's tangents).
     let scene = dir.path().join("bumpy_ball.ron");
     let text = std::fs::read_to_string(at_root().join("effects/scenes/bump_map.ron"))
         .expect("scene")
@@ -335,7 +368,7 @@ fn effectc_accuracy_writes_the_csv_and_the_plot() {
     assert_eq!(code, 1);
     assert!(
         err.contains(
-            "object `cube`: the reference renderer models `bump_map` on cubes and planes only"
+            "object `cube`: with ideal shapes the reference models `bump_map` on cubes and planes only"
         ),
         "{err}"
     );

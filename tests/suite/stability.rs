@@ -44,10 +44,12 @@ fn both_against(
         truth,
         &path,
         &reference::Options {
-            samples: 4,
+            samples: 8,
             width: Some(size),
             height: Some(size),
             allow_outside: true,
+            // The hard cases are judged against the ideal, not the tessellated scene.
+            ideal_shapes: true,
         },
     )
     .unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -566,4 +568,72 @@ proptest! {
         let r = glam::Mat3::from_mat4(view);
         prop_assert!((r * r.transpose()).abs_diff_eq(glam::Mat3::IDENTITY, 1e-5));
     }
+}
+
+#[test]
+fn bump_stability_with_a_zero_length_tangent() {
+    // A quad whose second triangle has all three texture coordinates equal: its tangent (from
+    // the coordinates' derivatives) is zero, and Gram-Schmidt of it against the normal is
+    // normalize(0). The effect falls back to a direction across the normal, so the frame stays
+    // finite; the reference (which traces OBJ meshes with their tangents) does the same.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let obj = dir.path().join("flat_uv.obj");
+    std::fs::write(
+        &obj,
+        "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\n\
+         vt 0 0\nvt 1 0\nvt 1 1\nvt 0.5 0.5\n\
+         f 1/1/1 2/2/1 3/3/1\nf 1/4/1 3/4/1 4/4/1\n",
+    )
+    .expect("obj");
+    let mut file = read("bump_map");
+    file.objects.truncate(1);
+    let o = &mut file.objects[0];
+    o.mesh = MeshSource::Obj(obj.to_string_lossy().into_owned());
+    o.transform = Default::default();
+    file.camera = look(
+        DVec3::new(0.3, -0.4, 2.6),
+        DVec3::new(-0.1, 0.15, -1.0),
+        Vec3::Y,
+    );
+    let Some((frame, truth)) = both("bump_map", &file, 64) else {
+        return;
+    };
+    assert_finite(&frame, "bump map, zero tangent");
+    assert_finite(&truth, "bump map reference, zero tangent");
+    let (mean, _) = flip_frames(&truth, &frame);
+    eprintln!("zero tangent: FLIP {mean:.4} against the reference");
+    // Measured 0.035 on lavapipe, nearly all of it the quad's edges (one sample per pixel at
+    // 64², against the reference's 8 × 8); the degenerate triangle itself is flat in both.
+    assert!(mean < 0.055, "the frame agrees with the reference: {mean}");
+}
+
+#[test]
+fn gloss_stability_at_grazing_angles() {
+    // A glossy floor seen and lit at grazing angles from opposite sides: the highlight sits
+    // where L and V are mirror images about N, both almost in the plane; further along, the
+    // light is straight behind the point as the camera sees it, L + V = 0, and the half vector
+    // is normalize(0). Both must stay finite and agree.
+    let mut file = read("gloss_map");
+    file.objects.truncate(1);
+    let o = &mut file.objects[0];
+    o.mesh = MeshSource::Plane {
+        size: 8.0,
+        repeat: 4.0,
+        segments: 8,
+    };
+    o.transform = Default::default();
+    file.camera = look(
+        DVec3::new(0.0, -4.0, 0.05),
+        DVec3::new(0.0, 1.0, -0.02),
+        Vec3::Z,
+    );
+    file.lights[0].position = (0.0, 4.0, 0.05);
+    let Some((frame, truth)) = both("gloss_map", &file, 96) else {
+        return;
+    };
+    assert_finite(&frame, "gloss at grazing angles");
+    assert_finite(&truth, "gloss reference at grazing angles");
+    let (mean, _) = flip_frames(&truth, &frame);
+    eprintln!("grazing gloss: FLIP {mean:.4} against the reference");
+    assert!(mean < 0.05, "the frame agrees with the reference: {mean}");
 }

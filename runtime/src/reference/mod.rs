@@ -1,20 +1,30 @@
 //! The reference renderer: ground truth on the CPU, without wgpu.
 //!
 //! Consumes a scene file; produces a linear RGBA32F [`Frame`] of the same size, made by ray
-//! casting the scene's analytic shapes in f64 (sphere, cube, plane, cylinder, the six-sided
-//! barrel, and the torus by sphere tracing its distance function) and evaluating each
-//! supported effect's mathematics exactly: texture coordinates, texgen (the mesh layer's
-//! [`texgen_uv`], the one definition the GPU's meshes are made with too), reflection vectors,
-//! sphere-map coordinates, cube-face selection. Textures are filtered by area-weighted
-//! supersampling of the pixel footprint: N × N stratified samples per pixel, each a bilinear
-//! lookup in the base level, so minification is integrated rather than approximated by mip
-//! levels. Rows of pixels are rendered in parallel on all cores (rayon).
+//! casting in f64 and evaluating each supported effect's mathematics exactly: texture
+//! coordinates, texgen (the mesh layer's [`texgen_uv`], the one definition the GPU's meshes are
+//! made with too), reflection vectors, sphere-map coordinates, cube-face selection.
+//!
+//! Rays meet the triangles the GPU draws (`triangles`: the object's own mesh, through a
+//! bounding volume hierarchy), and what the scene gives or evaluates at vertices is
+//! interpolated over them as the rasterizer does: normals, coordinates, tangents, GL's texgen
+//! (per vertex, with or without the seam fix), `cube_envmap`'s per-vertex reflection. With
+//! [`Options::ideal_shapes`] they meet the ideal surfaces instead (`shapes`: sphere, cube,
+//! plane, cylinder, the six-sided barrel, and the torus by sphere tracing its distance
+//! function) and every value is evaluated per pixel: the ideal the scene approximates, which
+//! the accuracy ladder and the stability tests judge against.
+//!
+//! Textures are filtered by area-weighted supersampling of the pixel footprint: N × N jittered
+//! stratified samples per pixel (a fixed hash, so the same bytes every run), each a bilinear
+//! lookup in the base level (`image`), so minification is integrated rather than approximated
+//! by mip levels. Rows of pixels are rendered in parallel on all cores (rayon).
 //!
 //! Supported effects (by effect name): `skybox`, `texture`, `texgen_planar`,
 //! `texgen_cylindrical`, `texgen_spherical`, `cube_envmap`, `cube_envmap_perpixel`,
 //! `sphere_envmap`, `gloss_map` (both features), `light_map`, `multitexture`,
-//! `multitexture_light`, `bump_map` (on the flat-faced shapes, cube and plane, whose tangents
-//! are exact), and the shadow scenes' `shadowed`.
+//! `multitexture_light`, `bump_map` (with the mesh's tangents; with ideal shapes on the
+//! flat-faced cube and plane only, whose tangents are exact), and the shadow scenes'
+//! `shadowed`. Meshes are the built-in shapes and OBJ files.
 //!
 //! Rendered textures are traced, not rendered: a dynamic environment map
 //! (`Rendered(CubeFrom)`) by reflection rays from the surface point itself, recursively, with as
@@ -24,7 +34,11 @@
 //! N·L, clamped to 1 as the map stores it); a view (`Rendered(View)`) by rendering the view's
 //! camera with the reference itself, without the objects that sample it.
 
+mod image;
 mod shapes;
+mod triangles;
+
+use image::Image;
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -34,12 +48,10 @@ use effectc_compiler::effect::{SamplerState, Value, WrapMode};
 use glam::{DMat3, DMat4, DVec2, DVec3, DVec4, Vec4};
 use rayon::prelude::*;
 
-use crate::cube;
 use crate::error::{Error, Result};
 use crate::frame::{Frame, Pixels};
 use crate::mesh::{MeshSource, TexGen, texgen_uv};
 use crate::scene::{Object, Rendered, SceneFile, TextureSource};
-use crate::texture::{self, Texels};
 
 /// How the reference renders.
 #[derive(Clone, Copy, Debug)]
@@ -50,6 +62,13 @@ pub struct Options {
     pub height: Option<u32>,
     /// As [`crate::scene::Options::allow_outside`].
     pub allow_outside: bool,
+    /// Renders the ideal the scene approximates: the built-in shapes' true surfaces (sphere,
+    /// torus, cylinder) with their exact normals, and every value the scene gives or
+    /// evaluates at vertices (texgen, a per-vertex reflection) evaluated exactly per pixel
+    /// instead. Off, rays meet the triangles the GPU draws and those values are interpolated
+    /// over them. OBJ meshes are their triangles either way. The accuracy ladder measures
+    /// against the ideal: what tessellation, per-vertex evaluation and the seam cost.
+    pub ideal_shapes: bool,
 }
 
 impl Default for Options {
@@ -59,84 +78,7 @@ impl Default for Options {
             width: None,
             height: None,
             allow_outside: false,
-        }
-    }
-}
-
-/// A texture decoded to linear floats, base level only.
-struct Image {
-    size: (usize, usize),
-    /// Per layer, row-major RGBA, linear.
-    layers: Vec<Vec<Vec4>>,
-}
-
-impl Image {
-    fn new(t: &Texels) -> Image {
-        let layers = t
-            .layers
-            .iter()
-            .filter_map(|l| l.first())
-            .map(|level| {
-                level
-                    .rgba
-                    .chunks_exact(4)
-                    .map(|p| {
-                        let c = |v: u8| texture::srgb_to_linear(f32::from(v) / 255.0);
-                        Vec4::new(c(p[0]), c(p[1]), c(p[2]), f32::from(p[3]) / 255.0)
-                    })
-                    .collect()
-            })
-            .collect();
-        Image {
-            size: (t.width() as usize, t.height() as usize),
-            layers,
-        }
-    }
-
-    /// Bilinear lookup at (u, v) in layer `layer`, wrapping as the sampler says.
-    fn bilinear(&self, layer: usize, uv: DVec2, wrap: (WrapMode, WrapMode)) -> DVec4 {
-        let (w, h) = self.size;
-        let Some(texels) = self.layers.get(layer) else {
-            return DVec4::ZERO;
-        };
-        if w == 0 || h == 0 || !uv.is_finite() {
-            return DVec4::ZERO;
-        }
-        let x = uv.x * w as f64 - 0.5;
-        let y = uv.y * h as f64 - 0.5;
-        let (x0, y0) = (x.floor(), y.floor());
-        let (fx, fy) = (x - x0, y - y0);
-        let index = |i: f64, n: usize, mode: WrapMode| -> usize {
-            let n_i = n as i64;
-            let i = i as i64;
-            match mode {
-                WrapMode::Repeat => i.rem_euclid(n_i) as usize,
-                WrapMode::ClampToEdge => i.clamp(0, n_i - 1) as usize,
-                WrapMode::MirroredRepeat => {
-                    let period = 2 * n_i;
-                    let m = i.rem_euclid(period);
-                    (if m < n_i { m } else { period - 1 - m }) as usize
-                }
-            }
-        };
-        let at = |xi: f64, yi: f64| -> DVec4 {
-            let (cx, cy) = (index(xi, w, wrap.0), index(yi, h, wrap.1));
-            texels[cy * w + cx].as_dvec4()
-        };
-        let top = at(x0, y0).lerp(at(x0 + 1.0, y0), fx);
-        let bottom = at(x0, y0 + 1.0).lerp(at(x0 + 1.0, y0 + 1.0), fx);
-        top.lerp(bottom, fy)
-    }
-
-    /// A cube-map lookup along `d` (length irrelevant).
-    fn cube(&self, d: DVec3) -> DVec4 {
-        match cube::face_coords(d) {
-            Some((face, s, t)) => self.bilinear(
-                face,
-                DVec2::new(s, t),
-                (WrapMode::ClampToEdge, WrapMode::ClampToEdge),
-            ),
-            None => DVec4::ZERO,
+            ideal_shapes: false,
         }
     }
 }
@@ -155,7 +97,8 @@ enum Shading {
         height: f64,
     },
     Spherical,
-    /// Reflection from a cube map, exact per pixel (the per-vertex effect's ideal).
+    /// Reflection from a cube map: exact per pixel, or (`cube_envmap`) computed per vertex
+    /// and interpolated over the mesh's triangles.
     CubeReflection,
     SphereMapReflection,
     /// A cube-map reflection whose map is rendered from the object: the reflection ray traced
@@ -223,6 +166,19 @@ struct Prepared {
     /// The texture on the effect's first unit; none for a traced map.
     image: Option<usize>,
     wrap: (WrapMode, WrapMode),
+    /// The mesh's triangles, where the scene evaluates at vertices (GL's texgen, a per-vertex
+    /// reflection): rays meet them instead of the ideal shape.
+    triangles: Option<triangles::Triangles>,
+}
+
+impl Prepared {
+    /// The nearest hit of a model-space ray: the traced triangles, or the ideal shape.
+    fn intersect(&self, o: DVec3, d: DVec3) -> Option<Hit> {
+        match &self.triangles {
+            Some(t) => t.intersect(o, d),
+            None => shapes::intersect(&self.shape, o, d),
+        }
+    }
 }
 
 /// What every ray of a frame reads: the prepared objects, their images, the sky, the lights.
@@ -243,8 +199,10 @@ struct Hit {
     n: DVec3,
     uv: DVec2,
     /// The mesh's tangent along +u (the shapes whose faces are flat: cube and plane; their
-    /// handedness is +1, u × v = n).
+    /// handedness is +1, u × v = n); on traced triangles, the mesh's, interpolated.
     tangent: Option<DVec3>,
+    /// On traced triangles, the value the effect computes at vertices, interpolated.
+    per_vertex: Option<DVec3>,
 }
 
 /// Renders a scene file on the CPU.
@@ -311,15 +269,18 @@ fn render_within(
         .iter()
         .map(|l| (dvec3(l.position), dvec3(l.color)))
         .collect();
+    let eye = dvec3(file.camera.position);
     let mut objects = Vec::new();
     for o in &file.objects {
-        objects.push(prepare(o, dir, &access, &mut image_for).map_err(|e| e.in_object(&o.name))?);
+        objects.push(
+            prepare(o, dir, eye, options.ideal_shapes, &access, &mut image_for)
+                .map_err(|e| e.in_object(&o.name))?,
+        );
     }
 
     let cam = &file.camera;
     let aspect = f64::from(width) / f64::from(height);
     let view = cam.world_to_view_f64();
-    let eye = dvec3(cam.position);
     let view_inv = view.inverse();
     let tan_half = (f64::from(cam.fov_y).to_radians() * 0.5).tan();
     let clear = DVec4::new(
@@ -360,8 +321,9 @@ fn render_within(
                 let mut acc = DVec4::ZERO;
                 for sy in 0..n {
                     for sx in 0..n {
-                        let px = f64::from(x) + (f64::from(sx) + 0.5) / f64::from(n);
-                        let py = f64::from(y) + (f64::from(sy) + 0.5) / f64::from(n);
+                        let (jx, jy) = jitter(x, y, sx + sy * n);
+                        let px = f64::from(x) + (f64::from(sx) + jx) / f64::from(n);
+                        let py = f64::from(y) + (f64::from(sy) + jy) / f64::from(n);
                         let ndc = DVec2::new(
                             2.0 * px / f64::from(width) - 1.0,
                             1.0 - 2.0 * py / f64::from(height),
@@ -432,6 +394,20 @@ fn view_image(
     })
 }
 
+/// Where in its stratum sample `k` of pixel (x, y) falls, each coordinate in [0, 1): a hash of
+/// the three, so frames are the same bytes on every run, and a regular texture pattern meets no
+/// regular sample grid to alias with (jittered stratified sampling; Cook 1986).
+fn jitter(x: u32, y: u32, k: u32) -> (f64, f64) {
+    // SplitMix64's finalizer over the packed indices; the two halves of the result.
+    let mut z = (u64::from(x) << 42 ^ u64::from(y) << 21 ^ u64::from(k))
+        .wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    let unit = |bits: u64| (bits & 0xFFFF_FFFF) as f64 / 4_294_967_296.0;
+    (unit(z), unit(z >> 32))
+}
+
 fn dvec3(v: (f32, f32, f32)) -> DVec3 {
     DVec3::new(f64::from(v.0), f64::from(v.1), f64::from(v.2))
 }
@@ -439,6 +415,8 @@ fn dvec3(v: (f32, f32, f32)) -> DVec3 {
 fn prepare(
     o: &Object,
     dir: &Path,
+    eye: DVec3,
+    ideal_shapes: bool,
     access: &Access,
     image_for: &mut dyn FnMut(&TextureSource) -> Result<usize>,
 ) -> Result<Prepared> {
@@ -523,9 +501,15 @@ fn prepare(
             frequency: float(&uniform("frequency"), 4.0),
             detail_scale: float(&uniform("detailScale"), 4.0),
         },
-        "bump_map" if !matches!(o.mesh, MeshSource::Cube { .. } | MeshSource::Plane { .. }) => {
+        "bump_map"
+            if ideal_shapes
+                && !matches!(
+                    o.mesh,
+                    MeshSource::Cube { .. } | MeshSource::Plane { .. } | MeshSource::Obj(_)
+                ) =>
+        {
             return Err(Error::Invalid {
-                message: "the reference renderer models `bump_map` on cubes and planes only (the shapes whose tangents it has exactly)".into(),
+                message: "with ideal shapes the reference models `bump_map` on cubes and planes only (the shapes whose tangents it has exactly); without, it uses the mesh's tangents".into(),
             });
         }
         "bump_map" => Shading::Bump {
@@ -584,21 +568,39 @@ fn prepare(
             });
         }
     };
-    if matches!(o.mesh, MeshSource::Obj(_)) {
-        return Err(Error::Invalid {
-            message: "the reference renderer models the built-in shapes only, not OBJ files".into(),
-        });
-    }
     let model = o.transform.matrix().as_dmat4();
+    let normal = DMat3::from_mat4(model).inverse().transpose();
+    // Rays meet the mesh's triangles, and what the scene gives or evaluates at vertices is
+    // interpolated over them as the GPU does: normals, coordinates, tangents, GL's texgen (the
+    // object's `texgen`, per vertex, with or without the seam fix), and `cube_envmap`'s
+    // reflection vector, computed per vertex from the eye.
+    let traced = !ideal_shapes || matches!(o.mesh, MeshSource::Obj(_));
+    let per_vertex_reflection =
+        traced && name == "cube_envmap" && matches!(shading, Shading::CubeReflection);
+    let triangles = if traced {
+        let mesh = o.build_mesh(dir)?;
+        let reflection = |p: DVec3, n: DVec3| {
+            let world_p = model.transform_point3(p);
+            let world_n = (normal * n).normalize_or_zero();
+            reflect((world_p - eye).normalize_or_zero(), world_n)
+        };
+        Some(triangles::Triangles::new(
+            &mesh,
+            per_vertex_reflection.then_some(&reflection as &dyn Fn(DVec3, DVec3) -> DVec3),
+        ))
+    } else {
+        None
+    };
     Ok(Prepared {
         shape: o.mesh.clone(),
         model,
         model_inv: model.inverse(),
-        normal: DMat3::from_mat4(model).inverse().transpose(),
+        normal,
         shading,
         texgen: o.texgen,
         image,
         wrap: (sampler.wrap.s, sampler.wrap.t),
+        triangles,
     })
 }
 
@@ -616,7 +618,7 @@ fn nearest<'w>(
         }
         let from = o.model_inv.transform_point3(origin);
         let dir = o.model_inv.transform_vector3(d);
-        if let Some(hit) = shapes::intersect(&o.shape, from, dir)
+        if let Some(hit) = o.intersect(from, dir)
             && best.as_ref().is_none_or(|(b, _, _)| hit.t < b.t)
         {
             best = Some((hit, i, o));
@@ -639,9 +641,7 @@ fn reaches(world: &World, p: DVec3, n: DVec3, light: DVec3) -> bool {
         let origin = o.model_inv.transform_point3(from);
         let dir = o.model_inv.transform_vector3(to_light);
         // `t` is in units of the whole segment: a hit before 1 is before the light.
-        let hit = |origin: DVec3, dir: DVec3| {
-            shapes::intersect(&o.shape, origin, dir).is_some_and(|h| h.t < 1.0)
-        };
+        let hit = |origin: DVec3, dir: DVec3| o.intersect(origin, dir).is_some_and(|h| h.t < 1.0);
         // One-sided shapes (the plane) stop light from their back too.
         hit(origin, dir)
             || (matches!(o.shape, MeshSource::Plane { .. }) && {
@@ -664,9 +664,10 @@ fn shade(world: &World, origin: DVec3, d: DVec3, bounces: u32, skip: Option<usiz
     let world_n = (o.normal * hit.n).normalize();
     let image = o.image.and_then(|i| world.images.get(i));
     let texel = |uv: DVec2| image.map_or(DVec4::ZERO, |img| img.bilinear(0, uv, o.wrap));
+    // Traced triangles carry the mesh's coordinates, the CPU texgen's included.
     let uv = match o.texgen {
-        Some(g) => texgen_uv(g, hit.p),
-        None => hit.uv,
+        Some(g) if o.triangles.is_none() => texgen_uv(g, hit.p),
+        _ => hit.uv,
     };
     let light0 = world.lights.first().copied();
     let c = match o.shading {
@@ -683,7 +684,10 @@ fn shade(world: &World, origin: DVec3, d: DVec3, bounces: u32, skip: Option<usiz
             hit.p,
         )),
         Shading::Spherical => texel(texgen_uv(TexGen::Spherical, hit.p)),
-        Shading::CubeReflection => image.map_or(DVec4::ZERO, |img| img.cube(reflect(d, world_n))),
+        Shading::CubeReflection => {
+            let r = hit.per_vertex.unwrap_or_else(|| reflect(d, world_n));
+            image.map_or(DVec4::ZERO, |img| img.cube(r))
+        }
         Shading::Mirror { exclude_self, .. } => {
             if bounces == 0 {
                 return world.clear;
@@ -714,7 +718,8 @@ fn shade(world: &World, origin: DVec3, d: DVec3, bounces: u32, skip: Option<usiz
             };
             let l = (lp - world_p).normalize();
             let v = -d;
-            let h = (l + v).normalize();
+            // L + V = 0 (the light straight behind the point): no half vector, no highlight.
+            let h = (l + v).normalize_or_zero();
             let k = match strength {
                 Strength::Constant(k) => k,
                 Strength::Map(i) => world

@@ -30,6 +30,7 @@ pub(super) fn intersect(shape: &MeshSource, o: DVec3, d: DVec3) -> Option<Hit> {
                 n: DVec3::Z,
                 uv,
                 tangent: Some(DVec3::X),
+                per_vertex: None,
             })
         }
         MeshSource::Cylinder {
@@ -69,6 +70,7 @@ fn sphere(o: DVec3, d: DVec3, r: f64) -> Option<Hit> {
         n,
         uv,
         tangent: None,
+        per_vertex: None,
     })
 }
 
@@ -133,6 +135,7 @@ fn cube_hit(o: DVec3, d: DVec3, h: f64) -> Option<Hit> {
         n,
         uv,
         tangent: Some(u),
+        per_vertex: None,
     })
 }
 
@@ -158,6 +161,7 @@ fn cylinder(o: DVec3, d: DVec3, r: f64, height: f64, caps: bool) -> Option<Hit> 
                         n,
                         uv,
                         tangent: None,
+                        per_vertex: None,
                     });
                     break;
                 }
@@ -180,6 +184,7 @@ fn cylinder(o: DVec3, d: DVec3, r: f64, height: f64, caps: bool) -> Option<Hit> 
                         n,
                         uv,
                         tangent: None,
+                        per_vertex: None,
                     });
                 }
             }
@@ -213,6 +218,7 @@ fn barrel(o: DVec3, d: DVec3, r: f64, height: f64) -> Option<Hit> {
         n,
         uv,
         tangent: None,
+        per_vertex: None,
     })
 }
 
@@ -249,6 +255,7 @@ fn torus(o: DVec3, d: DVec3, major: f64, minor: f64) -> Option<Hit> {
                 n,
                 uv,
                 tangent: None,
+                per_vertex: None,
             });
         }
         t += dist;
