@@ -162,11 +162,14 @@ mod tests {
             ]),
             gpu_ms: None,
         };
-        let one = frame.reduce(2).expect("2 divides 2");
-        assert_eq!((one.width, one.height), (1, 1));
-        assert_eq!(one.pixels, Pixels::Rgba8(vec![188, 188, 188, 255]));
+        let one = frame.reduce(2).ok();
+        assert_eq!(one.as_ref().map(|f| (f.width, f.height)), Some((1, 1)));
+        assert_eq!(
+            one.map(|f| f.pixels),
+            Some(Pixels::Rgba8(vec![188, 188, 188, 255]))
+        );
         assert!(frame.reduce(3).is_err());
         assert!(frame.reduce(0).is_err());
-        assert_eq!(frame.reduce(1).expect("1"), frame);
+        assert_eq!(frame.reduce(1).ok(), Some(frame));
     }
 }
