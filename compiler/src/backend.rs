@@ -281,6 +281,13 @@ fn first_math_call(module: &Module, name: &str) -> Option<std::ops::Range<usize>
 }
 
 /// naga's validator with every check, as WebGPU's capabilities allow.
+/// naga's validation with effectc's capabilities, its error as one sentence.
+pub(crate) fn validate_plain(module: &Module) -> Result<ModuleInfo, String> {
+    validator()
+        .validate(module)
+        .map_err(|e| error_chain(e.as_inner()))
+}
+
 pub fn validate(
     module: &Module,
     printed: Option<&Printed>,
@@ -528,7 +535,7 @@ fn other_targets(
 
 /// The module's `diagnostic(…);` directives (naga 30's WGSL writer drops them; its WGSL frontend
 /// reads them into `Module::diagnostic_filters`), outermost first.
-fn directives(module: &Module) -> String {
+pub(crate) fn directives(module: &Module) -> String {
     use naga::diagnostic_filter::Severity;
     let mut chain = Vec::new();
     let mut node = module.diagnostic_filter_leaf;

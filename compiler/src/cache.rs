@@ -33,13 +33,15 @@ fn sha256(bytes: &[u8]) -> String {
 
 fn options_key(options: &Options) -> String {
     format!(
-        "{:?} features={:?} deny_warnings={} access={:?} strict_uniformity={} read_back={:?}",
+        "{:?} features={:?} deny_warnings={} access={:?} strict_uniformity={} read_back={:?} affine={} ewa={:?}",
         options.targets,
         options.features,
         options.deny_warnings,
         options.access,
         options.strict_uniformity,
-        options.read_back
+        options.read_back,
+        options.affine_varyings,
+        options.ewa
     )
 }
 

@@ -564,8 +564,34 @@ fn compile_stages(
     }
     let infos = on_ir;
 
+    // Textures filtered by an elliptical weighted average: by their sampler state, or all of
+    // them with the ladder's option. Every stage is on the binding model by now.
+    let on_model = effect.is_none_or(|(e, _)| e.bindings == effect::Bindings::Model);
+    let ewa_of = |group: u32, b: u32| -> Option<u32> {
+        if group != binding::TEXTURE_GROUP || !on_model {
+            return None;
+        }
+        let name = plan
+            .units
+            .iter()
+            .find(|(_, u)| binding::texture_binding(**u) == b)
+            .map(|(n, _)| n)?;
+        let declared = effect.and_then(|(e, _)| e.textures.get(name));
+        declared
+            .and_then(|t| t.sampler.min.ewa_samples())
+            .or(options.ewa)
+    };
     let mut compiled: Vec<CompiledStage> = Vec::new();
-    for v in ready {
+    for mut v in ready {
+        if v.stage == Stage::Fragment {
+            match layer::ewa::apply(v.module, v.info, &ewa_of) {
+                Ok((m, info)) => (v.module, v.info) = (m, info),
+                Err(mut e) => {
+                    diags.append(&mut e);
+                    continue;
+                }
+            }
+        }
         let result = backend::emit_located(
             v.module,
             v.info,

@@ -91,6 +91,10 @@ pub struct Options {
     /// Every float varying interpolated without perspective correction (`noperspective`, WGSL's
     /// `@interpolate(linear)`): the accuracy ladder's affine rung.
     pub affine_varyings: bool,
+    /// Every 2D colour texture's implicit-derivative lookups in the fragment stage filtered by
+    /// an elliptical weighted average of N probes, whatever the effect's sampler says (the
+    /// accuracy ladder's `ewa` rungs); a texture with `min: Ewa(samples: N)` has it anyway.
+    pub ewa: Option<u32>,
     /// Whether the written WGSL is parsed and validated again (E0302): always, unless a caller
     /// that wants naga's own speed (`effectc compile` without `--verify`) says otherwise.
     pub read_back: ReadBack,

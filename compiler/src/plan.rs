@@ -377,6 +377,35 @@ fn effect_rules(e: &Effect, loc: &Locator, diags: &mut Vec<Diagnostic>) {
                 .with_note("set `mipmaps: true`, or use `min: Linear` (which aliases when minified)"),
             );
         }
+        if let Some(n) = t.sampler.min.ewa_samples() {
+            let range = crate::effect::MIN_EWA_SAMPLES..=crate::effect::MAX_EWA_SAMPLES;
+            let why = if !range.contains(&n) {
+                Some(format!(
+                    "takes {n} probes, outside {} to {}",
+                    range.start(),
+                    range.end()
+                ))
+            } else if t.kind != TextureKind::Tex2D {
+                Some(format!(
+                    "is a {:?} texture; EWA filters 2D textures only",
+                    t.kind
+                ))
+            } else if t.sampler.anisotropy > 1 {
+                Some("also asks for hardware anisotropy; EWA replaces it".into())
+            } else {
+                None
+            };
+            if let Some(why) = why {
+                diags.push(
+                    Diagnostic::error(
+                        Code::EwaSampler,
+                        format!("the elliptical weighted average of texture `{name}` {why}"),
+                    )
+                    .with_primary(loc.first(&[&format!("{key}/sampler/min"), &key]), "here")
+                    .with_note("write `min: Ewa(samples: 8)` (2 to 32 probes) on a `Tex2D` texture with `anisotropy: 1`"),
+                );
+            }
+        }
         let a = t.sampler.anisotropy;
         if !(1..=16).contains(&a) {
             diags.push(
@@ -392,6 +421,7 @@ fn effect_rules(e: &Effect, loc: &Locator, diags: &mut Vec<Diagnostic>) {
         } else if a > 1
             && (t.sampler.mag != crate::effect::MagFilter::Linear
                 || t.sampler.min != crate::effect::MinFilter::LinearMipmapLinear)
+            && t.sampler.min.ewa_samples().is_none()
         {
             diags.push(
                 Diagnostic::error(

@@ -143,6 +143,10 @@ pub fn settings(file: &SceneFile) -> Vec<Setting> {
         ("aniso4", Min::LinearMipmapLinear, Mag::Linear, 4),
         ("aniso8", Min::LinearMipmapLinear, Mag::Linear, 8),
         ("aniso16", Min::LinearMipmapLinear, Mag::Linear, 16),
+        // Elliptical weighted average in the shader, above what the hardware filters.
+        ("ewa4", Min::Ewa { samples: 4 }, Mag::Linear, 1),
+        ("ewa8", Min::Ewa { samples: 8 }, Mag::Linear, 1),
+        ("ewa16", Min::Ewa { samples: 16 }, Mag::Linear, 1),
     ] {
         out.push(with(
             name,

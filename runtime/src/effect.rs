@@ -149,7 +149,7 @@ impl Effect {
     /// # Errors
     /// As [`Effect::compile_with_options`] or [`Effect::load_bundle_with`], and
     /// [`Error::Precompiled`] for a bundle where the options change the shaders
-    /// (`affine_varyings`).
+    /// (`affine_varyings`, `ewa`).
     pub fn open_with_options(path: &Path, options: &CompileOptions) -> Result<Effect> {
         if !is_bundle(path) {
             return Effect::compile_with_options(path, options);
@@ -158,6 +158,12 @@ impl Effect {
             return Err(Error::Precompiled {
                 path: path.to_path_buf(),
                 needs: "with affine varyings".into(),
+            });
+        }
+        if let Some(n) = options.ewa {
+            return Err(Error::Precompiled {
+                path: path.to_path_buf(),
+                needs: format!("with EWA filtering of {n} probes"),
             });
         }
         Effect::load_bundle_with(path, &options.access)

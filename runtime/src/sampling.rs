@@ -30,7 +30,8 @@ pub fn sampling(s: &SamplerState) -> Sampling {
         MinFilter::NearestMipmapNearest => (false, false, s.lod.max),
         MinFilter::LinearMipmapNearest => (true, false, s.lod.max),
         MinFilter::NearestMipmapLinear => (false, true, s.lod.max),
-        MinFilter::LinearMipmapLinear => (true, true, s.lod.max),
+        // The shader's probes are trilinear lookups at explicit levels.
+        MinFilter::LinearMipmapLinear | MinFilter::Ewa { .. } => (true, true, s.lod.max),
     };
     Sampling {
         wrap: [s.wrap.s, s.wrap.t, s.wrap.r],

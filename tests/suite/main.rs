@@ -12,6 +12,7 @@ mod cache;
 mod common;
 mod confine;
 mod effects;
+mod ewa;
 mod hostile;
 mod legalizer;
 mod passes;

@@ -637,3 +637,110 @@ fn gloss_stability_at_grazing_angles() {
     eprintln!("grazing gloss: FLIP {mean:.4} against the reference");
     assert!(mean < 0.05, "the frame agrees with the reference: {mean}");
 }
+
+/// The GPU frame (RGBA32F) of a scene file with every 2D texture filtered by EWA of 16 probes.
+fn ewa_frame(name: &str, file: &SceneFile, size: u32) -> Option<Frame> {
+    use effectc_compiler::effect::{MagFilter, MinFilter};
+    let gpu = gpu()?;
+    let options = scene::Options {
+        filter: Some((MinFilter::Ewa { samples: 16 }, MagFilter::Linear, 1)),
+        ..float_options(size, size)
+    };
+    Some(
+        Scene::from_file(gpu, file.clone(), &scene_path(name), &options)
+            .and_then(|mut s| s.render(gpu))
+            .unwrap_or_else(|e| panic!("{name}: {e}")),
+    )
+}
+
+#[test]
+fn ewa_stability_at_the_horizon() {
+    // Towards the horizon the footprint's ellipse degenerates: its major axis grows without
+    // bound while the minor stays near a texel, and a camera almost in the plane makes it a
+    // line. The injected filter must stay finite, and agree with the reference where it can.
+    let mut file = read("checker_horizon");
+    let Some(frame) = ewa_frame("checker_horizon", &file, 96) else {
+        return;
+    };
+    assert_finite(&frame, "EWA at the horizon");
+    let Some((_, truth)) = both("checker_horizon", &file, 96) else {
+        return;
+    };
+    let (mean, _) = flip_frames(&truth, &frame);
+    eprintln!("EWA at the horizon: FLIP {mean:.4}");
+    assert!(mean < 0.03, "EWA agrees with the reference: {mean}");
+    // Edge-on: the eye 10⁻⁴ above the plane, looking along it.
+    file.camera = look(DVec3::new(0.0, -3.0, 1e-4), DVec3::Y, Vec3::Z);
+    let Some(edge_on) = ewa_frame("checker_horizon", &file, 96) else {
+        return;
+    };
+    assert_finite(&edge_on, "EWA with the plane edge-on");
+}
+
+/// A one-triangle-pair OBJ whose every texture coordinate is (0.3, 0.3): derivatives of 0.
+fn constant_uv_quad(dir: &std::path::Path) -> String {
+    let obj = dir.join("constant_uv.obj");
+    std::fs::write(
+        &obj,
+        "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\nvt 0.3 0.3\n\
+         f 1/1/1 2/1/1 3/1/1\nf 1/1/1 3/1/1 4/1/1\n",
+    )
+    .expect("obj");
+    obj.to_string_lossy().into_owned()
+}
+
+#[test]
+fn ewa_stability_with_zero_derivatives() {
+    // No footprint at all: both eigenvalues 0, no major axis, the level log2(0). The filter
+    // falls back to a direction and the base level, and gives the texel there: what the
+    // hardware's trilinear lookup gives.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut file = read("checker_horizon");
+    let o = &mut file.objects[0];
+    o.mesh = MeshSource::Obj(constant_uv_quad(dir.path()));
+    o.transform = Default::default();
+    file.camera = look(DVec3::new(0.0, 0.0, 3.0), DVec3::NEG_Z, Vec3::Y);
+    let Some(frame) = ewa_frame("checker_horizon", &file, 32) else {
+        return;
+    };
+    assert_finite(&frame, "EWA with derivatives of 0");
+    let Some((plain, _)) = both("checker_horizon", &file, 32) else {
+        return;
+    };
+    let centre = |f: &Frame| f.linear(16, 16).unwrap_or_default();
+    let (a, b) = (centre(&frame), centre(&plain));
+    assert!(
+        (0..3).all(|c| (a[c] - b[c]).abs() < 1e-3),
+        "EWA {a:?} against trilinear {b:?}"
+    );
+}
+
+#[test]
+fn ewa_stability_with_derivatives_of_a_million() {
+    // A checker repeated 10⁶ times across a 2-unit plane seen face-on: about 10⁶ texels per
+    // pixel each way, squared in J Jᵀ (10¹³, well inside f32). The level clamps to the top of
+    // the chain, so the frame is the checker's mean; nothing overflows.
+    let mut file = read("checker_horizon");
+    let o = &mut file.objects[0];
+    o.mesh = MeshSource::Plane {
+        size: 2.0,
+        repeat: 1.0e6,
+        segments: 1,
+    };
+    o.transform = Default::default();
+    file.camera = look(DVec3::new(0.0, 0.0, 1.5), DVec3::NEG_Z, Vec3::Y);
+    let Some(frame) = ewa_frame("checker_horizon", &file, 32) else {
+        return;
+    };
+    assert_finite(&frame, "EWA with derivatives of 10⁶");
+    let Some((plain, _)) = both("checker_horizon", &file, 32) else {
+        return;
+    };
+    let centre = |f: &Frame| f.linear(16, 16).unwrap_or_default();
+    let (a, b) = (centre(&frame), centre(&plain));
+    eprintln!("10⁶ repeats: EWA {a:?}, trilinear {b:?}");
+    assert!(
+        (0..3).all(|c| (a[c] - b[c]).abs() < 0.02),
+        "both read the chain's top level: EWA {a:?}, trilinear {b:?}"
+    );
+}

@@ -85,6 +85,7 @@ codes! {
     AnisotropyFilters = "E0108", Effect, "anisotropy above 1 with non-linear filters (WebGPU forbids it)";
     LodClamp = "E0109", Effect, "an LOD clamp outside 0 ≤ min ≤ max";
     CompareOnColor = "E0110", Effect, "a sampler comparison (`compare`) on a texture that is not a depth kind";
+    EwaSampler = "E0111", Effect, "`min: Ewa(samples: N)` with N outside 2–32, on a texture that is not `Tex2D`, or with anisotropy above 1";
     VaryingNotWritten = "E0120", Effect, "a fragment input the vertex stage does not write";
     VaryingType = "E0121", Effect, "a varying whose type differs between the stages";
     VaryingInterpolation = "E0122", Effect, "a varying whose interpolation (`flat`, `smooth`, `noperspective`) differs";

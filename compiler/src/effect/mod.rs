@@ -299,7 +299,7 @@ pub enum MagFilter {
     Linear,
 }
 
-/// The six GL minification filters.
+/// The six GL minification filters, and elliptical weighted average filtering.
 #[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
 pub enum MinFilter {
     Nearest,
@@ -309,12 +309,33 @@ pub enum MinFilter {
     NearestMipmapLinear,
     #[default]
     LinearMipmapLinear,
+    /// Elliptical weighted average over the pixel's footprint (Heckbert 1989; Mavridis and
+    /// Papaioannou 2011), in the shader: the compiler replaces the texture's implicit-derivative
+    /// lookups with an injected function that takes `samples` trilinear probes along the
+    /// footprint's major axis, Gaussian-weighted, at the level of its minor axis
+    /// ([`MIN_EWA_SAMPLES`] to [`MAX_EWA_SAMPLES`]). The sampler itself is trilinear.
+    Ewa {
+        samples: u32,
+    },
 }
+
+/// The fewest probes an [`MinFilter::Ewa`] takes.
+pub const MIN_EWA_SAMPLES: u32 = 2;
+/// The most probes an [`MinFilter::Ewa`] takes.
+pub const MAX_EWA_SAMPLES: u32 = 32;
 
 impl MinFilter {
     /// Whether the filter reads mip levels other than the base.
     pub fn uses_mipmaps(self) -> bool {
         !matches!(self, MinFilter::Nearest | MinFilter::Linear)
+    }
+
+    /// The probes of an elliptical weighted average; `None` for the hardware's filters.
+    pub fn ewa_samples(self) -> Option<u32> {
+        match self {
+            MinFilter::Ewa { samples } => Some(samples),
+            _ => None,
+        }
     }
 
     /// The filter within a level.

@@ -11,10 +11,13 @@
 //! - [`features`]: the effect's features as the stage's `override` constants, the branches they
 //!   turn off dropped;
 //! - [`interpolation`]: varyings interpolated without perspective correction (the accuracy
-//!   ladder's affine rung), on the IR.
+//!   ladder's affine rung), on the IR;
+//! - [`ewa`]: a texture's implicit-derivative lookups filtered by an elliptical weighted
+//!   average, an injected function.
 
 pub mod bind;
 pub mod entry;
+pub mod ewa;
 pub mod facts;
 pub mod features;
 pub mod interpolation;

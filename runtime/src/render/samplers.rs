@@ -7,7 +7,7 @@
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
-use effectc_compiler::effect::{CompareFunction, SamplerState, WrapMode};
+use effectc_compiler::effect::{CompareFunction, MinFilter, SamplerState, WrapMode};
 
 use crate::Gpu;
 
@@ -26,7 +26,15 @@ impl Samplers {
             wrap(s.wrap.t),
             wrap(s.wrap.r),
             s.mag as u32,
-            s.min as u32,
+            // An EWA texture's sampler is the trilinear one.
+            match s.min {
+                MinFilter::Nearest => 0,
+                MinFilter::Linear => 1,
+                MinFilter::NearestMipmapNearest => 2,
+                MinFilter::LinearMipmapNearest => 3,
+                MinFilter::NearestMipmapLinear => 4,
+                MinFilter::LinearMipmapLinear | MinFilter::Ewa { .. } => 5,
+            },
             s.anisotropy,
             s.lod.min.to_bits(),
             s.lod.max.to_bits(),

@@ -357,6 +357,8 @@ impl Loader<'_> {
             features: features.clone(),
             access: self.access.clone(),
             affine_varyings: self.affine,
+            // The ladder's EWA rungs are in the shader: the compile filters every 2D texture.
+            ewa: self.filter.and_then(|(min, _, _)| min.ewa_samples()),
             ..Default::default()
         };
         let mut compiled = Effect::open_with_options(&path, &options)?;
