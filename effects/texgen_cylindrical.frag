@@ -19,22 +19,36 @@
 
 in vec2 uv;
 in float uAlt;
+in vec3 modelPosition;      // read with PER_FRAGMENT only
 
 uniform sampler2D diffuseMap;
+uniform float height;        // length of the model along z that the image covers
 
 out vec4 fragColor;
 
+const float PI = 3.14159265358979;
+
 void main()
 {
-    vec2 dx = dFdx(uv);
-    vec2 dy = dFdy(uv);
-    float dxAlt = dFdx(uAlt);
-    float dyAlt = dFdy(uAlt);
+    // Per vertex (the default): the mapping evaluated at the vertices, interpolated. With
+    // PER_FRAGMENT, the same mapping from the interpolated model position: exact on the
+    // triangles' own surface, at a few more instructions per fragment.
+    vec2 st = uv;
+    float stAlt = uAlt;
+#ifdef PER_FRAGMENT
+    float lon = atan(modelPosition.y, modelPosition.x) / (2.0 * PI) + 0.5;
+    st = vec2(lon, modelPosition.z / height + 0.5);
+    stAlt = fract(lon + 0.5) - 0.5;
+#endif
+    vec2 dx = dFdx(st);
+    vec2 dy = dFdy(st);
+    float dxAlt = dFdx(stAlt);
+    float dyAlt = dFdy(stAlt);
 
     bool useAlt = abs(dxAlt) + abs(dyAlt) < abs(dx.x) + abs(dy.x);
-    float u = useAlt ? uAlt : uv.x;
+    float u = useAlt ? stAlt : st.x;
     vec2 gx = vec2(useAlt ? dxAlt : dx.x, dx.y);
     vec2 gy = vec2(useAlt ? dyAlt : dy.x, dy.y);
 
-    fragColor = vec4(textureGrad(diffuseMap, vec2(u, uv.y), gx, gy).rgb, 1.0);
+    fragColor = vec4(textureGrad(diffuseMap, vec2(u, st.y), gx, gy).rgb, 1.0);
 }

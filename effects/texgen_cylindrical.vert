@@ -46,6 +46,7 @@ uniform float height;        // length of the model along z that the image cover
 
 out vec2 uv;                 // (u, v), seam at angle +-pi
 out float uAlt;              // u with its seam moved to angle 0
+out vec3 modelPosition;      // the position, for the PER_FRAGMENT feature's mapping
 
 const float PI = 3.14159265358979;
 
@@ -55,5 +56,6 @@ void main()
     float v = position.z / height + 0.5;
     uv = vec2(u, v);
     uAlt = fract(u + 0.5) - 0.5;
+    modelPosition = position;
     gl_Position = viewToClip * worldToView * modelToWorld * vec4(position, 1.0);
 }

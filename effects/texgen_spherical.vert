@@ -46,6 +46,7 @@ uniform mat4 viewToClip;
 
 out vec2 uv;                 // (u, v), seam at longitude +-pi
 out float uAlt;              // u with its seam moved to longitude 0
+out vec3 modelPosition;      // the position, for the PER_FRAGMENT feature's mapping
 
 const float PI = 3.14159265358979;
 
@@ -56,5 +57,6 @@ void main()
     float v = asin(clamp(position.z / R, -1.0, 1.0)) / PI + 0.5;
     uv = vec2(u, v);
     uAlt = fract(u + 0.5) - 0.5;
+    modelPosition = position;
     gl_Position = viewToClip * worldToView * modelToWorld * vec4(position, 1.0);
 }

@@ -22,9 +22,14 @@ struct VertexOutput {
     @builtin(position) clip: vec4<f32>,
     @location(0) uv: vec2<f32>,      // (u, v), seam at angle +-pi
     @location(1) uAlt: f32,          // u with its seam moved to angle 0
+    @location(2) modelPosition: vec3<f32>,   // read with PER_FRAGMENT only
 }
 
 const PI: f32 = 3.14159265358979;
+
+// The GLSL's `#ifdef PER_FRAGMENT` (the mapping per fragment from the interpolated position)
+// as an override, which effectc sets for the variant.
+override PER_FRAGMENT: bool = false;
 
 @vertex
 fn vs_main(@location(0) position: vec3<f32>) -> VertexOutput {
@@ -35,6 +40,7 @@ fn vs_main(@location(0) position: vec3<f32>) -> VertexOutput {
     var output: VertexOutput;
     output.uv = vec2(u, v);
     output.uAlt = fract(u + 0.5) - 0.5;
+    output.modelPosition = position;
     output.clip = uniforms.viewToClip * uniforms.worldToView * uniforms.modelToWorld
                 * vec4(position, 1.0);
     return output;
@@ -43,19 +49,27 @@ fn vs_main(@location(0) position: vec3<f32>) -> VertexOutput {
 // Sample with whichever of u / uAlt varies less on screen, i.e. has no seam in this triangle.
 @fragment
 fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
-    // All derivatives first, in uniform control flow (GLSL dFdx/dFdy -> WGSL dpdx/dpdy).
-    let dx = dpdx(in.uv);
-    let dy = dpdy(in.uv);
-    let dxAlt = dpdx(in.uAlt);
-    let dyAlt = dpdy(in.uAlt);
+    var st = in.uv;
+    var stAlt = in.uAlt;
+    if PER_FRAGMENT {
+        let lon = atan2(in.modelPosition.y, in.modelPosition.x) / (2.0 * PI) + 0.5;
+        st = vec2(lon, in.modelPosition.z / uniforms.height + 0.5);
+        stAlt = fract(lon + 0.5) - 0.5;
+    }
+    // All derivatives first, in uniform control flow (GLSL dFdx/dFdy -> WGSL dpdx/dpdy; an
+    // override is uniform).
+    let dx = dpdx(st);
+    let dy = dpdy(st);
+    let dxAlt = dpdx(stAlt);
+    let dyAlt = dpdy(stAlt);
 
     // The GLSL's `useAlt ? a : b` is select(b, a, useAlt).
     let useAlt = abs(dxAlt) + abs(dyAlt) < abs(dx.x) + abs(dy.x);
-    let u = select(in.uv.x, in.uAlt, useAlt);
+    let u = select(st.x, stAlt, useAlt);
     let gx = vec2(select(dx.x, dxAlt, useAlt), dx.y);
     let gy = vec2(select(dy.x, dyAlt, useAlt), dy.y);
 
     // textureGrad -> textureSampleGrad, with the derivatives of the chosen coordinate.
-    let colour = textureSampleGrad(diffuseMap_texture, diffuseMap_sampler, vec2(u, in.uv.y), gx, gy);
+    let colour = textureSampleGrad(diffuseMap_texture, diffuseMap_sampler, vec2(u, st.y), gx, gy);
     return vec4(colour.rgb, 1.0);
 }

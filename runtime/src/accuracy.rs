@@ -32,8 +32,9 @@ pub enum Against {
     /// The scene as written.
     Scene,
     /// The pattern itself (the procedural textures at the largest size), not the scene as
-    /// written: what a texture size buys.
-    Pattern,
+    /// written, with the camera `distance` times as far from its target: what a texture size
+    /// buys, near and far.
+    Pattern { distance: u32 },
     /// Reflections traced to [`DEEP_BOUNCES`] mirror hits, as near the ideal of endless
     /// bounces as the frame shows: what a dynamic map's recursion depth buys.
     DeepReflections,
@@ -45,6 +46,17 @@ pub const DEEP_BOUNCES: u32 = 8;
 
 /// The largest texture size of the ladder; the pattern's reference uses it.
 const PATTERN_SIZE: u32 = 1024;
+
+/// The scene with its camera `k` times as far from its target (near and far planes too).
+fn at_distance(file: &SceneFile, k: u32) -> SceneFile {
+    let mut f = file.clone();
+    let c = &mut f.camera;
+    let (p, t) = (glam::Vec3::from(c.position), glam::Vec3::from(c.target));
+    c.position = (t + (p - t) * k as f32).into();
+    c.near *= k as f32;
+    c.far *= k as f32;
+    f
+}
 
 fn with_texture_size(file: &SceneFile, size: u32) -> SceneFile {
     let mut f = file.clone();
@@ -193,6 +205,22 @@ pub fn settings(file: &SceneFile) -> Vec<Setting> {
             base,
         ));
     }
+    // Texgen per vertex (the effects' own: the mapping at the vertices, interpolated) against
+    // per fragment (their PER_FRAGMENT feature: the mapping from the interpolated position),
+    // where the mapping is not linear: cylindrical and spherical.
+    let curved_texgen = |e: &str| e == "texgen_cylindrical" || e == "texgen_spherical";
+    if effects.iter().any(|e| curved_texgen(e)) {
+        out.push(with("texgen_per_vertex", file.clone(), base));
+        let mut f = file.clone();
+        for o in &mut f.objects {
+            if curved_texgen(&effect_stem(&o.effect))
+                && !o.features.iter().any(|x| x == "PER_FRAGMENT")
+            {
+                o.features.push("PER_FRAGMENT".into());
+            }
+        }
+        out.push(with("texgen_per_fragment", f, base));
+    }
     let to_sphere = |s: &TextureSource| match s {
         TextureSource::Procedural(Procedural::Sky { size }) => {
             TextureSource::Procedural(Procedural::SkySphereMap { size: *size })
@@ -259,16 +287,31 @@ pub fn settings(file: &SceneFile) -> Vec<Setting> {
             .values()
             .any(|t| matches!(t, TextureSource::Procedural(p) if p.kind() == effectc_compiler::effect::TextureKind::Tex2D))
     });
+    // Texture size against distance: each size near (as written) and with the camera 2 and 4
+    // times as far, each against the pattern seen from there. Far enough, a smaller texture
+    // loses nothing: the screen no longer resolves what the larger one adds.
     if has_procedural_2d {
-        for size in [64, 256, PATTERN_SIZE] {
-            out.push(Setting {
-                against: Against::Pattern,
-                ..with(
-                    &format!("texture{size}"),
-                    with_texture_size(file, size),
-                    base,
-                )
-            });
+        // A camera given by a direction has no target to move away from.
+        let distances: &[u32] = if file.camera.direction.is_some() {
+            &[1]
+        } else {
+            &[1, 2, 4]
+        };
+        for &distance in distances {
+            for size in [64, 256, PATTERN_SIZE] {
+                let name = match distance {
+                    1 => format!("texture{size}"),
+                    d => format!("texture{size}_far{d}"),
+                };
+                out.push(Setting {
+                    against: Against::Pattern { distance },
+                    ..with(
+                        &name,
+                        with_texture_size(&at_distance(file, distance), size),
+                        base,
+                    )
+                });
+            }
         }
     }
     // The level-of-detail clamp on trilinear filtering: the base level only (what a texture
@@ -484,7 +527,7 @@ pub fn run_with_progress(
         ..Default::default()
     };
     let truth = reference::render(&file, path, &reference_options)?;
-    let mut pattern_truth = None;
+    let mut pattern_truth: Vec<(u32, Frame)> = Vec::new();
     let mut deep_truth = None;
     let mut rows = Vec::new();
     let has_passes = timed_by_wall_clock(&file);
@@ -498,12 +541,16 @@ pub fn run_with_progress(
         });
         let truth = match s.against {
             Against::Scene => &truth,
-            Against::Pattern => {
-                if pattern_truth.is_none() {
-                    let pattern = with_texture_size(&file, PATTERN_SIZE);
-                    pattern_truth = Some(reference::render(&pattern, path, &reference_options)?);
+            Against::Pattern { distance } => {
+                if !pattern_truth.iter().any(|(d, _)| *d == distance) {
+                    let pattern = with_texture_size(&at_distance(&file, distance), PATTERN_SIZE);
+                    let frame = reference::render(&pattern, path, &reference_options)?;
+                    pattern_truth.push((distance, frame));
                 }
-                pattern_truth.as_ref().unwrap_or(&truth)
+                pattern_truth
+                    .iter()
+                    .find(|(d, _)| *d == distance)
+                    .map_or(&truth, |(_, f)| f)
             }
             Against::DeepReflections => {
                 if deep_truth.is_none() {

@@ -385,6 +385,60 @@ fn names(scene: &str) -> Vec<String> {
 }
 
 #[test]
+fn the_ladder_offers_texgen_per_vertex_and_per_fragment_and_texture_size_by_distance() {
+    for scene in ["texgen_cylindrical", "texgen_spherical"] {
+        let n = names(scene);
+        for s in ["texgen_per_vertex", "texgen_per_fragment"] {
+            assert!(n.iter().any(|x| x == s), "{scene}: {n:?}");
+        }
+    }
+    // Planar texgen is linear: per vertex is exact, and there is no rung.
+    assert!(
+        !names("texgen_planar")
+            .iter()
+            .any(|x| x.starts_with("texgen_per"))
+    );
+    let t = names("texture");
+    for s in [
+        "texture64",
+        "texture1024",
+        "texture64_far2",
+        "texture256_far4",
+        "texture1024_far4",
+    ] {
+        assert!(t.iter().any(|x| x == s), "{t:?}");
+    }
+    // Per fragment, the spherical mapping has no per-vertex interpolation error: it agrees with
+    // the ideal better (lavapipe: FLIP 0.0195 against 0.0217 per vertex).
+    let Some(gpu) = gpu() else { return };
+    let path = at_root().join("effects/scenes/texgen_spherical.ron");
+    let file = scene::SceneFile::read(&path).expect("scene");
+    let truth = reference::render(
+        &file,
+        &path,
+        &reference::Options {
+            ideal_shapes: true,
+            ..Default::default()
+        },
+    )
+    .expect("reference");
+    let settings = effectc_runtime::accuracy::settings(&file);
+    let flip = |name: &str| {
+        let s = settings.iter().find(|s| s.name == name).expect(name);
+        let frame = Scene::from_file(gpu, s.file.clone(), &path, &s.options)
+            .and_then(|mut sc| sc.render(gpu))
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        flip_frames(&truth, &frame).0
+    };
+    let (vertex, fragment) = (flip("texgen_per_vertex"), flip("texgen_per_fragment"));
+    eprintln!("texgen_spherical: per vertex {vertex:.4}, per fragment {fragment:.4}");
+    assert!(
+        fragment < vertex,
+        "per vertex {vertex}, per fragment {fragment}"
+    );
+}
+
+#[test]
 fn the_env_map_ladder_offers_vertex_fragment_cube_and_sphere() {
     let per_vertex = names("cube_envmap");
     let per_fragment = names("cube_envmap_perpixel");

@@ -213,7 +213,8 @@ fn chosen_textures(
         .collect()
 }
 
-/// The probes, if `e` is a plain implicit-derivative lookup of a chosen global texture.
+/// The probes, if `e` is a plain lookup of a chosen global texture whose footprint the
+/// hardware would derive: from implicit derivatives, or from the gradients of a `textureGrad`.
 fn implicit_lookup(
     e: &naga::Expression,
     f: &naga::Function,
@@ -224,7 +225,7 @@ fn implicit_lookup(
         gather: None,
         array_index: None,
         offset: None,
-        level: naga::SampleLevel::Auto,
+        level: naga::SampleLevel::Auto | naga::SampleLevel::Gradient { .. },
         depth_ref: None,
         clamp_to_edge: false,
         ..
@@ -353,23 +354,32 @@ fn call_instead(
         image,
         sampler,
         coordinate,
+        level,
         ..
     } = f.expressions[h]
     else {
         return;
     };
     let span = f.expressions.get_span(h);
-    let derivative = |axis| naga::Expression::Derivative {
-        axis,
-        ctrl: naga::DerivativeControl::None,
-        expr: coordinate,
+    // The footprint: the gradients a `textureGrad` gives, or the coordinate's derivatives, new
+    // expressions emitted just before the call.
+    let (dx, dy, emit) = match level {
+        naga::SampleLevel::Gradient { x, y } => (x, y, None),
+        _ => {
+            let derivative = |axis| naga::Expression::Derivative {
+                axis,
+                ctrl: naga::DerivativeControl::None,
+                expr: coordinate,
+            };
+            let dx = f
+                .expressions
+                .append(derivative(naga::DerivativeAxis::X), span);
+            let dy = f
+                .expressions
+                .append(derivative(naga::DerivativeAxis::Y), span);
+            (dx, dy, Some(naga::Range::new_from_bounds(dx, dy)))
+        }
     };
-    let dx = f
-        .expressions
-        .append(derivative(naga::DerivativeAxis::X), span);
-    let dy = f
-        .expressions
-        .append(derivative(naga::DerivativeAxis::Y), span);
     f.expressions[h] = naga::Expression::CallResult(callee);
     let call = naga::Statement::Call {
         function: callee,
@@ -377,19 +387,18 @@ fn call_instead(
         result: Some(h),
     };
     let body = std::mem::take(&mut f.body);
-    f.body = split_emit(body, h, &mut Some((dx, dy, call)));
+    f.body = split_emit(body, h, &mut Some((emit, call)));
 }
 
-/// `block` with the emit covering `h` split: what comes before `h`, the derivatives, the call,
-/// what comes after.
+/// The statements that replace a lookup: the new expressions' emit, if any, and the call.
+type Replacement = (Option<naga::Range<naga::Expression>>, naga::Statement);
+
+/// `block` with the emit covering `h` split: what comes before `h`, the new derivatives, the
+/// call, what comes after.
 fn split_emit(
     block: naga::Block,
     h: naga::Handle<naga::Expression>,
-    call: &mut Option<(
-        naga::Handle<naga::Expression>,
-        naga::Handle<naga::Expression>,
-        naga::Statement,
-    )>,
+    call: &mut Option<Replacement>,
 ) -> naga::Block {
     let mut out = naga::Block::with_capacity(block.len());
     for (s, span) in block.span_into_iter() {
@@ -406,11 +415,10 @@ fn split_emit(
                 if let Some(e) = emit(&before) {
                     out.push(e, span);
                 }
-                if let Some((dx, dy, c)) = call.take() {
-                    out.push(
-                        naga::Statement::Emit(naga::Range::new_from_bounds(dx, dy)),
-                        span,
-                    );
+                if let Some((new, c)) = call.take() {
+                    if let Some(range) = new {
+                        out.push(naga::Statement::Emit(range), span);
+                    }
                     out.push(c, span);
                 }
                 match emit(&after) {
