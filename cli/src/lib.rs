@@ -11,10 +11,14 @@ mod playground;
 mod render;
 use effectc_compiler::{self as compiler, Diagnostic, Options, Output, Sources, Stage, Targets};
 
+/// `0.1.0 (naga 30.0.2, wgpu 30.0.2)`: the releases it is built against (`concat!` takes
+/// literals only; a test holds them to Cargo.lock).
+const VERSION: &str = concat!(env!("CARGO_PKG_VERSION"), " (naga 30.0.2, wgpu 30.0.2)");
+
 #[derive(Parser)]
 #[command(
     name = "effectc",
-    version,
+    version = VERSION,
     about = "Compiles classic OpenGL GLSL texture-mapping effects to validated WGSL and SPIR-V"
 )]
 struct Cli {
@@ -129,6 +133,11 @@ enum Command {
     /// Write the playground: edit an effect's GLSL in the browser, see its diagnostics, WGSL and
     /// frame (build the compiler for wasm first: `bash playground/build.sh`).
     Playground(playground::PlaygroundArgs),
+    /// Print a completion script for a shell (`effectc completions bash > /etc/bash_completion.d/effectc`).
+    Completions {
+        /// bash, zsh, fish, elvish or powershell.
+        shell: clap_complete::Shell,
+    },
 }
 
 /// Runs the command line. `args` includes the program name.
@@ -197,13 +206,26 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
         items: Vec::new(),
     };
     let access = compiler::confine::Access::allowing_outside(cli.allow_outside);
+    let json = reporter.json;
+    // The scene commands print their own JSON object (with any compile diagnostics in it).
+    if matches!(
+        cli.command,
+        Command::Render(_) | Command::Accuracy(_) | Command::Web(_) | Command::Completions { .. }
+    ) {
+        reporter.json = false;
+    }
     let code = match cli.command {
-        Command::Render(args) => render::run(&args, cli.allow_outside, out, reporter.err),
+        Command::Render(args) => render::run(&args, cli.allow_outside, json, out, reporter.err),
         Command::Accuracy(args) => {
-            render::run_accuracy(&args, cli.allow_outside, out, reporter.err)
+            render::run_accuracy(&args, cli.allow_outside, json, out, reporter.err)
         }
-        Command::Web(args) => render::run_web(&args, cli.allow_outside, out, reporter.err),
+        Command::Web(args) => render::run_web(&args, cli.allow_outside, json, out, reporter.err),
         Command::Playground(args) => playground::run(&args, out, reporter.err),
+        Command::Completions { shell } => {
+            use clap::CommandFactory as _;
+            clap_complete::generate(shell, &mut Cli::command(), "effectc", out);
+            0
+        }
         Command::Compile { args, output } => {
             compile_all(&args, Some(&output), &access, &mut reporter)
         }

@@ -73,6 +73,7 @@ pub struct WebArgs {
 pub fn run_web(
     args: &WebArgs,
     allow_outside: bool,
+    json: bool,
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> u8 {
@@ -110,29 +111,96 @@ pub fn run_web(
             export.data_bytes as f64 / (1 << 20) as f64,
             args.output.display()
         );
-        Ok((summary, Vec::new()))
+        let json = serde_json::json!({
+            "command": "web",
+            "scene": args.scene.display().to_string(),
+            "output": args.output.display().to_string(),
+            "draws": export.draws,
+            "pipelines": export.pipelines,
+            "textures": export.textures,
+            "data_bytes": export.data_bytes,
+        });
+        Ok(Outcome::done(summary, json))
     })();
-    finish(result, out, err)
+    finish(result, json, out, err)
 }
 
-pub fn run(args: &RenderArgs, allow_outside: bool, out: &mut dyn Write, err: &mut dyn Write) -> u8 {
-    finish(render(args, allow_outside), out, err)
+pub fn run(
+    args: &RenderArgs,
+    allow_outside: bool,
+    json: bool,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> u8 {
+    finish(render(args, allow_outside), json, out, err)
 }
 
-/// Prints the summary and the objects left out (to `err`), or the error; the exit code: 1 when
+/// What a scene command did: its summary for people, the objects a lenient load left out, and
+/// both as one JSON object for tools (`--message-format json`).
+struct Outcome {
+    summary: String,
+    left_out: Vec<scene::LeftOut>,
+    json: serde_json::Value,
+}
+
+impl Outcome {
+    fn done(summary: String, json: serde_json::Value) -> Outcome {
+        Outcome {
+            summary,
+            left_out: Vec::new(),
+            json,
+        }
+    }
+}
+
+/// Prints the outcome: the summary, and the objects left out (to `err`), or the error; with
+/// `json`, one JSON object on `out` instead (the objects left out and an error's compile
+/// diagnostics as `effectc check --message-format json` gives them). The exit code: 1 when
 /// anything failed, even if a frame was written without it (so CI notices).
 fn finish(
-    result: effectc_runtime::Result<(String, Vec<String>)>,
+    result: effectc_runtime::Result<Outcome>,
+    json: bool,
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> u8 {
     match result {
-        Ok((summary, left_out)) => {
-            let _ = writeln!(out, "{}", summary.trim_end());
-            for w in &left_out {
-                let _ = writeln!(err, "error: {w}");
+        Ok(o) if json => {
+            let mut value = o.json;
+            let left: Vec<serde_json::Value> = o
+                .left_out
+                .iter()
+                .map(|l| {
+                    serde_json::json!({
+                        "object": l.object,
+                        "message": l.message,
+                        "diagnostics": l.diagnostics,
+                    })
+                })
+                .collect();
+            if let serde_json::Value::Object(map) = &mut value {
+                map.insert("left_out".into(), serde_json::Value::Array(left));
             }
-            u8::from(!left_out.is_empty())
+            let _ = writeln!(out, "{value}");
+            u8::from(!o.left_out.is_empty())
+        }
+        Ok(o) => {
+            let _ = writeln!(out, "{}", o.summary.trim_end());
+            for l in &o.left_out {
+                let _ = writeln!(
+                    err,
+                    "error: object `{}` left out: {} (the frame was written without it; with --strict no frame is written)",
+                    l.object, l.message
+                );
+            }
+            u8::from(!o.left_out.is_empty())
+        }
+        Err(e) if json => {
+            let value = serde_json::json!({
+                "error": e.to_string(),
+                "diagnostics": e.diagnostics_json(),
+            });
+            let _ = writeln!(out, "{value}");
+            1
         }
         Err(e) => {
             // The message already contains its causes (`object `ball`: effect …`).
@@ -142,10 +210,7 @@ fn finish(
     }
 }
 
-fn render(
-    args: &RenderArgs,
-    allow_outside: bool,
-) -> effectc_runtime::Result<(String, Vec<String>)> {
+fn render(args: &RenderArgs, allow_outside: bool) -> effectc_runtime::Result<Outcome> {
     if args.reference {
         let file = scene::SceneFile::read(&args.scene)?;
         let options = effectc_runtime::reference::Options {
@@ -157,17 +222,25 @@ fn render(
         };
         let frame = effectc_runtime::reference::render(&file, &args.scene, &options)?;
         frame.save_png(&args.output)?;
-        return Ok((
+        let n = options.samples.clamp(1, 64);
+        return Ok(Outcome::done(
             format!(
-                "rendered {} to {} ({}×{}, CPU reference, {}×{} samples per pixel)",
+                "rendered {} to {} ({}×{}, CPU reference, {n}×{n} samples per pixel)",
                 args.scene.display(),
                 args.output.display(),
                 frame.width,
                 frame.height,
-                options.samples.clamp(1, 64),
-                options.samples.clamp(1, 64)
             ),
-            Vec::new(),
+            serde_json::json!({
+                "command": "render",
+                "scene": args.scene.display().to_string(),
+                "output": args.output.display().to_string(),
+                "width": frame.width,
+                "height": frame.height,
+                "renderer": "reference",
+                "samples_per_pixel": n * n,
+                "ideal_shapes": args.ideal_shapes,
+            }),
         ));
     }
     let k = args.supersample;
@@ -214,15 +287,6 @@ fn render(
     let frame = sprite_sheet(&frames);
     frame.save_png(&args.output)?;
     let r = &scene.report;
-    let warnings = r
-        .failed
-        .iter()
-        .map(|(object, why)| {
-            format!(
-                "object `{object}` left out: {why} (the frame was written without it; with --strict no frame is written)"
-            )
-        })
-        .collect();
     // `2 passes: left cube map 6 × 128², right cube map 6 × 128² (4 drawn for this frame)`;
     // over several frames, how many each frame drew (a kept map draws none).
     let passes = if r.passes.is_empty() {
@@ -245,25 +309,44 @@ fn render(
             r.passes.join(", "),
         )
     };
-    Ok((
-        format!(
+    let via = match args.via {
+        Via::Wgsl => "WGSL",
+        Via::Spirv => "SPIR-V",
+    };
+    let json = serde_json::json!({
+        "command": "render",
+        "scene": args.scene.display().to_string(),
+        "output": args.output.display().to_string(),
+        "width": frame.width,
+        "height": frame.height,
+        "renderer": gpu.describe(),
+        "via": via,
+        "supersample": k,
+        "frames": args.frames,
+        "effects": r.effects,
+        "library": r.library,
+        "variants": r.variants,
+        "resources": r.resources(),
+        "passes": r.passes,
+        "passes_drawn": drawn,
+    });
+    Ok(Outcome {
+        summary: format!(
             "rendered {} to {} ({}×{}, {} via {})\n{} of {} effects loaded: {}\n{}{passes}",
             args.scene.display(),
             args.output.display(),
             frame.width,
             frame.height,
             gpu.describe(),
-            match args.via {
-                Via::Wgsl => "WGSL",
-                Via::Spirv => "SPIR-V",
-            },
+            via,
             r.effects.len(),
             r.library,
             r.variants.join(", "),
             r.resources()
         ),
-        warnings,
-    ))
+        left_out: r.failed.clone(),
+        json,
+    })
 }
 
 /// Frames of one size side by side, left to right (one frame: itself).
@@ -316,17 +399,14 @@ pub struct AccuracyArgs {
 pub fn run_accuracy(
     args: &AccuracyArgs,
     allow_outside: bool,
+    json: bool,
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> u8 {
-    finish(
-        accuracy(args, allow_outside).map(|s| (s, Vec::new())),
-        out,
-        err,
-    )
+    finish(accuracy(args, allow_outside), json, out, err)
 }
 
-fn accuracy(args: &AccuracyArgs, allow_outside: bool) -> effectc_runtime::Result<String> {
+fn accuracy(args: &AccuracyArgs, allow_outside: bool) -> effectc_runtime::Result<Outcome> {
     use effectc_runtime::accuracy;
     let gpu = Gpu::new(args.backend)?;
     let options = accuracy::Options {
@@ -387,14 +467,45 @@ fn accuracy(args: &AccuracyArgs, allow_outside: bool) -> effectc_runtime::Result
     } else {
         "wall time of render and readback"
     };
-    Ok(format!(
-        "{}{}\nmeasured on {}; frame time: median of {} frames, {timing}; reference: {}×{} samples per pixel\nwrote {}/accuracy.csv, accuracy.svg, summary.txt, reference.png\n",
-        accuracy::table(&rows),
-        accuracy::recommendation(&rows),
-        gpu.describe(),
-        args.frames,
-        options.samples,
-        options.samples,
-        args.output.display()
+    let row_json: Vec<serde_json::Value> = rows
+        .iter()
+        .map(|r| {
+            serde_json::json!({
+                "setting": r.setting,
+                "flip_mean": r.flip_mean,
+                "psnr_db": r.psnr_db,
+                "max_error": r.max_error,
+                "frame_ms": r.frame_ms,
+                "relative_time": r.relative_time,
+                "same_as": r.same_as,
+            })
+        })
+        .collect();
+    let json = serde_json::json!({
+        "command": "accuracy",
+        "scene": args.scene.display().to_string(),
+        "output": args.output.display().to_string(),
+        "adapter": gpu.describe(),
+        "frames": args.frames,
+        "timing": timing,
+        "reference_samples_per_pixel": options.samples * options.samples,
+        "rows": row_json,
+        "pareto": accuracy::pareto(&rows).iter().map(|i| rows[*i].setting.clone()).collect::<Vec<_>>(),
+        "recommended": accuracy::recommend(&rows).map(|i| rows[i].setting.clone()),
+        "recommendation": accuracy::recommendation(&rows).trim(),
+        "files": ["accuracy.csv", "accuracy.svg", "summary.txt", "reference.png"],
+    });
+    Ok(Outcome::done(
+        format!(
+            "{}{}\nmeasured on {}; frame time: median of {} frames, {timing}; reference: {}×{} samples per pixel\nwrote {}/accuracy.csv, accuracy.svg, summary.txt, reference.png\n",
+            accuracy::table(&rows),
+            accuracy::recommendation(&rows),
+            gpu.describe(),
+            args.frames,
+            options.samples,
+            options.samples,
+            args.output.display()
+        ),
+        json,
     ))
 }

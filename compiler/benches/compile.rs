@@ -165,7 +165,7 @@ fn bench(c: &mut Criterion) {
                             backend::emit(m, i, s, Targets::default(), ReadBack::Always).is_ok(),
                         );
                     }
-                    black_box(out.bundle.to_ron().len());
+                    black_box(out.bundle.to_ron().map(|t| t.len()).ok());
                 },
                 BatchSize::SmallInput,
             )

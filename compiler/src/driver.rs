@@ -736,7 +736,18 @@ fn compile_stages(
         clip_depth,
     };
     if !single {
-        files.push((format!("{name}.bundle.ron"), bundle.to_ron().into_bytes()));
+        match bundle.to_ron() {
+            Ok(text) => files.push((format!("{name}.bundle.ron"), text.into_bytes())),
+            Err(e) => {
+                return Err(Failure::one(
+                    Diagnostic::error(
+                        Code::Internal,
+                        format!("internal error: the bundle could not be written as RON: {e}"),
+                    ),
+                    sources,
+                ));
+            }
+        }
     }
     Ok(Output {
         name: name.to_string(),

@@ -176,22 +176,22 @@ pub fn reflect(
                     name: input.name.clone(),
                     semantic,
                     location: *location,
-                    format: f.into(),
+                    format: f,
                 }),
                 None => {
                     // A matrix attribute: one vec input per column.
                     let cols = binding::location_count(&input.ty, None);
                     let col_format = match input.ty.chars().last() {
-                        Some('2') => "Float32x2",
-                        Some('3') => "Float32x3",
-                        _ => "Float32x4",
+                        Some('2') => bundle::VertexFormat::Float32x2,
+                        Some('3') => bundle::VertexFormat::Float32x3,
+                        _ => bundle::VertexFormat::Float32x4,
                     };
                     for c in 0..cols {
                         vertex_inputs.push(bundle::VertexInput {
                             name: format!("{}[{c}]", input.name),
                             semantic,
                             location: location + c,
-                            format: col_format.into(),
+                            format: col_format,
                         });
                     }
                 }

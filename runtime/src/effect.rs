@@ -62,6 +62,7 @@ impl Effect {
         let out = effectc_compiler::compile_effect(path, options).map_err(|f| Error::Compile {
             path: path.to_path_buf(),
             diagnostics: f.sources.render(&f.diagnostics, false),
+            json: f.sources.to_json(&f.diagnostics),
         })?;
         let file = |name: &str| {
             out.files

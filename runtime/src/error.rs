@@ -23,6 +23,13 @@ pub enum Error {
     },
     #[error("the GPU did not finish {doing} within {seconds} s")]
     Timeout { doing: String, seconds: u64 },
+    /// Errors wgpu raised outside any error scope (so not tied to one object), found when the
+    /// GPU was next waited for.
+    #[error("wgpu reported {} outside any error scope before {doing}: {}", count_errors(messages.len()), messages.join("; "))]
+    Uncaptured {
+        doing: String,
+        messages: Vec<String>,
+    },
 
     #[error("cannot read `{path}`: {message}")]
     Read { path: PathBuf, message: String },
@@ -34,8 +41,14 @@ pub enum Error {
     Write { path: PathBuf, message: String },
     #[error("`{path}` is not an effectc bundle: {message}")]
     BundleFormat { path: PathBuf, message: String },
+    /// `diagnostics` as rustc-like text; `json` the same as `effectc check --message-format
+    /// json` prints them (an array of objects with code, message, file, line and column).
     #[error("effect `{path}` does not compile:\n{diagnostics}")]
-    Compile { path: PathBuf, diagnostics: String },
+    Compile {
+        path: PathBuf,
+        diagnostics: String,
+        json: serde_json::Value,
+    },
     /// A compiled bundle where the effect had to be compiled with other options (`needs`, such
     /// as affine varyings): its shaders are fixed, so nothing was loaded.
     #[error(
@@ -115,6 +128,16 @@ pub enum Error {
 
 impl Error {
     /// Wraps the error with the name of the scene object it happened in.
+    /// The compiler's diagnostics behind this error, as JSON (see [`Error::Compile`]); an
+    /// empty array when it is no compile error.
+    pub fn diagnostics_json(&self) -> serde_json::Value {
+        match self {
+            Error::Compile { json, .. } => json.clone(),
+            Error::Object { source, .. } => source.diagnostics_json(),
+            _ => serde_json::Value::Array(Vec::new()),
+        }
+    }
+
     pub fn in_object(self, object: &str) -> Error {
         Error::Object {
             object: object.to_string(),
@@ -135,3 +158,12 @@ impl Error {
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// `1 error`, `3 errors`.
+fn count_errors(n: usize) -> String {
+    if n == 1 {
+        "1 error".into()
+    } else {
+        format!("{n} errors")
+    }
+}

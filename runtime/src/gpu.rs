@@ -120,9 +120,12 @@ impl Gpu {
         })?;
         let uncaptured = Arc::new(Mutex::new(Vec::new()));
         let sink = uncaptured.clone();
+        // Kept until the next wait reports them ([`Gpu::wait`]); a flood keeps its first few.
         device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
-            if let Ok(mut v) = sink.lock() {
-                v.push(e.to_string());
+            if let Ok(mut v) = sink.lock()
+                && v.len() < MAX_UNCAPTURED
+            {
+                v.push(error_text(&e));
             }
         }));
         let lost = Arc::new(Mutex::new(None));
@@ -181,10 +184,12 @@ impl Gpu {
         Ok(value)
     }
 
-    /// Waits for all submitted work, at most [`GPU_TIMEOUT`].
+    /// Waits for all submitted work, at most [`GPU_TIMEOUT`], and reports what wgpu raised
+    /// outside any error scope since the last wait.
     ///
     /// # Errors
-    /// The wait timed out or the device was lost.
+    /// The wait timed out, the device was lost, or wgpu raised errors outside a scope
+    /// ([`Error::Uncaptured`]).
     pub fn wait(&self, doing: &str) -> Result<()> {
         self.device
             .poll(wgpu::PollType::Wait {
@@ -200,7 +205,16 @@ impl Gpu {
                     message: other.to_string(),
                 },
             })?;
-        self.check_lost()
+        self.check_lost()?;
+        let messages = self.take_uncaptured();
+        if messages.is_empty() {
+            Ok(())
+        } else {
+            Err(Error::Uncaptured {
+                doing: doing.into(),
+                messages,
+            })
+        }
     }
 
     fn check_lost(&self) -> Result<()> {
@@ -214,7 +228,7 @@ impl Gpu {
         Ok(())
     }
 
-    /// Errors wgpu raised outside any scope since the last call (normally none).
+    /// Errors wgpu raised outside any scope since the last call or wait (normally none).
     pub fn take_uncaptured(&self) -> Vec<String> {
         self.uncaptured
             .lock()
@@ -222,6 +236,9 @@ impl Gpu {
             .unwrap_or_default()
     }
 }
+
+/// Uncaptured errors kept between two waits.
+const MAX_UNCAPTURED: usize = 16;
 
 /// wgpu's error with its chain of causes, which is where the useful part usually is.
 fn error_text(e: &wgpu::Error) -> String {

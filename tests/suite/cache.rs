@@ -198,11 +198,21 @@ fn an_output_that_holds_the_bytes_is_kept_with_a_new_time() {
     assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
 }
 
-/// Not a test on its own: the body of the child processes of the concurrency test, which run
-/// this test binary with `EFFECTC_CHILD_ARGS` set. Without it, it does nothing.
+/// The body of the concurrency test's child processes, which run this test binary with
+/// `EFFECTC_CHILD_ARGS` set: they run effectc with those arguments and exit with its code.
+/// Run on its own (without the variable) it checks what each child does once: the compile
+/// the children race, alone, writes every bundle and succeeds.
 #[test]
 fn child_process_runs_effectc() {
     let Some(args) = std::env::var_os("EFFECTC_CHILD_ARGS") else {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let (code, err) = compile_into(dir.path(), &["--force"]);
+        assert_eq!(code, 0, "{err}");
+        let bundles = outputs(dir.path())
+            .iter()
+            .filter(|(name, _)| name.ends_with(".bundle.ron"))
+            .count();
+        assert_eq!(bundles, library().len(), "{err}");
         return;
     };
     let args: Vec<String> = args

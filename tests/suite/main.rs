@@ -9,6 +9,7 @@ mod architecture;
 mod bad;
 mod browser;
 mod cache;
+mod cli;
 mod common;
 mod confine;
 mod effects;

@@ -180,9 +180,9 @@ proptest! {
             prop_assert_eq!(b.sampler_state.anisotropy, t.anisotropy);
             prop_assert_eq!(b.mipmaps, t.mipmaps);
         }
-        let text = out.bundle.to_ron();
+        let text = out.bundle.to_ron().expect("RON");
         let back = effectc_compiler::Bundle::from_ron(&text).expect("the bundle parses");
         prop_assert_eq!(&back, &out.bundle);
-        prop_assert_eq!(back.to_ron(), text);
+        prop_assert_eq!(back.to_ron().expect("RON"), text);
     }
 }

@@ -489,3 +489,84 @@ fn runtime_limits_name_themselves() {
         "{err}"
     );
 }
+
+#[test]
+fn wgpu_errors_outside_a_scope_are_reported_at_the_next_wait() {
+    let Some(gpu) = crate::render::gpu() else {
+        return;
+    };
+    // A write past a buffer's end outside any error scope: wgpu's uncaptured-error handler
+    // gets it; the next wait reports it (and only once).
+    let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("too small"),
+        size: 16,
+        usage: wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    gpu.queue.write_buffer(&buffer, 64, &[0u8; 16]);
+    let err = gpu
+        .wait("the test's write")
+        .expect_err("an uncaptured error");
+    let text = err.to_string();
+    assert!(
+        text.contains("outside any error scope before the test's write"),
+        "{text}"
+    );
+    assert!(gpu.wait("the next wait").is_ok(), "reported once");
+}
+
+#[test]
+fn meshes_with_indices_past_their_vertices_are_refused_not_drawn() {
+    let mut mesh = Mesh {
+        positions: vec![Vec3::ZERO, Vec3::X, Vec3::Y],
+        normals: None,
+        texcoords: Some(vec![glam::Vec2::ZERO; 3]),
+        texcoords1: None,
+        tangents: None,
+        indices: vec![0, 1, 7],
+    };
+    // Computing normals and tangents leaves the bad triangle out instead of panicking.
+    mesh.compute_normals();
+    mesh.compute_tangents();
+    let err = mesh.validate().expect_err("index 7 of 3 vertices");
+    assert!(
+        err.to_string()
+            .contains("index 2 is 7, past its 3 vertices"),
+        "{err}"
+    );
+    assert!(effectc_runtime::mesh::vertex_streams(&mesh).is_err());
+    mesh.indices = vec![0, 1, 2];
+    mesh.texcoords = Some(vec![glam::Vec2::ZERO; 2]);
+    let err = mesh
+        .validate()
+        .expect_err("two coordinates for three vertices");
+    assert!(
+        err.to_string().contains("2 texcoords for its 3 vertices"),
+        "{err}"
+    );
+    if let Some(gpu) = crate::render::gpu() {
+        let upload = effectc_runtime::render::GpuMesh::upload(gpu, &mesh, "bad mesh");
+        assert!(upload.is_err());
+    }
+}
+
+#[test]
+fn vertex_formats_are_typed_in_bundles() {
+    use effectc_compiler::bundle::{Bundle, VertexFormat};
+    let out = effectc_compiler::compile_effect(
+        &crate::common::at_root().join("effects/texture.ron"),
+        &Default::default(),
+    )
+    .unwrap_or_else(|f| panic!("{:?}", f.diagnostics));
+    let formats: Vec<VertexFormat> = out.bundle.vertex_inputs.iter().map(|v| v.format).collect();
+    assert!(formats.contains(&VertexFormat::Float32x3), "{formats:?}");
+    // The file spells it as before, and a name that is no format fails when the bundle loads.
+    let text = out.bundle.to_ron().expect("RON");
+    assert!(text.contains("format: \"Float32x3\""), "{text}");
+    let broken = text.replace("format: \"Float32x3\"", "format: \"Float33\"");
+    let err = Bundle::from_ron(&broken).expect_err("no such format");
+    assert!(
+        err.to_string().contains("`Float33` is no vertex format"),
+        "{err}"
+    );
+}

@@ -71,7 +71,7 @@ fn comparable(mut b: Bundle, like: &Bundle) -> String {
         s.entry_point.clear();
     }
     b.clip_depth = like.clip_depth;
-    b.to_ron()
+    b.to_ron().expect("RON")
 }
 
 #[test]

@@ -468,9 +468,52 @@ impl Mesh {
 
     /// Computes per-vertex normals as the area-weighted mean of the faces around each vertex.
     /// A vertex whose faces are all degenerate gets +z rather than a zero or NaN normal.
+    /// Whether a triangle's indices are all vertices of the mesh.
+    fn in_range(&self, t: &[u32]) -> bool {
+        t.iter().all(|i| (*i as usize) < self.positions.len())
+    }
+
+    /// Checks what the public fields allow to be inconsistent: whole triangles, every index a
+    /// vertex, and every attribute one value per vertex. Uploads and exports call it, so a mesh
+    /// built by hand fails with a message instead of drawing garbage.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming the first problem.
+    pub fn validate(&self) -> Result<()> {
+        let n = self.positions.len();
+        let invalid = |message: String| Err(Error::Invalid { message });
+        if !self.indices.len().is_multiple_of(3) {
+            return invalid(format!(
+                "a mesh has {} indices, not a whole number of triangles",
+                self.indices.len()
+            ));
+        }
+        if let Some((at, i)) = self
+            .indices
+            .iter()
+            .enumerate()
+            .find(|(_, i)| **i as usize >= n)
+        {
+            return invalid(format!("a mesh's index {at} is {i}, past its {n} vertices"));
+        }
+        let lengths = [
+            ("normals", self.normals.as_ref().map(Vec::len)),
+            ("texcoords", self.texcoords.as_ref().map(Vec::len)),
+            ("texcoords1", self.texcoords1.as_ref().map(Vec::len)),
+            ("tangents", self.tangents.as_ref().map(Vec::len)),
+        ];
+        for (name, len) in lengths {
+            if let Some(len) = len.filter(|l| *l != n) {
+                return invalid(format!("a mesh has {len} {name} for its {n} vertices"));
+            }
+        }
+        Ok(())
+    }
+
     pub fn compute_normals(&mut self) {
         let mut n = vec![Vec3::ZERO; self.positions.len()];
-        for t in self.indices.chunks_exact(3) {
+        // A triangle with an index past the vertices is left out ([`Mesh::validate`] names it).
+        for t in self.indices.chunks_exact(3).filter(|t| self.in_range(t)) {
             let [a, b, c] = [t[0], t[1], t[2]].map(|i| self.positions[i as usize]);
             let face = (b - a).cross(c - a); // length = twice the area
             if face.is_finite() {
@@ -489,9 +532,13 @@ impl Mesh {
         let (Some(normals), Some(uvs)) = (&self.normals, &self.texcoords) else {
             return;
         };
-        let mut tan = vec![Vec3::ZERO; self.positions.len()];
-        let mut bit = vec![Vec3::ZERO; self.positions.len()];
-        for t in self.indices.chunks_exact(3) {
+        let n = self.positions.len();
+        if normals.len() != n || uvs.len() != n {
+            return;
+        }
+        let mut tan = vec![Vec3::ZERO; n];
+        let mut bit = vec![Vec3::ZERO; n];
+        for t in self.indices.chunks_exact(3).filter(|t| self.in_range(t)) {
             let [i0, i1, i2] = [t[0], t[1], t[2]].map(|i| i as usize);
             let (e1, e2) = (
                 self.positions[i1] - self.positions[i0],

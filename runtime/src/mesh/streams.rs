@@ -7,6 +7,7 @@ use effectc_compiler::effect::AttributeSemantic;
 use glam::{Vec2, Vec4};
 
 use super::Mesh;
+use crate::error::Result;
 
 /// Vertex attributes are uploaded as four floats each, one buffer per attribute; a pipeline
 /// reads as many components as the shader declares.
@@ -28,10 +29,17 @@ pub fn input_semantic(
     })
 }
 
+/// One attribute's values, four floats per vertex.
+pub type Stream = (AttributeSemantic, Vec<Vec4>);
+
 /// A mesh as the GPU reads it: one stream of four floats per vertex for every attribute
 /// semantic a shader may read (normals and tangents computed where the mesh lacks them; GL's
 /// current colour, secondary colour and fog coordinate where it has none), and its indices.
-pub fn vertex_streams(mesh: &Mesh) -> (Vec<(AttributeSemantic, Vec<Vec4>)>, Vec<u32>) {
+///
+/// # Errors
+/// The mesh is inconsistent ([`Mesh::validate`]).
+pub fn vertex_streams(mesh: &Mesh) -> Result<(Vec<Stream>, Vec<u32>)> {
+    mesh.validate()?;
     let mut mesh = mesh.clone();
     if mesh.normals.is_none() {
         mesh.compute_normals();
@@ -82,5 +90,5 @@ pub fn vertex_streams(mesh: &Mesh) -> (Vec<(AttributeSemantic, Vec<Vec4>)>, Vec<
     // GL's initial current secondary colour and fog coordinate.
     streams.push((AttributeSemantic::SecondaryColor, vec![Vec4::W; n]));
     streams.push((AttributeSemantic::FogCoord, vec![Vec4::ZERO; n]));
-    (streams, mesh.indices)
+    Ok((streams, mesh.indices))
 }

@@ -30,10 +30,11 @@ impl GpuMesh {
     /// Uploads a mesh, computing normals and tangents it lacks.
     ///
     /// # Errors
-    /// wgpu rejected a buffer (out of memory).
+    /// The mesh is inconsistent ([`Mesh::validate`]: an index past its vertices, attributes of
+    /// other lengths), or wgpu rejected a buffer (out of memory).
     pub fn upload(gpu: &Gpu, mesh: &Mesh, label: &str) -> Result<GpuMesh> {
         use wgpu::util::DeviceExt as _;
-        let (streams, indices) = vertex_streams(mesh);
+        let (streams, indices) = vertex_streams(mesh)?;
         gpu.scoped(label, "the mesh buffers", || {
             let streams = streams
                 .into_iter()

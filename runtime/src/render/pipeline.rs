@@ -124,11 +124,12 @@ impl Pipeline {
                     message: "has no semantic, so no mesh attribute can feed it (give it one under `attributes` in the effect file)".into(),
                 });
             };
-            let format = match input.format.as_str() {
-                "Float32" => wgpu::VertexFormat::Float32,
-                "Float32x2" => wgpu::VertexFormat::Float32x2,
-                "Float32x3" => wgpu::VertexFormat::Float32x3,
-                "Float32x4" => wgpu::VertexFormat::Float32x4,
+            use effectc_compiler::bundle::VertexFormat as F;
+            let format = match input.format {
+                F::Float32 => wgpu::VertexFormat::Float32,
+                F::Float32x2 => wgpu::VertexFormat::Float32x2,
+                F::Float32x3 => wgpu::VertexFormat::Float32x3,
+                F::Float32x4 => wgpu::VertexFormat::Float32x4,
                 other => {
                     return Err(Error::VertexInput {
                         effect: name,

@@ -78,10 +78,20 @@ pub struct LoadReport {
     /// Distinct samplers made from the effects' sampler states.
     pub samplers: usize,
     /// Objects left out of a lenient load, with why.
-    pub failed: Vec<(String, String)>,
+    pub failed: Vec<LeftOut>,
     /// The rendered textures the scene has, each a pass of its own (`ball cube map 6 × 256²`);
     /// a frame draws those it needs ([`Scene::passes_drawn`]).
     pub passes: Vec<String>,
+}
+
+/// An object a lenient load left out.
+#[derive(Clone, Debug)]
+pub struct LeftOut {
+    pub object: String,
+    /// Why, as one message (a compile error's diagnostics rendered in it).
+    pub message: String,
+    /// A compile error's diagnostics as JSON ([`Error::diagnostics_json`]); empty otherwise.
+    pub diagnostics: serde_json::Value,
 }
 
 impl LoadReport {
@@ -157,7 +167,11 @@ impl Scene {
                 }
                 // The device itself failing is never one object's problem.
                 Err(e @ (Error::DeviceLost { .. } | Error::Timeout { .. })) => return Err(e),
-                Err(e) if options.lenient => failed.push((o.name.clone(), e.to_string())),
+                Err(e) if options.lenient => failed.push(LeftOut {
+                    object: o.name.clone(),
+                    message: e.to_string(),
+                    diagnostics: e.diagnostics_json(),
+                }),
                 Err(e) => return Err(e.in_object(&o.name)),
             }
         }

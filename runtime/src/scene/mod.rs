@@ -30,7 +30,7 @@ pub use file::{
     Motion, Object, Output, Rendered, SceneFile, Skybox, TextureSource, Transform,
 };
 #[cfg(feature = "gpu")]
-pub use load::{LoadReport, Options};
+pub use load::{LeftOut, LoadReport, Options};
 #[cfg(feature = "gpu")]
 pub use loaded::Scene;
 pub(crate) use objects::implied_features;

@@ -467,7 +467,7 @@ impl Plan<'_> {
             return Ok(m.clone());
         }
         let mesh = o.build_mesh(&self.folder.dir)?;
-        let (streams, indices) = crate::mesh::vertex_streams(&mesh);
+        let (streams, indices) = crate::mesh::vertex_streams(&mesh)?;
         let streams = streams
             .into_iter()
             .map(|(s, data)| (s, self.chunk(bytemuck::cast_slice(&data))))

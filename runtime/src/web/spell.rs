@@ -101,7 +101,7 @@ pub fn pipeline(
                 "stepMode": "vertex",
                 "attributes": [{
                     // wgpu's `Float32x3` is WebGPU's `float32x3`.
-                    "format": input.format.to_lowercase(),
+                    "format": input.format.name().to_lowercase(),
                     "offset": 0,
                     "shaderLocation": input.location,
                 }],

@@ -1,0 +1,204 @@
+//! The command line's conventions: `--version` names the naga and wgpu it is built against,
+//! and shell completions are generated.
+
+use crate::common::{at_root, effectc};
+
+/// The version of a package in Cargo.lock.
+fn locked(name: &str) -> String {
+    let lock = std::fs::read_to_string(at_root().join("Cargo.lock")).expect("Cargo.lock");
+    let at = lock
+        .find(&format!("name = \"{name}\"\nversion = \""))
+        .unwrap_or_else(|| panic!("{name} in Cargo.lock"));
+    let rest = &lock[at..];
+    let v = rest.lines().nth(1).expect("a version line");
+    v.trim_start_matches("version = \"")
+        .trim_end_matches('"')
+        .to_string()
+}
+
+#[test]
+fn version_names_the_naga_and_wgpu_it_is_built_against() {
+    let (code, out, _) = effectc(&["--version"]);
+    assert_eq!(code, 0);
+    let expected = format!(
+        "effectc {} (naga {}, wgpu {})",
+        locked("effectc"),
+        locked("naga"),
+        locked("wgpu")
+    );
+    assert_eq!(out.trim(), expected);
+}
+
+#[test]
+fn completions_are_generated_for_each_shell() {
+    for (shell, marker) in [
+        ("bash", "_effectc()"),
+        ("zsh", "#compdef effectc"),
+        ("fish", "complete -c effectc"),
+        ("powershell", "Register-ArgumentCompleter"),
+        ("elvish", "edit:completion:arg-completer[effectc]"),
+    ] {
+        let (code, out, err) = effectc(&["completions", shell]);
+        assert_eq!(code, 0, "{shell}: {err}");
+        assert!(
+            out.contains(marker),
+            "{shell}: {}",
+            &out[..out.len().min(300)]
+        );
+        for sub in ["compile", "render", "accuracy", "completions"] {
+            assert!(out.contains(sub), "{shell} completes `{sub}`");
+        }
+    }
+    let (code, _, _) = effectc(&["completions", "tcsh"]);
+    assert_eq!(code, 2, "an unknown shell is a usage error");
+}
+
+/// A scene whose one object's effect does not compile: `texture.ron` with its fragment stage
+/// calling a function that does not exist.
+fn scene_with_a_broken_effect(dir: &std::path::Path) -> std::path::PathBuf {
+    for f in ["texture.ron", "texture.vert", "texture.frag"] {
+        std::fs::copy(at_root().join("effects").join(f), dir.join(f)).expect("copy");
+    }
+    let frag = std::fs::read_to_string(dir.join("texture.frag")).expect("frag");
+    std::fs::write(
+        dir.join("texture.frag"),
+        frag.replace("texture(", "textur("),
+    )
+    .expect("write");
+    let scene = std::fs::read_to_string(at_root().join("effects/scenes/texture.ron"))
+        .expect("scene")
+        .replace("\"../texture.ron\"", "\"texture.ron\"");
+    let path = dir.join("broken.ron");
+    std::fs::write(&path, scene).expect("write");
+    path
+}
+
+/// The one JSON value a command printed on stdout (nothing else there).
+fn only_json(out: &str) -> serde_json::Value {
+    assert_eq!(out.trim().lines().count(), 1, "one line of JSON: {out}");
+    serde_json::from_str(out.trim()).unwrap_or_else(|e| panic!("{e}: {out}"))
+}
+
+#[test]
+fn render_and_accuracy_honour_message_format_json() {
+    if crate::render::gpu().is_none() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("temp dir");
+    let scene = scene_with_a_broken_effect(dir.path());
+    let png = dir.path().join("frame.png").display().to_string();
+    let s = scene.display().to_string();
+    // Lenient: the frame is written without the object, which is listed with the compiler's
+    // diagnostics as objects, not as rendered text; exit 1 so that CI notices.
+    let (code, out, err) = effectc(&["render", &s, "-o", &png, "--message-format", "json"]);
+    assert_eq!(code, 1, "{err}");
+    let v = only_json(&out);
+    assert_eq!(v["command"], "render");
+    let left = &v["left_out"][0];
+    assert_eq!(left["object"], "cube");
+    let d = &left["diagnostics"][0];
+    assert!(
+        d["code"].as_str().is_some_and(|c| c.starts_with('E')),
+        "{v}"
+    );
+    assert!(d["labels"][0]["line"].as_u64().is_some(), "{v}");
+    assert!(err.is_empty(), "nothing on stderr in JSON mode: {err}");
+    // Strict: no frame, and the error with the same diagnostics.
+    let (code, out, _) = effectc(&[
+        "render",
+        &s,
+        "-o",
+        &png,
+        "--strict",
+        "--message-format",
+        "json",
+    ]);
+    assert_eq!(code, 1);
+    let v = only_json(&out);
+    assert!(
+        v["error"]
+            .as_str()
+            .is_some_and(|e| e.contains("does not compile")),
+        "{v}"
+    );
+    assert_eq!(v["diagnostics"][0]["code"], d["code"]);
+    // The ladder: its rows, frontier and recommendation.
+    let out_dir = dir.path().join("ladder").display().to_string();
+    let texture = at_root()
+        .join("effects/scenes/texture.ron")
+        .display()
+        .to_string();
+    let (code, out, err) = effectc(&[
+        "accuracy",
+        &texture,
+        "-o",
+        &out_dir,
+        "--frames",
+        "1",
+        "--samples",
+        "2",
+        "--message-format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v = only_json(&out);
+    let rows = v["rows"].as_array().expect("rows");
+    assert!(rows.iter().any(|r| r["setting"] == "ewa8"), "{v}");
+    let recommended = v["recommended"].as_str().expect("a recommendation");
+    assert!(rows.iter().any(|r| r["setting"] == recommended));
+    assert!(v["pareto"].as_array().is_some_and(|p| !p.is_empty()));
+}
+
+#[test]
+fn cargo_install_gives_a_working_effectc() {
+    // Into a temporary root; a debug build in the suite's own target folder (cargo holds its
+    // lock only while it builds, not while the tests run), so it reuses what the suite built.
+    let root = tempfile::tempdir().expect("temp dir");
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map_or_else(|| at_root().join("target"), std::path::PathBuf::from);
+    let status = std::process::Command::new(cargo)
+        .args([
+            "install", "--quiet", "--debug", "--locked", "--path", "cli", "--root",
+        ])
+        .arg(root.path())
+        .env("CARGO_TARGET_DIR", &target)
+        .current_dir(at_root())
+        .status()
+        .expect("cargo runs");
+    assert!(
+        status.success(),
+        "cargo install --path cli failed: {status}"
+    );
+    let exe = root
+        .path()
+        .join("bin")
+        .join(format!("effectc{}", std::env::consts::EXE_SUFFIX));
+    let run = |args: &[&str]| {
+        std::process::Command::new(&exe)
+            .args(args)
+            .current_dir(at_root())
+            .output()
+            .expect("the installed effectc runs")
+    };
+    let version = run(&["--version"]);
+    assert!(version.status.success());
+    assert!(String::from_utf8_lossy(&version.stdout).contains("(naga "));
+    let check = run(&["check", "effects/texture.ron", "effects/skybox.ron"]);
+    assert!(
+        check.status.success(),
+        "{}",
+        String::from_utf8_lossy(&check.stderr)
+    );
+    // The playground command carries its page inside the binary.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let page = run(&[
+        "playground",
+        "-o",
+        &dir.path().display().to_string(),
+        "--wasm",
+        "/nonexistent",
+    ]);
+    let text = String::from_utf8_lossy(&page.stderr);
+    assert!(!text.contains("panicked"), "{text}");
+}
