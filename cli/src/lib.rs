@@ -9,6 +9,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 
 mod playground;
 mod render;
+mod watch;
 use effectc_compiler::{self as compiler, Diagnostic, Options, Output, Sources, Stage, Targets};
 
 /// `0.1.0 (naga 30.0.2, wgpu 30.0.2)`: the releases it is built against (`concat!` takes
@@ -133,6 +134,10 @@ enum Command {
     /// Write the playground: edit an effect's GLSL in the browser, see its diagnostics, WGSL and
     /// frame (build the compiler for wasm first: `bash playground/build.sh`).
     Playground(playground::PlaygroundArgs),
+    /// Compile, then compile again whenever a file the effects read changes (their stages and
+    /// includes too), keeping the last good outputs; with --render, draw the scene's frame
+    /// after each good round. Runs until stopped (Ctrl-C).
+    Watch(watch::WatchArgs),
     /// Print a completion script for a shell (`effectc completions bash > /etc/bash_completion.d/effectc`).
     Completions {
         /// bash, zsh, fish, elvish or powershell.
@@ -207,10 +212,15 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
     };
     let access = compiler::confine::Access::allowing_outside(cli.allow_outside);
     let json = reporter.json;
-    // The scene commands print their own JSON object (with any compile diagnostics in it).
+    // The scene commands print their own JSON object (with any compile diagnostics in it); the
+    // watch prints as it goes, for people.
     if matches!(
         cli.command,
-        Command::Render(_) | Command::Accuracy(_) | Command::Web(_) | Command::Completions { .. }
+        Command::Render(_)
+            | Command::Accuracy(_)
+            | Command::Web(_)
+            | Command::Watch(_)
+            | Command::Completions { .. }
     ) {
         reporter.json = false;
     }
@@ -221,6 +231,7 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
         }
         Command::Web(args) => render::run_web(&args, cli.allow_outside, json, out, reporter.err),
         Command::Playground(args) => playground::run(&args, out, reporter.err),
+        Command::Watch(args) => watch::run(&args, cli.allow_outside, out, &mut reporter),
         Command::Completions { shell } => {
             use clap::CommandFactory as _;
             clap_complete::generate(shell, &mut Cli::command(), "effectc", out);

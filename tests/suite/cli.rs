@@ -202,3 +202,135 @@ fn cargo_install_gives_a_working_effectc() {
     let text = String::from_utf8_lossy(&page.stderr);
     assert!(!text.contains("panicked"), "{text}");
 }
+
+/// The body of the watch test's child process (this test binary run with
+/// `EFFECTC_WATCH_ARGS`): `effectc watch` with the process's own stdout, which the test reads
+/// line by line. Run on its own it checks that a watch with nothing to watch is a usage error.
+#[test]
+fn watch_child_process() {
+    let Some(args) = std::env::var_os("EFFECTC_WATCH_ARGS") else {
+        let (code, _, err) = effectc(&["watch"]);
+        assert_eq!(code, 2, "{err}");
+        return;
+    };
+    let mut all = vec!["effectc".to_string()];
+    all.extend(args.to_string_lossy().split('\u{1f}').map(String::from));
+    let code = effectc::run(all, &mut std::io::stdout(), &mut std::io::stderr(), false);
+    std::process::exit(i32::from(code));
+}
+
+#[test]
+fn watch_survives_a_broken_edit_and_recompiles_on_the_fix() {
+    use std::io::BufRead as _;
+    let Some(_) = crate::render::gpu() else {
+        return;
+    };
+    let dir = tempfile::tempdir().expect("temp dir");
+    let d = dir.path();
+    std::fs::copy(
+        at_root().join("effects/texture.vert"),
+        d.join("texture.vert"),
+    )
+    .expect("copy");
+    std::fs::copy(at_root().join("effects/texture.ron"), d.join("texture.ron")).expect("copy");
+    // The fragment stage reads an include, which the watch must follow too.
+    let good = "#version 150\n#include \"tint.glsl\"\nin vec2 uv;\nuniform sampler2D diffuseMap;\nout vec4 fragColor;\nvoid main()\n{\n    fragColor = tint(texture(diffuseMap, uv));\n}\n";
+    std::fs::write(d.join("texture.frag"), good).expect("frag");
+    std::fs::write(d.join("tint.glsl"), "vec4 tint(vec4 c) { return c; }\n").expect("include");
+    let scene = std::fs::read_to_string(at_root().join("effects/scenes/texture.ron"))
+        .expect("scene")
+        .replace("\"../texture.ron\"", "\"texture.ron\"");
+    std::fs::write(d.join("scene.ron"), scene).expect("scene");
+    let (out, frame) = (d.join("out"), d.join("frame.png"));
+    let args = [
+        "watch".to_string(),
+        d.join("texture.ron").display().to_string(),
+        "-o".into(),
+        out.display().to_string(),
+        "--render".into(),
+        d.join("scene.ron").display().to_string(),
+        "--frame".into(),
+        frame.display().to_string(),
+    ];
+    let mut child = std::process::Command::new(std::env::current_exe().expect("test binary"))
+        .args([
+            "--exact",
+            "cli::watch_child_process",
+            "--test-threads=1",
+            "--nocapture",
+            "-q",
+        ])
+        .env("EFFECTC_WATCH_ARGS", args.join("\u{1f}"))
+        .current_dir(at_root())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let (tx, rx) = std::sync::mpsc::channel();
+    let stdout = child.stdout.take().expect("stdout");
+    std::thread::spawn(move || {
+        for line in std::io::BufReader::new(stdout)
+            .lines()
+            .map_while(Result::ok)
+        {
+            if line.starts_with("round ") && tx.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    let stderr = child.stderr.take().expect("stderr");
+    let errors = std::thread::spawn(move || {
+        let mut text = String::new();
+        let _ = std::io::Read::read_to_string(&mut std::io::BufReader::new(stderr), &mut text);
+        text
+    });
+    let next = |what: &str| {
+        rx.recv_timeout(std::time::Duration::from_secs(90))
+            .unwrap_or_else(|_| panic!("no round line after {what}"))
+    };
+    let wgsl = || std::fs::read(out.join("texture.frag.wgsl")).expect("the WGSL");
+    let first = next("starting");
+    assert!(
+        first.contains("1 compiled") && first.contains("rendered"),
+        "{first}"
+    );
+    let (wgsl_good, frame_good) = (wgsl(), std::fs::read(&frame).expect("the frame"));
+    // A broken edit: the round fails, the outputs and the frame stay, the watch goes on.
+    std::fs::write(
+        d.join("texture.frag"),
+        good.replace("texture(diffuseMap", "textur(diffuseMap"),
+    )
+    .expect("break");
+    let broken = next("the broken edit");
+    assert!(
+        broken.contains("1 failed") && broken.contains("last good outputs kept"),
+        "{broken}"
+    );
+    assert_eq!(wgsl(), wgsl_good);
+    assert_eq!(std::fs::read(&frame).expect("the frame"), frame_good);
+    // The fix restores what was compiled last (the cache knows it: nothing to compile), and
+    // the frame is drawn again; then an edit of the include compiles the effect again.
+    std::fs::write(d.join("texture.frag"), good).expect("fix");
+    let fixed = next("the fix");
+    assert!(
+        fixed.contains("0 failed") && fixed.contains("rendered"),
+        "{fixed}"
+    );
+    assert_eq!(wgsl(), wgsl_good, "the fixed stage is the first one again");
+    std::fs::write(
+        d.join("tint.glsl"),
+        "vec4 tint(vec4 c) { return c * vec4(1.0, 0.2, 0.2, 1.0); }\n",
+    )
+    .expect("include");
+    let tinted = next("the include's edit");
+    assert!(
+        tinted.contains("1 compiled") && tinted.contains("rendered"),
+        "{tinted}"
+    );
+    assert_ne!(wgsl(), wgsl_good);
+    assert_ne!(std::fs::read(&frame).expect("the frame"), frame_good);
+    let _ = child.kill();
+    let _ = child.wait();
+    let errors = errors.join().unwrap_or_default();
+    assert!(errors.contains("Unknown function 'textur'"), "{errors}");
+}
