@@ -300,31 +300,43 @@ fn compile_one(
     }
 }
 
+/// The compiler options `compile`, `check` and `watch` share. A compile that `writes` reads
+/// its WGSL back only with --verify (`check` always does).
+///
+/// # Errors
+/// `--target` names no target.
+fn compile_options(
+    args: &CompileArgs,
+    access: &compiler::confine::Access,
+    writes: bool,
+) -> Result<Options, String> {
+    Ok(Options {
+        targets: Targets::parse(&args.target)?,
+        features: args.features.clone(),
+        deny_warnings: args.deny_warnings,
+        access: access.clone(),
+        strict_uniformity: args.strict_uniformity,
+        read_back: if !writes || args.verify {
+            compiler::ReadBack::Always
+        } else {
+            compiler::ReadBack::WhenDeep
+        },
+        ..Options::default()
+    })
+}
+
 fn compile_all(
     args: &CompileArgs,
     output: Option<&Path>,
     access: &compiler::confine::Access,
     reporter: &mut Reporter,
 ) -> u8 {
-    let targets = match Targets::parse(&args.target) {
-        Ok(t) => t,
+    let options = match compile_options(args, access, output.is_some()) {
+        Ok(o) => o,
         Err(e) => {
             let _ = writeln!(reporter.err, "error: {e}");
             return 2;
         }
-    };
-    let options = Options {
-        targets,
-        features: args.features.clone(),
-        deny_warnings: args.deny_warnings,
-        access: access.clone(),
-        strict_uniformity: args.strict_uniformity,
-        read_back: if output.is_none() || args.verify {
-            compiler::ReadBack::Always
-        } else {
-            compiler::ReadBack::WhenDeep
-        },
-        ..Options::default()
     };
     let durability = if args.sync {
         compiler::bundle::Durability::Synced

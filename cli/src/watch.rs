@@ -16,7 +16,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use effectc_compiler::{self as compiler, Options, Targets};
+use effectc_compiler::{self as compiler, Options};
 use effectc_runtime::{Backend, Gpu, Scene, scene};
 use notify::{EventKind, RecursiveMode, Watcher as _};
 
@@ -49,25 +49,12 @@ pub fn run(
     reporter: &mut Reporter,
 ) -> u8 {
     let access = compiler::confine::Access::allowing_outside(allow_outside);
-    let targets = match Targets::parse(&args.compile.target) {
-        Ok(t) => t,
+    let options = match crate::compile_options(&args.compile, &access, true) {
+        Ok(o) => o,
         Err(e) => {
             let _ = writeln!(reporter.err, "error: {e}");
             return 2;
         }
-    };
-    let options = Options {
-        targets,
-        features: args.compile.features.clone(),
-        deny_warnings: args.compile.deny_warnings,
-        access,
-        strict_uniformity: args.compile.strict_uniformity,
-        read_back: if args.compile.verify {
-            compiler::ReadBack::Always
-        } else {
-            compiler::ReadBack::WhenDeep
-        },
-        ..Options::default()
     };
     let (tx, rx) = std::sync::mpsc::channel();
     let mut watcher = match notify::recommended_watcher(tx) {
