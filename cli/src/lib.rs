@@ -338,45 +338,13 @@ fn compile_all(
             return 2;
         }
     };
-    let durability = if args.sync {
-        compiler::bundle::Durability::Synced
-    } else {
-        compiler::bundle::Durability::Atomic
-    };
     let mut failed = 0;
     let mut unchanged = 0;
     for path in &args.paths {
-        if let Some(dir) = output
-            && !args.force
-            && compiler::cache::is_fresh(dir, path, &options)
-        {
-            unchanged += 1;
-            continue;
-        }
-        match compile_one(path, args.stage.map(to_stage), &options) {
-            Ok(out) => {
-                reporter.report(&out.warnings, &out.sources);
-                let mut files = out.files.clone();
-                // Effects with warnings are compiled again each time, so the warnings show.
-                if out.warnings.is_empty() {
-                    files.push(compiler::cache::manifest(path, &options, &out));
-                }
-                if let Some(dir) = output
-                    && let Err(e) = compiler::bundle::write_atomically(dir, &files, durability)
-                {
-                    let _ = writeln!(
-                        reporter.err,
-                        "error: cannot write the outputs of `{}` to `{}`: {e}",
-                        path.display(),
-                        dir.display()
-                    );
-                    failed += 1;
-                }
-            }
-            Err(f) => {
-                reporter.report(&f.diagnostics, &f.sources);
-                failed += 1;
-            }
+        match compile_input(path, args, output, &options, reporter) {
+            Compiled::Unchanged => unchanged += 1,
+            Compiled::Done { .. } => {}
+            Compiled::Failed => failed += 1,
         }
     }
     if !reporter.json && args.paths.len() > 1 {
@@ -398,6 +366,66 @@ fn compile_all(
         );
     }
     u8::from(failed > 0)
+}
+
+/// What compiling one input did.
+enum Compiled {
+    /// The output folder's cache says its inputs did not change: not compiled again.
+    Unchanged,
+    /// Compiled (and written, with an output folder); the files it read.
+    Done { read: Vec<PathBuf> },
+    /// It did not compile, or its outputs could not be written: nothing was written.
+    Failed,
+}
+
+/// Compiles one input as `compile` does, into `output` (or only checks, without one): skipped
+/// where the cache says nothing changed (unless --force), its warnings and errors reported,
+/// its outputs and cache entry written together.
+fn compile_input(
+    path: &Path,
+    args: &CompileArgs,
+    output: Option<&Path>,
+    options: &Options,
+    reporter: &mut Reporter,
+) -> Compiled {
+    if let Some(dir) = output
+        && !args.force
+        && compiler::cache::is_fresh(dir, path, options)
+    {
+        return Compiled::Unchanged;
+    }
+    let out = match compile_one(path, args.stage.map(to_stage), options) {
+        Ok(out) => out,
+        Err(f) => {
+            reporter.report(&f.diagnostics, &f.sources);
+            return Compiled::Failed;
+        }
+    };
+    reporter.report(&out.warnings, &out.sources);
+    let mut files = out.files.clone();
+    // Effects with warnings are compiled again each time, so the warnings show.
+    if out.warnings.is_empty() {
+        files.push(compiler::cache::manifest(path, options, &out));
+    }
+    let durability = if args.sync {
+        compiler::bundle::Durability::Synced
+    } else {
+        compiler::bundle::Durability::Atomic
+    };
+    if let Some(dir) = output
+        && let Err(e) = compiler::bundle::write_atomically(dir, &files, durability)
+    {
+        let _ = writeln!(
+            reporter.err,
+            "error: cannot write the outputs of `{}` to `{}`: {e}",
+            path.display(),
+            dir.display()
+        );
+        return Compiled::Failed;
+    }
+    Compiled::Done {
+        read: out.read.into_iter().map(|(p, _)| p).collect(),
+    }
 }
 
 /// `effectc explain`: one code's class and meaning, or the whole table.

@@ -211,8 +211,8 @@ fn finish(
 }
 
 fn render(args: &RenderArgs, allow_outside: bool) -> effectc_runtime::Result<Outcome> {
+    let file = scene::SceneFile::read(&args.scene)?;
     if args.reference {
-        let file = scene::SceneFile::read(&args.scene)?;
         let options = effectc_runtime::reference::Options {
             samples: args.samples,
             width: args.width,
@@ -250,10 +250,9 @@ fn render(args: &RenderArgs, allow_outside: bool) -> effectc_runtime::Result<Out
         });
     }
     let (width, height) = if k > 1 {
-        let out = scene::SceneFile::read(&args.scene)?.output;
         (
-            Some(args.width.unwrap_or(out.width) * k),
-            Some(args.height.unwrap_or(out.height) * k),
+            Some(args.width.unwrap_or(file.output.width) * k),
+            Some(args.height.unwrap_or(file.output.height) * k),
         )
     } else {
         (args.width, args.height)
@@ -276,7 +275,7 @@ fn render(args: &RenderArgs, allow_outside: bool) -> effectc_runtime::Result<Out
             ),
         });
     }
-    let mut scene = Scene::load(&gpu, &args.scene, &options)?;
+    let mut scene = Scene::from_file(&gpu, file, &args.scene, &options)?;
     let mut frames = Vec::new();
     let mut drawn = Vec::new();
     for i in 0..args.frames {

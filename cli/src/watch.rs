@@ -191,37 +191,14 @@ fn compile_round(
         failed: 0,
         rendered: None,
     };
-    let durability = compiler::bundle::Durability::Atomic;
     for path in &args.compile.paths {
-        if !args.compile.force && compiler::cache::is_fresh(&args.output, path, options) {
-            round.unchanged += 1;
-            continue;
-        }
-        match crate::compile_one(path, args.compile.stage.map(crate::to_stage), options) {
-            Ok(o) => {
-                reporter.report(&o.warnings, &o.sources);
-                read.extend(o.read.iter().map(|(p, _)| p.clone()));
-                let mut files = o.files.clone();
-                if o.warnings.is_empty() {
-                    files.push(compiler::cache::manifest(path, options, &o));
-                }
-                match compiler::bundle::write_atomically(&args.output, &files, durability) {
-                    Ok(()) => round.compiled += 1,
-                    Err(e) => {
-                        let _ = writeln!(
-                            reporter.err,
-                            "error: cannot write the outputs of `{}` to `{}`: {e}",
-                            path.display(),
-                            args.output.display()
-                        );
-                        round.failed += 1;
-                    }
-                }
+        match crate::compile_input(path, &args.compile, Some(&args.output), options, reporter) {
+            crate::Compiled::Unchanged => round.unchanged += 1,
+            crate::Compiled::Done { read: r } => {
+                read.extend(r);
+                round.compiled += 1;
             }
-            Err(f) => {
-                reporter.report(&f.diagnostics, &f.sources);
-                round.failed += 1;
-            }
+            crate::Compiled::Failed => round.failed += 1,
         }
     }
     round
@@ -235,21 +212,18 @@ fn render(
     gpu: &mut Option<Gpu>,
     read: &mut Vec<PathBuf>,
 ) -> Result<String, String> {
-    if gpu.is_none() {
-        *gpu = Some(Gpu::new(Backend::Auto).map_err(|e| e.to_string())?);
-    }
-    let Some(gpu) = gpu.as_ref() else {
-        return Err("no GPU".into());
+    let gpu = match gpu {
+        Some(g) => g,
+        None => gpu.insert(Gpu::new(Backend::Auto).map_err(|e| e.to_string())?),
     };
     let options = scene::Options {
         allow_outside,
         ..Default::default()
     };
-    if let Ok(file) = scene::SceneFile::read(scene_path) {
-        let dir = folder_of(scene_path).unwrap_or_default();
-        read.extend(file.objects.iter().map(|o| dir.join(&o.effect)));
-    }
-    let mut scene = Scene::load(gpu, scene_path, &options).map_err(|e| e.to_string())?;
+    let file = scene::SceneFile::read(scene_path).map_err(|e| e.to_string())?;
+    let dir = folder_of(scene_path).unwrap_or_default();
+    read.extend(file.objects.iter().map(|o| dir.join(&o.effect)));
+    let mut scene = Scene::from_file(gpu, file, scene_path, &options).map_err(|e| e.to_string())?;
     let f = scene.render(gpu).map_err(|e| e.to_string())?;
     f.save_png(frame).map_err(|e| e.to_string())?;
     Ok(frame.display().to_string())

@@ -280,7 +280,6 @@ fn first_math_call(module: &Module, name: &str) -> Option<std::ops::Range<usize>
     None
 }
 
-/// naga's validator with every check, as WebGPU's capabilities allow.
 /// naga's validation with effectc's capabilities, its error as one sentence.
 pub(crate) fn validate_plain(module: &Module) -> Result<ModuleInfo, String> {
     validator()
@@ -288,6 +287,7 @@ pub(crate) fn validate_plain(module: &Module) -> Result<ModuleInfo, String> {
         .map_err(|e| error_chain(e.as_inner()))
 }
 
+/// naga's validator with every check, as WebGPU's capabilities allow.
 pub fn validate(
     module: &Module,
     printed: Option<&Printed>,

@@ -159,27 +159,6 @@ impl VertexFormat {
             VertexFormat::Uint32x4 => "Uint32x4",
         }
     }
-
-    /// Components per vertex, 1 to 4.
-    pub fn components(self) -> u32 {
-        match self {
-            VertexFormat::Float32 | VertexFormat::Sint32 | VertexFormat::Uint32 => 1,
-            VertexFormat::Float32x2 | VertexFormat::Sint32x2 | VertexFormat::Uint32x2 => 2,
-            VertexFormat::Float32x3 | VertexFormat::Sint32x3 | VertexFormat::Uint32x3 => 3,
-            _ => 4,
-        }
-    }
-
-    /// Whether the components are floats (what meshes hold).
-    pub fn is_float(self) -> bool {
-        matches!(
-            self,
-            VertexFormat::Float32
-                | VertexFormat::Float32x2
-                | VertexFormat::Float32x3
-                | VertexFormat::Float32x4
-        )
-    }
 }
 
 impl std::fmt::Display for VertexFormat {

@@ -684,13 +684,17 @@ pub fn pareto(rows: &[Row]) -> Vec<usize> {
         .collect()
 }
 
-/// The setting to pick: the cheapest of those within 10 % of the best error (FLIP mean).
-pub fn recommend(rows: &[Row]) -> Option<usize> {
-    let best = rows
-        .iter()
+/// The smallest finite FLIP mean of the ladder.
+fn best_error(rows: &[Row]) -> f64 {
+    rows.iter()
         .map(|r| r.flip_mean)
         .filter(|f| f.is_finite())
-        .fold(f64::INFINITY, f64::min);
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The setting to pick: the cheapest of those within 10 % of the best error (FLIP mean).
+pub fn recommend(rows: &[Row]) -> Option<usize> {
+    let best = best_error(rows);
     (0..rows.len())
         .filter(|&i| rows[i].flip_mean <= best * 1.1)
         .min_by(|&a, &b| rows[a].frame_ms.total_cmp(&rows[b].frame_ms))
@@ -730,10 +734,7 @@ pub fn same_frames(rows: &[Row]) -> String {
 
 /// The one-line recommendation `effectc accuracy` prints.
 pub fn recommendation(rows: &[Row]) -> String {
-    let best = rows
-        .iter()
-        .map(|r| r.flip_mean)
-        .fold(f64::INFINITY, f64::min);
+    let best = best_error(rows);
     match recommend(rows) {
         Some(i) => format!(
             "recommended: {} (FLIP {:.5}, within 10 % of the best {best:.5}; {:.2}× the cheapest setting's time)",

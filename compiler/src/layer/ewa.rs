@@ -105,20 +105,15 @@ pub fn apply(
         )]
     };
     let chosen = chosen_textures(&module, pick);
-    let mut sites: Vec<(Site, u32)> = Vec::new();
-    let functions = module.functions.iter().map(|(h, f)| (Some(h), f));
-    let entries = module.entry_points.iter().map(|e| (None, &e.function));
-    for (i, (handle, f)) in functions.chain(entries).enumerate() {
+    // Each lookup: (its function's index among the module's functions, then its entry points;
+    // the expression; the probes).
+    let mut sites: Vec<(usize, naga::Handle<naga::Expression>, u32)> = Vec::new();
+    let functions = module.functions.iter().map(|(_, f)| f);
+    let entries = module.entry_points.iter().map(|e| &e.function);
+    for (i, f) in functions.chain(entries).enumerate() {
         for (h, e) in f.expressions.iter() {
             if let Some(n) = implicit_lookup(e, f, &chosen) {
-                sites.push((
-                    Site {
-                        function: i,
-                        is_entry: handle.is_none(),
-                        expression: h,
-                    },
-                    n,
-                ));
+                sites.push((i, h, n));
             }
         }
     }
@@ -127,7 +122,7 @@ pub fn apply(
     }
     // The functions, each once, first in the module: naga validates a call only to a function
     // before the caller.
-    let wanted: BTreeSet<u32> = sites.iter().map(|(_, n)| *n).collect();
+    let wanted: BTreeSet<u32> = sites.iter().map(|(_, _, n)| *n).collect();
     let mut prefix = PREFIX.to_string();
     while module
         .functions
@@ -162,26 +157,17 @@ pub fn apply(
     for e in &mut module.entry_points {
         renumber_calls(&mut e.function, &new_handle);
     }
-    for (site, n) in sites {
+    for (function, expression, n) in sites {
         let callee = by_probes[&n];
-        let f = if site.is_entry {
-            let index = site.function - moved.len();
-            &mut module.entry_points[index].function
-        } else {
-            &mut module.functions[moved[site.function]]
+        let f = match moved.get(function) {
+            Some(h) => &mut module.functions[*h],
+            None => &mut module.entry_points[function - moved.len()].function,
         };
-        call_instead(f, site.expression, callee);
+        call_instead(f, expression, callee);
     }
     let info = crate::backend::validate_plain(&module)
         .map_err(|e| internal(format!("the stage does not validate with it: {e}")))?;
     Ok((module, info))
-}
-
-/// Where a lookup is: the function's index among the module's functions then its entry points.
-struct Site {
-    function: usize,
-    is_entry: bool,
-    expression: naga::Handle<naga::Expression>,
 }
 
 /// The chosen `texture_2d<f32>` globals → probes.

@@ -510,6 +510,19 @@ impl Mesh {
         Ok(())
     }
 
+    /// The mesh with normals and tangents computed where it lacks them: what the GPU's
+    /// streams and the reference's triangles are made from.
+    pub fn completed(&self) -> Mesh {
+        let mut mesh = self.clone();
+        if mesh.normals.is_none() {
+            mesh.compute_normals();
+        }
+        if mesh.tangents.is_none() {
+            mesh.compute_tangents();
+        }
+        mesh
+    }
+
     pub fn compute_normals(&mut self) {
         let mut n = vec![Vec3::ZERO; self.positions.len()];
         // A triangle with an index past the vertices is left out ([`Mesh::validate`] names it).

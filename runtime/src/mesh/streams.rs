@@ -40,13 +40,7 @@ pub type Stream = (AttributeSemantic, Vec<Vec4>);
 /// The mesh is inconsistent ([`Mesh::validate`]).
 pub fn vertex_streams(mesh: &Mesh) -> Result<(Vec<Stream>, Vec<u32>)> {
     mesh.validate()?;
-    let mut mesh = mesh.clone();
-    if mesh.normals.is_none() {
-        mesh.compute_normals();
-    }
-    if mesh.tangents.is_none() {
-        mesh.compute_tangents();
-    }
+    let mesh = mesh.completed();
     let mut streams = Vec::new();
     streams.push((
         AttributeSemantic::Position,

@@ -166,8 +166,8 @@ struct Prepared {
     /// The texture on the effect's first unit; none for a traced map.
     image: Option<usize>,
     wrap: (WrapMode, WrapMode),
-    /// The mesh's triangles, where the scene evaluates at vertices (GL's texgen, a per-vertex
-    /// reflection): rays meet them instead of the ideal shape.
+    /// The mesh's triangles, which rays meet instead of the ideal shape (always, unless the
+    /// reference renders the ideal shapes; OBJ meshes always).
     triangles: Option<triangles::Triangles>,
 }
 

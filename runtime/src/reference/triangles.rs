@@ -1,9 +1,9 @@
 //! Ray intersections with a mesh's own triangles, in model space and f64, through a bounding
-//! volume hierarchy. The reference traces the triangles of an object whose scene evaluates at
-//! vertices what would otherwise be evaluated per pixel (GL's texgen, which is per vertex, and
-//! an effect's per-vertex reflection): those values are then interpolated over the triangles the
-//! GPU draws, as the rasterizer does (barycentrics on the triangle itself are the
-//! perspective-correct interpolation), rather than evaluated exactly on the ideal shape.
+//! volume hierarchy: the triangles the GPU draws, which the reference traces unless it renders
+//! the ideal shapes. What the mesh gives or the effect evaluates at vertices (normals,
+//! coordinates, GL's texgen, a per-vertex reflection) is interpolated over them as the
+//! rasterizer does (barycentrics on the triangle itself are the perspective-correct
+//! interpolation).
 //!
 //! Consumes a [`Mesh`]; produces [`Hit`]s with the interpolated normal, coordinates, tangent
 //! and per-vertex value.
@@ -42,13 +42,7 @@ impl Triangles {
     /// vertex's (position, unit normal) in model space to the value interpolated.
     pub(super) fn new(mesh: &Mesh, per_vertex: Option<&dyn Fn(DVec3, DVec3) -> DVec3>) -> Self {
         // Normals and tangents made where the mesh lacks them, as the GPU's streams are.
-        let mut mesh = mesh.clone();
-        if mesh.normals.is_none() {
-            mesh.compute_normals();
-        }
-        if mesh.tangents.is_none() {
-            mesh.compute_tangents();
-        }
+        let mesh = mesh.completed();
         let positions: Vec<DVec3> = mesh.positions.iter().map(|p| p.as_dvec3()).collect();
         let n = positions.len();
         let normals: Vec<DVec3> = match &mesh.normals {
@@ -87,7 +81,7 @@ impl Triangles {
         };
         let mut order: Vec<usize> = (0..tris.len()).collect();
         let centroid = |t: &[usize; 3], p: &[DVec3]| (p[t[0]] + p[t[1]] + p[t[2]]) / 3.0;
-        // Breadth of the build: (node index, range of `order`).
+        // Nodes still to split, depth first: (node index, range of `order`).
         built.nodes.push(built.bounds(&tris, &order));
         let mut pending = vec![(0usize, 0usize, order.len())];
         while let Some((node, start, end)) = pending.pop() {
