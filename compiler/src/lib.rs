@@ -31,6 +31,7 @@ mod load;
 pub mod numeric;
 pub mod plan;
 mod reflect;
+pub mod sampling;
 pub mod spirv;
 pub mod uniformity;
 

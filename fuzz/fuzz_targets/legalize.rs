@@ -1,4 +1,4 @@
-//! The GLSL legalizer: preprocess, parse, analyze, plan and rewrite any text as a vertex and a
+//! The GLSL legalizer: preprocess, parse, analyze, link (the plan) and rewrite any text as a vertex and a
 //! fragment stage; errors are fine, panics and hangs are findings.
 #![no_main]
 
@@ -31,7 +31,7 @@ fn legalize(text: &str) {
         let Ok(parsed) = parse::parse(input, &[], &mut sources, Some(&root)) else { continue };
         let Ok(info) = analyze::analyze(&parsed, stage) else { continue };
         let mut diags = Vec::new();
-        let plan = plan::plan(None, &[&info], &BTreeSet::new(), &mut diags);
+        let plan = plan::link(None, &[&info], &BTreeSet::new(), &mut diags);
         let _ = rewrite::rewrite(parsed, &info, &plan);
     }
 }

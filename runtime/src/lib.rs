@@ -29,7 +29,7 @@ pub mod mesh;
 pub mod reference;
 #[cfg(feature = "gpu")]
 pub mod render;
-pub mod sampling;
+pub use effectc_compiler::sampling;
 pub mod scene;
 pub mod texture;
 pub mod uniforms;

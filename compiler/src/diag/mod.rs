@@ -136,6 +136,12 @@ impl Sources {
         self.files.len() - 1
     }
 
+    /// Every file's display name, in the order they were added (for a stage file or an
+    /// include, its path).
+    pub fn names(&self) -> impl Iterator<Item = &str> {
+        self.files.iter().map(|(n, _)| n.as_str())
+    }
+
     pub fn name(&self, id: FileId) -> &str {
         self.files.get(id).map_or("<unknown>", |(n, _)| n.as_str())
     }

@@ -1,10 +1,11 @@
 //! Sampler states as WebGPU samples them: a bundle's [`SamplerState`] with GL's rules applied
 //! where WebGPU differs (no mipmap filter means the base level only: a level-of-detail clamp of
-//! 0). The runtime makes wgpu samplers from it, the web export WebGPU descriptors.
+//! 0). The runtime makes wgpu samplers from it, the web export WebGPU descriptors, effectc-build
+//! generated `wgpu::SamplerDescriptor` constants.
 //!
 //! Consumes [`SamplerState`]s; produces [`Sampling`]s.
 
-use effectc_compiler::effect::{CompareFunction, MagFilter, MinFilter, SamplerState, WrapMode};
+use crate::effect::{CompareFunction, MagFilter, MinFilter, SamplerState, WrapMode};
 
 /// How one sampler samples, in WebGPU's terms.
 #[derive(Clone, Copy, Debug, PartialEq)]
