@@ -137,12 +137,21 @@ pub fn link(
             }
         }
     }
-    // Only structs the block needs are copied between stages.
-    let needed: BTreeSet<String> = plan
+    // Only structs the block needs are copied between stages: its members' types, and the
+    // struct types of their fields, nested to any depth.
+    let mut needed: BTreeSet<String> = plan
         .block
         .iter()
         .filter_map(|u| u.struct_name.clone())
         .collect();
+    let mut pending: Vec<String> = needed.iter().cloned().collect();
+    while let Some(name) = pending.pop() {
+        for (ty, _) in plan.struct_fields.get(&name).into_iter().flatten() {
+            if plan.struct_fields.contains_key(ty) && needed.insert(ty.clone()) {
+                pending.push(ty.clone());
+            }
+        }
+    }
     plan.structs.retain(|k, _| needed.contains(k));
 
     // Vertex inputs: explicit locations first, the rest in declaration order.

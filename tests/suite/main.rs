@@ -8,6 +8,7 @@ mod accuracy;
 mod architecture;
 mod bad;
 mod browser;
+mod buildrs;
 mod cache;
 mod cli;
 mod common;

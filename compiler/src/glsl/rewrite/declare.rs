@@ -14,11 +14,11 @@ pub(super) fn emit_block(
     if plan.block.is_empty() {
         return;
     }
-    // Struct types the other stage declared and this one does not.
-    for (name, text) in &plan.structs {
-        if !structs_defined.contains(name) {
-            items.push(Item::Text(text.clone(), span.clone()));
-        }
+    // Struct types the other stage declared and this one does not, each after the structs its
+    // fields use.
+    let mut done = structs_defined.clone();
+    for name in plan.structs.keys() {
+        define_struct(name, plan, &mut done, items, &span, 0);
     }
     let mut text = format!(
         "layout(std140, set = {UNIFORM_GROUP}, binding = {UNIFORM_BINDING}) uniform {BLOCK_NAME} {{\n"
@@ -47,6 +47,30 @@ pub(super) fn emit_block(
     }
     text.push_str("};");
     items.push(Item::Text(text, span));
+}
+
+/// Defines a struct the other stage declared, after the structs of its fields.
+fn define_struct(
+    name: &str,
+    plan: &Plan,
+    done: &mut BTreeSet<String>,
+    items: &mut Vec<Item>,
+    span: &Option<Span>,
+    depth: usize,
+) {
+    // Struct nesting is bounded by the parser's limits; the depth guard keeps a cycle (which
+    // GLSL cannot express) from recursing.
+    if depth > 64 || !done.insert(name.to_string()) {
+        return;
+    }
+    for (ty, _) in plan.struct_fields.get(name).into_iter().flatten() {
+        if plan.structs.contains_key(ty) {
+            define_struct(ty, plan, done, items, span, depth + 1);
+        }
+    }
+    if let Some(text) = plan.structs.get(name) {
+        items.push(Item::Text(text.clone(), span.clone()));
+    }
 }
 
 /// A `uniform`/`in`/`out` declaration list at global scope; returns its replacement text.
