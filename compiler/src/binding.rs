@@ -70,6 +70,42 @@ pub fn packing(ty: &str, array: Option<u32>) -> Option<Packing> {
     }
 }
 
+/// The storage twin of a struct the block cannot hold as declared ([`crate::plan::Plan::twins`]).
+pub fn twin_name(user_struct: &str) -> String {
+    format!("effectc_std140_{user_struct}")
+}
+
+/// The structs of `needed` that need a storage twin ([`crate::plan::Plan::twins`]), with their
+/// twins' names: those with a field WebGPU cannot store as declared, and those holding such a
+/// struct, to any depth.
+pub fn twins<'a>(
+    needed: impl Iterator<Item = &'a String> + Clone,
+    struct_fields: &BTreeMap<String, Vec<(String, Option<u32>)>>,
+) -> BTreeMap<String, String> {
+    let mut twins = BTreeMap::new();
+    loop {
+        let before = twins.len();
+        for name in needed.clone() {
+            let needs = struct_fields
+                .get(name)
+                .into_iter()
+                .flatten()
+                .any(|(ty, array)| packing(ty, *array).is_some() || twins.contains_key(ty));
+            if needs && !twins.contains_key(name) {
+                twins.insert(name.clone(), twin_name(name));
+            }
+        }
+        if twins.len() == before {
+            return twins;
+        }
+    }
+}
+
+/// The function that unpacks a storage twin into the user's struct.
+pub fn unpack_name(user_struct: &str) -> String {
+    format!("effectc_unpack_{user_struct}")
+}
+
 /// The type a uniform has inside the block.
 pub fn stored_type(ty: &str, array: Option<u32>) -> String {
     match packing(ty, array) {

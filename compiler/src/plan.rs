@@ -30,6 +30,11 @@ pub struct Plan {
     pub structs: BTreeMap<String, String>,
     /// Fields of every struct the stages define, for std140 layout.
     pub struct_fields: BTreeMap<String, Vec<(String, Option<u32>)>>,
+    /// The names of those fields, in the same order.
+    pub struct_field_names: BTreeMap<String, Vec<String>>,
+    /// Block structs WebGPU cannot store as declared → the storage twin the block holds instead
+    /// ([`crate::binding::twins`]); a stage reads a private copy of the user's type.
+    pub twins: BTreeMap<String, String>,
     /// Varying name → first location.
     pub varyings: BTreeMap<String, u32>,
     /// Vertex input name → first location.
@@ -125,6 +130,9 @@ pub fn link(
         for (name, fields) in &s.struct_fields {
             plan.struct_fields.insert(name.clone(), fields.clone());
         }
+        for (name, names) in &s.struct_field_names {
+            plan.struct_field_names.insert(name.clone(), names.clone());
+        }
         for (name, text) in &s.structs {
             match plan.structs.get(name) {
                 Some(existing) if existing != text => diags.push(Diagnostic::error(
@@ -153,6 +161,7 @@ pub fn link(
         }
     }
     plan.structs.retain(|k, _| needed.contains(k));
+    plan.twins = crate::binding::twins(plan.structs.keys(), &plan.struct_fields);
 
     // Vertex inputs: explicit locations first, the rest in declaration order.
     if let Some(v) = vertex {

@@ -443,6 +443,7 @@ fn uniform_layout(
         flatten(
             module,
             &layouter,
+            plan,
             m.ty,
             m.offset,
             name,
@@ -465,6 +466,7 @@ fn uniform_layout(
 fn flatten(
     module: &Module,
     layouter: &naga::proc::Layouter,
+    plan: &Plan,
     ty: naga::Handle<naga::Type>,
     offset: u32,
     name: String,
@@ -479,19 +481,34 @@ fn flatten(
     }
     match &module.types[ty].inner {
         TypeInner::Struct { members, .. } => {
-            for m in members {
+            // A storage twin's fields are listed as the user's struct declares them (`bool`,
+            // not the `uint` that holds it; `float w[2]`, with the 16-byte stride of its
+            // elements).
+            let type_name = module.types[ty].name.as_deref();
+            let declared = plan
+                .twins
+                .iter()
+                .find(|(_, twin)| Some(twin.as_str()) == type_name)
+                .and_then(|(user, _)| plan.struct_fields.get(user))
+                .filter(|fields| fields.len() == members.len());
+            for (i, m) in members.iter().enumerate() {
                 let field = m.name.clone().unwrap_or_default();
                 // std140 padding the legalizer put into the struct (see `glsl::layout`).
                 if crate::glsl::layout::is_padding(&field) {
                     continue;
                 }
+                let declared_ty = declared
+                    .and_then(|f| f.get(i))
+                    .map(|(ty, _)| ty.clone())
+                    .filter(|ty| !plan.struct_fields.contains_key(ty));
                 flatten(
                     module,
                     layouter,
+                    plan,
                     m.ty,
                     offset + m.offset,
                     format!("{name}.{field}"),
-                    None,
+                    declared_ty,
                     None,
                     None,
                     out,
@@ -508,6 +525,7 @@ fn flatten(
                 flatten(
                     module,
                     layouter,
+                    plan,
                     *base,
                     offset + i * stride,
                     format!("{name}[{i}]"),

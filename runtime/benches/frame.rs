@@ -1,9 +1,13 @@
 //! Frame time and time to first frame on whatever adapter wgpu finds (lavapipe without a GPU).
 //!
 //! - `frame/SCENE`: one warm frame of each demo scene (render + readback).
-//! - `overhead/runtime` vs `overhead/hand-written`: the texture scene through the runtime, and
-//!   the same frame drawn by a minimal wgpu program written by hand (same WGSL, same texels,
-//!   one interleaved vertex buffer); the frames are checked to be identical first.
+//! - overhead: the texture scene through the runtime, and the same frame drawn by a wgpu
+//!   program written by hand (`frame/hand_written.rs`: same WGSL, same texels, one interleaved
+//!   vertex buffer), the frames checked to agree up to one level first; measured interleaved
+//!   (printed) for one cube, a hundred cubes of one pipeline, and one cube with GPU timestamps
+//!   on both sides, then by criterion (`overhead/runtime`, `overhead/hand-written`). The
+//!   hand-written program also prices each piece of work beyond the frame itself (error
+//!   scopes, views made per frame, pass timestamps) against itself without it.
 //! - `first_frame/skybox`, `first_frame/showcase`: open a device, load the scene (compile its
 //!   effects, build pipelines, make textures and meshes) and render its first frame, with
 //!   Mesa's shader cache off; `first_frame/library` does the same for one scene holding every
@@ -17,11 +21,15 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
+use std::hint::black_box;
+use std::time::Instant;
+
 use criterion::{Criterion, criterion_group, criterion_main};
-use effectc_runtime::mesh::MeshSource;
-use effectc_runtime::texture::{Procedural, Texture};
-use effectc_runtime::{Backend, Effect, Gpu, Scene, scene};
-use wgpu::util::DeviceExt as _;
+use effectc_runtime::{Backend, Gpu, Scene, scene};
+
+#[path = "frame/hand_written.rs"]
+mod hand_written;
+use hand_written::{Extras, HandWritten, Setup};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
@@ -53,315 +61,186 @@ fn frames(c: &mut Criterion) {
     group.finish();
 }
 
-/// The texture scene, written against wgpu directly.
-struct HandWritten {
-    pipeline: wgpu::RenderPipeline,
-    vertices: wgpu::Buffer,
-    indices: wgpu::Buffer,
-    index_count: u32,
-    uniforms: wgpu::Buffer,
-    groups: [wgpu::BindGroup; 2],
-    color: wgpu::Texture,
-    depth: wgpu::Texture,
-    readback: wgpu::Buffer,
+/// Runs `a` and `b` alternately, `n` times each, and returns their median times: A B A B …,
+/// so that the machine's drift (larger here than the differences measured) falls on both.
+fn interleaved(n: usize, mut a: impl FnMut(), mut b: impl FnMut()) -> (Duration, Duration) {
+    let (mut ta, mut tb) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    for _ in 0..n {
+        let t = Instant::now();
+        a();
+        ta.push(t.elapsed());
+        let t = Instant::now();
+        b();
+        tb.push(t.elapsed());
+    }
+    ta.sort();
+    tb.sort();
+    (ta[n / 2], tb[n / 2])
 }
 
-const SIZE: u32 = 256;
-
-impl HandWritten {
-    fn new(gpu: &Gpu) -> HandWritten {
-        let device = &gpu.device;
-        let effect = Effect::compile(&root().join("effects/texture.ron"), &[]).unwrap();
-        let module = |i: usize| {
-            device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: None,
-                source: wgpu::ShaderSource::Wgsl(effect.shaders[i].wgsl.as_str().into()),
+/// The texture scene with `count` cubes: one, as the demo scene has it, or a grid of them, all
+/// of one pipeline.
+fn texture_scene(count: usize) -> scene::SceneFile {
+    let mut file = scene::SceneFile::read(&root().join("effects/scenes/texture.ron")).unwrap();
+    if count > 1 {
+        let cube = file.objects[0].clone();
+        let side = (count as f32).sqrt().ceil() as usize;
+        let spacing = 2.4 / side as f32;
+        file.objects = (0..count)
+            .map(|i| {
+                let mut o = cube.clone();
+                o.name = format!("cube {i}");
+                let (x, z) = ((i % side) as f32, (i / side) as f32);
+                let centre = (side as f32 - 1.0) / 2.0;
+                o.transform.translation = ((x - centre) * spacing, 0.0, (z - centre) * spacing);
+                let s = spacing * 0.4;
+                o.transform.scale = (s, s, s);
+                o.transform.rotation = (0.0, 17.0 * i as f32, 0.0);
+                o
             })
-        };
-        let (vs, fs) = (module(0), module(1));
-        let mesh = MeshSource::Cube { size: 1.6 }
-            .build(Path::new("."))
-            .unwrap();
-        let uvs = mesh.texcoords.as_ref().unwrap();
-        let mut interleaved: Vec<f32> = Vec::new();
-        for (p, t) in mesh.positions.iter().zip(uvs) {
-            interleaved.extend([p.x, p.y, p.z, t.x, t.y]);
-        }
-        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: None,
-            contents: bytemuck::cast_slice(&interleaved),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: None,
-            contents: bytemuck::cast_slice(&mesh.indices),
-            usage: wgpu::BufferUsages::INDEX,
-        });
-        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
-            label: None,
-            size: 192,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let texels = Procedural::UvTest {
-            size: 256,
-            cells: 8,
-        }
-        .generate()
-        .unwrap()
-        .with_mipmaps();
-        let texture = Texture::upload(gpu, &texels, "uv").unwrap();
-        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
-            address_mode_u: wgpu::AddressMode::Repeat,
-            address_mode_v: wgpu::AddressMode::Repeat,
-            address_mode_w: wgpu::AddressMode::Repeat,
-            mag_filter: wgpu::FilterMode::Linear,
-            min_filter: wgpu::FilterMode::Linear,
-            mipmap_filter: wgpu::MipmapFilterMode::Linear,
-            lod_max_clamp: 32.0,
-            ..Default::default()
-        });
-        let all = wgpu::ShaderStages::VERTEX_FRAGMENT;
-        let layout0 = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: None,
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: all,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
-        let layout1 = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: None,
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: all,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: all,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-            ],
-        });
-        let groups = [
-            device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: None,
-                layout: &layout0,
-                entries: &[wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: uniforms.as_entire_binding(),
-                }],
-            }),
-            device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: None,
-                layout: &layout1,
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: wgpu::BindingResource::TextureView(&texture.view),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: wgpu::BindingResource::Sampler(&sampler),
-                    },
-                ],
-            }),
-        ];
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: None,
-            bind_group_layouts: &[Some(&layout0), Some(&layout1)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: None,
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &vs,
-                entry_point: Some("main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: 20,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x2],
-                })],
-            },
-            primitive: wgpu::PrimitiveState {
-                cull_mode: Some(wgpu::Face::Back),
-                ..Default::default()
-            },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: wgpu::TextureFormat::Depth32Float,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &fs,
-                entry_point: Some("main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::TextureFormat::Rgba8UnormSrgb.into())],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        let target = |format, usage| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: None,
-                size: wgpu::Extent3d {
-                    width: SIZE,
-                    height: SIZE,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
-        HandWritten {
-            pipeline,
-            vertices,
-            indices,
-            index_count: mesh.indices.len() as u32,
-            uniforms,
-            groups,
-            color: target(
-                wgpu::TextureFormat::Rgba8UnormSrgb,
-                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            ),
-            depth: target(
-                wgpu::TextureFormat::Depth32Float,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
-            ),
-            readback: device.create_buffer(&wgpu::BufferDescriptor {
-                label: None,
-                size: u64::from(SIZE * 4 * SIZE),
-                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            }),
-        }
+            .collect();
     }
+    file
+}
 
-    fn frame(&self, gpu: &Gpu) -> Vec<u8> {
-        let view =
-            glam::Mat4::look_at_rh(glam::vec3(2.2, 1.8, 2.6), glam::Vec3::ZERO, glam::Vec3::Y);
-        let proj = glam::Mat4::perspective_rh(60f32.to_radians(), 1.0, 0.1, 100.0);
-        let mut m = [0f32; 48];
-        m[..16].copy_from_slice(&glam::Mat4::IDENTITY.to_cols_array());
-        m[16..32].copy_from_slice(&view.to_cols_array());
-        m[32..].copy_from_slice(&proj.to_cols_array());
-        gpu.queue
-            .write_buffer(&self.uniforms, 0, bytemuck::cast_slice(&m));
-        let color = self.color.create_view(&Default::default());
-        let depth = self.depth.create_view(&Default::default());
-        let mut encoder = gpu.device.create_command_encoder(&Default::default());
-        {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: None,
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &color,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color {
-                            r: f64::from(0.02f32),
-                            g: f64::from(0.02f32),
-                            b: f64::from(0.03f32),
-                            a: 1.0,
-                        }),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &depth,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Discard,
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &self.groups[0], &[]);
-            pass.set_bind_group(1, &self.groups[1], &[]);
-            pass.set_vertex_buffer(0, self.vertices.slice(..));
-            pass.set_index_buffer(self.indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..self.index_count, 0, 0..1);
-        }
-        encoder.copy_texture_to_buffer(
-            self.color.as_image_copy(),
-            wgpu::TexelCopyBufferInfo {
-                buffer: &self.readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(SIZE * 4),
-                    rows_per_image: Some(SIZE),
-                },
-            },
-            wgpu::Extent3d {
-                width: SIZE,
-                height: SIZE,
-                depth_or_array_layers: 1,
-            },
-        );
-        gpu.queue.submit([encoder.finish()]);
-        let slice = self.readback.slice(..);
-        slice.map_async(wgpu::MapMode::Read, |_| {});
-        gpu.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .unwrap();
-        let pixels = slice.get_mapped_range().unwrap().to_vec();
-        self.readback.unmap();
-        pixels
+/// How many bytes of two frames differ, and by how many levels at most.
+fn difference(a: &[u8], b: &[u8]) -> (usize, u8) {
+    assert_eq!(a.len(), b.len(), "the two frames differ in size");
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| x.abs_diff(*y))
+        .filter(|d| *d > 0)
+        .fold((0, 0), |(n, m), d| (n + 1, m.max(d)))
+}
+
+/// The runtime's scene and the hand-written program of the same frame.
+fn pair(gpu: &Gpu, count: usize, extras: Extras) -> (Scene, HandWritten) {
+    let file = texture_scene(count);
+    let path = root().join("effects/scenes/texture.ron");
+    let mut s = Scene::from_file(gpu, file.clone(), &path, &Default::default()).unwrap();
+    if extras.timestamps {
+        assert!(s.time_gpu(gpu));
     }
+    let state = s.frame_state();
+    let setup = Setup {
+        effect: &root().join("effects/texture.ron"),
+        size: (s.target().width, s.target().height),
+        clear: [file.clear.0, file.clear.1, file.clear.2, file.clear.3].map(f64::from),
+        view: state.world_to_view,
+        projection: state.view_to_clip,
+        models: s.draws().iter().map(|d| d.model_to_world).collect(),
+    };
+    let hand = HandWritten::new(gpu, &setup, extras);
+    // Both draw the same frame: the same triangles through the same WGSL, up to one level of
+    // rounding where the two vertex layouts (four floats a stream, or interleaved) meet the
+    // driver's interpolation.
+    let (ours, theirs) = (s.render(gpu).unwrap().to_rgba8(), hand.frame(gpu));
+    let (bytes, levels) = difference(&ours, &theirs);
+    eprintln!(
+        "{count} object(s): the frames agree up to {levels} level(s) in {bytes} of {} bytes",
+        ours.len()
+    );
+    assert!(
+        levels <= 1,
+        "the two programs must draw the same frame (up to one level); {bytes} bytes differ, by up to {levels}"
+    );
+    (s, hand)
 }
 
 fn overhead(c: &mut Criterion) {
     let gpu = Gpu::new(Backend::Auto).unwrap();
-    let path = root().join("effects/scenes/texture.ron");
-    let mut s = Scene::load(&gpu, &path, &Default::default()).unwrap();
-    let hand = HandWritten::new(&gpu);
-    let (ours, theirs) = (s.render(&gpu).unwrap().to_rgba8(), hand.frame(&gpu));
-    assert!(ours == theirs, "the two programs must draw the same frame");
-    // Criterion measures one after the other, and this machine drifts between the two; the
-    // ratio is also taken from interleaved frames, A B A B …, median against median.
-    let (mut a, mut b) = (Vec::new(), Vec::new());
-    for _ in 0..400 {
-        let t = std::time::Instant::now();
-        std::hint::black_box(s.render(&gpu).unwrap());
-        a.push(t.elapsed());
-        let t = std::time::Instant::now();
-        std::hint::black_box(hand.frame(&gpu));
-        b.push(t.elapsed());
+    const N: usize = 400;
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    // The runtime against the hand-written program, the same work on both sides.
+    for (count, extras, what) in [
+        (1, Extras::default(), "1 object"),
+        (100, Extras::default(), "100 objects"),
+        (
+            1,
+            Extras {
+                timestamps: true,
+                ..Extras::default()
+            },
+            "1 object, GPU-timed",
+        ),
+    ] {
+        if extras.timestamps
+            && !gpu
+                .device
+                .features()
+                .contains(wgpu::Features::TIMESTAMP_QUERY)
+        {
+            continue;
+        }
+        let (mut s, hand) = pair(&gpu, count, extras);
+        let (a, b) = interleaved(
+            N,
+            || {
+                black_box(s.render(&gpu).unwrap());
+            },
+            || {
+                black_box(hand.frame(&gpu));
+            },
+        );
+        eprintln!(
+            "overhead, {what}, interleaved medians of {N} frames: runtime {:.3} ms, hand-written {:.3} ms, ratio {:.3}",
+            ms(a),
+            ms(b),
+            ms(a) / ms(b)
+        );
     }
-    a.sort();
-    b.sort();
-    eprintln!(
-        "overhead, interleaved medians of 400 frames: runtime {:?}, hand-written {:?}, ratio {:.3}",
-        a[200],
-        b[200],
-        a[200].as_secs_f64() / b[200].as_secs_f64()
-    );
+    // What each piece of work beyond the frame itself costs, priced on the hand-written
+    // program against itself without it.
+    let (_, plain) = pair(&gpu, 1, Extras::default());
+    for (what, extras) in [
+        (
+            "error scopes",
+            Extras {
+                error_scopes: true,
+                ..Extras::default()
+            },
+        ),
+        (
+            "views made per frame",
+            Extras {
+                views_per_frame: true,
+                ..Extras::default()
+            },
+        ),
+        (
+            "pass timestamps",
+            Extras {
+                timestamps: true,
+                ..Extras::default()
+            },
+        ),
+    ] {
+        if extras.timestamps
+            && !gpu
+                .device
+                .features()
+                .contains(wgpu::Features::TIMESTAMP_QUERY)
+        {
+            continue;
+        }
+        let (_, with) = pair(&gpu, 1, extras);
+        let (a, b) = interleaved(
+            N,
+            || {
+                black_box(with.frame(&gpu));
+            },
+            || {
+                black_box(plain.frame(&gpu));
+            },
+        );
+        eprintln!(
+            "cost of {what}, interleaved medians of {N} frames: with {:.3} ms, without {:.3} ms, ratio {:.3}",
+            ms(a),
+            ms(b),
+            ms(a) / ms(b)
+        );
+    }
+    let (mut s, hand) = pair(&gpu, 1, Extras::default());
     let mut group = c.benchmark_group("overhead");
     group
         .sample_size(50)

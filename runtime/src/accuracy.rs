@@ -570,6 +570,9 @@ pub fn run_with_progress(
         };
         let mut scene = Scene::from_file(gpu, s.file.clone(), path, &setting_options)
             .map_err(|e| setting_error(&s.name, e))?;
+        if !has_passes {
+            scene.time_gpu(gpu);
+        }
         // The first frame compiles the driver's shaders; it is not timed.
         let frame = scene.render(gpu).map_err(|e| setting_error(&s.name, e))?;
         let mut times = Vec::new();

@@ -18,7 +18,10 @@ pub struct Frame {
     pub width: u32,
     pub height: u32,
     pub pixels: Pixels,
-    /// Time the GPU spent in the render pass, where the adapter has timestamp queries.
+    /// Time the GPU spent in the render pass, where timing was asked for ([`Scene::time_gpu`])
+    /// and the adapter has timestamp queries.
+    ///
+    /// [`Scene::time_gpu`]: crate::Scene::time_gpu
     pub gpu_ms: Option<f64>,
 }
 

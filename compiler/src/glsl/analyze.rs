@@ -160,6 +160,8 @@ pub struct StageInfo {
     pub functions: BTreeSet<String>,
     /// Struct name → its non-sampler fields (type, array length), for std140 layout.
     pub struct_fields: BTreeMap<String, Vec<(String, Option<u32>)>>,
+    /// Struct name → the names of the fields `struct_fields` lists, in the same order.
+    pub struct_field_names: BTreeMap<String, Vec<String>>,
     /// Vulkan-GLSL textures and samplers declared apart (`uniform texture2D t;`).
     pub separate: Vec<SeparateDecl>,
     /// (texture, sampler) pairs that `sampler2D(t, s)`-style constructors join, in order.
@@ -185,6 +187,7 @@ impl StageInfo {
             frag_data: BTreeSet::new(),
             functions: BTreeSet::new(),
             struct_fields: BTreeMap::new(),
+            struct_field_names: BTreeMap::new(),
             separate: Vec::new(),
             pairs: Vec::new(),
             implicit: BTreeMap::new(),
@@ -426,6 +429,7 @@ pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnosti
                         info.structs
                             .insert(name.0.to_string(), struct_without_samplers(s));
                         let mut fields = Vec::new();
+                        let mut names = Vec::new();
                         for field in &s.fields {
                             if sampler_type(&field.ty.ty).is_some() {
                                 continue;
@@ -435,9 +439,11 @@ pub fn analyze(parsed: &Parsed, stage: Stage) -> Result<StageInfo, Vec<Diagnosti
                                     id.array_spec.clone().or(field.ty.array_specifier.clone());
                                 let n = array_len(&spec, parsed).ok().flatten();
                                 fields.push((show::type_non_array(&field.ty.ty), n));
+                                names.push(id.ident.0.to_string());
                             }
                         }
                         info.struct_fields.insert(name.0.to_string(), fields);
+                        info.struct_field_names.insert(name.0.to_string(), names);
                     }
                     if let Err(e) = analyze_list(parsed, stage, list, &shapes, &mut info) {
                         errors.push(e);

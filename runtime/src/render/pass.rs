@@ -5,6 +5,8 @@
 //! Consumes [`Attachments`], [`Draw`]s and the per-frame [`uniforms::Frame`]; produces a
 //! [`Frame`].
 
+use std::sync::Arc;
+
 use super::draw::Draw;
 use super::target::{Attachments, ColorFormat};
 use crate::Gpu;
@@ -28,12 +30,7 @@ pub fn render(
     let target = attachments.target;
     upload_uniforms(gpu, draws, frame_state);
     let frame = gpu.scoped("(frame)", "the frame", || {
-        let color_view = attachments.color.create_view(&Default::default());
-        let resolve_view = attachments
-            .resolve
-            .as_ref()
-            .map(|t| t.create_view(&Default::default()));
-        let depth_view = attachments.depth.create_view(&Default::default());
+        let views = &attachments.views;
         let mut encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -52,8 +49,8 @@ pub fn render(
             let mut pass = begin(
                 &mut encoder,
                 "effectc frame",
-                (&color_view, resolve_view.as_ref()),
-                &depth_view,
+                (&views.color, views.resolve.as_ref()),
+                &views.depth,
                 clear,
                 timestamps,
             );
@@ -144,20 +141,33 @@ fn begin<'e>(
     })
 }
 
-/// Records the draws, in order, into a render pass.
+/// Records the draws, in order, into a render pass. State the previous draw already set (its
+/// pipeline, its mesh's buffers) is not set again: a scene of many objects of one effect and
+/// one mesh binds only what differs, as a hand-written loop would.
 fn record(pass: &mut wgpu::RenderPass<'_>, draws: &[Draw]) {
+    let mut previous: Option<&Draw> = None;
     for d in draws.iter() {
-        pass.set_pipeline(&d.pipeline.pipeline);
+        let same_pipeline = previous.is_some_and(|p| Arc::ptr_eq(&p.pipeline, &d.pipeline));
+        let same_mesh = previous.is_some_and(|p| Arc::ptr_eq(&p.mesh, &d.mesh));
+        if !same_pipeline {
+            pass.set_pipeline(&d.pipeline.pipeline);
+        }
         for (g, group) in (0u32..).zip(&d.groups) {
             pass.set_bind_group(g, group, &[]);
         }
-        for (slot, semantic) in d.pipeline.inputs.iter().enumerate() {
-            if let Some(buf) = d.mesh.streams.get(semantic) {
-                pass.set_vertex_buffer(slot as u32, buf.slice(..));
+        // The vertex buffers follow the pipeline's inputs and the mesh's streams.
+        if !(same_pipeline && same_mesh) {
+            for (slot, semantic) in d.pipeline.inputs.iter().enumerate() {
+                if let Some(buf) = d.mesh.streams.get(semantic) {
+                    pass.set_vertex_buffer(slot as u32, buf.slice(..));
+                }
             }
         }
-        pass.set_index_buffer(d.mesh.index.slice(..), wgpu::IndexFormat::Uint32);
+        if !same_mesh {
+            pass.set_index_buffer(d.mesh.index.slice(..), wgpu::IndexFormat::Uint32);
+        }
         pass.draw_indexed(0..d.mesh.index_count, 0, 0..1);
+        previous = Some(d);
     }
 }
 

@@ -1,6 +1,7 @@
 //! The frame a draw goes into: its size, colour format and sample count ([`Target`]), and the
 //! offscreen attachments made for it once and kept between frames ([`Attachments`]: colour,
-//! MSAA resolve, depth, the readback buffer and the pass timestamps).
+//! MSAA resolve, depth and their views, the readback buffer, and the pass timestamps when the
+//! frame's GPU time is asked for).
 //!
 //! Consumes a [`Target`]; produces [`Attachments`] that the render pass draws into.
 
@@ -73,11 +74,20 @@ pub struct Attachments {
     pub(super) color: wgpu::Texture,
     /// The single-sampled texture an MSAA frame resolves into.
     pub(super) resolve: Option<wgpu::Texture>,
-    pub(super) depth: wgpu::Texture,
+    /// Views of colour, resolve and depth, made once: a frame makes nothing. (The depth texture
+    /// is kept alive by its view.)
+    pub(super) views: Views,
     pub(super) readback: wgpu::Buffer,
     /// Bytes per row of `readback`: a texture-to-buffer copy pads rows to 256 bytes.
     pub(super) padded_row: u32,
+    /// Made by [`Attachments::time_passes`]; a frame without them pays nothing for timing.
     pub(super) timestamps: Option<Timestamps>,
+}
+
+pub(super) struct Views {
+    pub(super) color: wgpu::TextureView,
+    pub(super) resolve: Option<wgpu::TextureView>,
+    pub(super) depth: wgpu::TextureView,
 }
 
 /// Two timestamps around the render pass, resolved and read back with the frame.
@@ -132,15 +142,21 @@ impl Attachments {
             } else {
                 (texture(target.format.wgpu(), 1, copy), None)
             };
+            let depth = texture(
+                DEPTH_FORMAT,
+                target.msaa,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            );
+            let view = |t: &wgpu::Texture| t.create_view(&Default::default());
             Attachments {
                 target,
+                views: Views {
+                    color: view(&color),
+                    resolve: resolve.as_ref().map(view),
+                    depth: view(&depth),
+                },
                 color,
                 resolve,
-                depth: texture(
-                    DEPTH_FORMAT,
-                    target.msaa,
-                    wgpu::TextureUsages::RENDER_ATTACHMENT,
-                ),
                 readback: gpu.device.create_buffer(&wgpu::BufferDescriptor {
                     label: Some("effectc readback"),
                     size: u64::from(padded_row) * u64::from(target.height),
@@ -148,32 +164,46 @@ impl Attachments {
                     mapped_at_creation: false,
                 }),
                 padded_row,
-                timestamps: gpu
-                    .device
-                    .features()
-                    .contains(wgpu::Features::TIMESTAMP_QUERY)
-                    .then(|| Timestamps {
-                        queries: gpu.device.create_query_set(&wgpu::QuerySetDescriptor {
-                            label: Some("effectc pass time"),
-                            ty: wgpu::QueryType::Timestamp,
-                            count: 2,
-                        }),
-                        resolve: gpu.device.create_buffer(&wgpu::BufferDescriptor {
-                            label: Some("effectc pass time"),
-                            size: 16,
-                            usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
-                            mapped_at_creation: false,
-                        }),
-                        readback: gpu.device.create_buffer(&wgpu::BufferDescriptor {
-                            label: Some("effectc pass time"),
-                            size: 16,
-                            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-                            mapped_at_creation: false,
-                        }),
-                        period_ns: gpu.queue.get_timestamp_period(),
-                    }),
+                timestamps: None,
             }
         })
+    }
+
+    /// Makes every later frame time its render pass on the GPU ([`Frame::gpu_ms`]), where the
+    /// adapter has timestamp queries; returns whether it has. Off by default: on a software
+    /// rasterizer the two timestamps and their readback cost a frame more than it measures.
+    ///
+    /// [`Frame::gpu_ms`]: crate::Frame::gpu_ms
+    pub fn time_passes(&mut self, gpu: &Gpu) -> bool {
+        if self.timestamps.is_some() {
+            return true;
+        }
+        if !gpu
+            .device
+            .features()
+            .contains(wgpu::Features::TIMESTAMP_QUERY)
+        {
+            return false;
+        }
+        let buffer = |usage| {
+            gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("effectc pass time"),
+                size: 16,
+                usage,
+                mapped_at_creation: false,
+            })
+        };
+        self.timestamps = Some(Timestamps {
+            queries: gpu.device.create_query_set(&wgpu::QuerySetDescriptor {
+                label: Some("effectc pass time"),
+                ty: wgpu::QueryType::Timestamp,
+                count: 2,
+            }),
+            resolve: buffer(wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC),
+            readback: buffer(wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST),
+            period_ns: gpu.queue.get_timestamp_period(),
+        });
+        true
     }
 
     pub fn target(&self) -> Target {

@@ -165,6 +165,12 @@ impl Scene {
         self.file.camera = camera;
     }
 
+    /// Makes every later frame time its render pass on the GPU ([`Frame::gpu_ms`]), where the
+    /// adapter has timestamp queries; returns whether it has.
+    pub fn time_gpu(&mut self, gpu: &Gpu) -> bool {
+        self.attachments.time_passes(gpu)
+    }
+
     /// Makes every later frame draw every rendered texture some object samples, whether or not
     /// the camera sees that object (a texture exported for a page whose camera moves).
     pub fn draw_every_pass(&mut self) {

@@ -4,12 +4,27 @@
 
 use super::*;
 
+/// A struct uniform the block holds as its storage twin, read by this stage through a private
+/// copy of the user's type.
+pub(super) struct Unpacked {
+    /// The block member.
+    pub(super) member: String,
+    /// The private global the stage's code reads instead.
+    pub(super) private: String,
+    /// The user's struct type.
+    pub(super) ty: String,
+    pub(super) array: Option<u32>,
+}
+
+#[allow(clippy::too_many_arguments)]
 pub(super) fn emit_block(
     items: &mut Vec<Item>,
     plan: &Plan,
     structs_defined: &BTreeSet<String>,
     glsl_name: &dyn Fn(&str) -> String,
     span: Option<Span>,
+    unpacked: &[Unpacked],
+    private_inits: &mut Vec<String>,
 ) {
     if plan.block.is_empty() {
         return;
@@ -20,6 +35,17 @@ pub(super) fn emit_block(
     for name in plan.structs.keys() {
         define_struct(name, plan, &mut done, items, &span, 0);
     }
+    // Storage twins, each after the twins its fields hold.
+    let mut twins = Vec::new();
+    for name in plan.twins.keys() {
+        order_twins(name, plan, &mut twins, 0);
+    }
+    for name in &twins {
+        items.push(Item::Text(
+            twin_definition(name, plan, glsl_name),
+            span.clone(),
+        ));
+    }
     let mut text = format!(
         "layout(std140, set = {UNIFORM_GROUP}, binding = {UNIFORM_BINDING}) uniform {BLOCK_NAME} {{\n"
     );
@@ -29,6 +55,7 @@ pub(super) fn emit_block(
     let mut pad = 0;
     for u in &plan.block {
         let stored = stored_type(&u.ty, u.array);
+        // A twin has its struct's std140 layout: it stores each field in as many bytes.
         let (size, align) = std140(&stored, u.array, &plan.struct_fields, 0);
         let aligned = offset.div_ceil(align) * align;
         if plan.struct_fields.contains_key(&stored) {
@@ -40,13 +67,124 @@ pub(super) fn emit_block(
         }
         offset = aligned + size;
         let array = u.array.map(|n| format!("[{n}]")).unwrap_or_default();
+        let stored = plan.twins.get(&u.ty).cloned().unwrap_or(stored);
         text.push_str(&format!(
             "    {stored} {}{array};\n",
             block_member(&glsl_name(&u.name))
         ));
     }
     text.push_str("};");
-    items.push(Item::Text(text, span));
+    items.push(Item::Text(text, span.clone()));
+    if unpacked.is_empty() {
+        return;
+    }
+    for name in &twins {
+        items.push(Item::Text(
+            unpack_function(name, plan, glsl_name),
+            span.clone(),
+        ));
+    }
+    for u in unpacked {
+        let unpack = unpack_name(&u.ty);
+        let (array, init) = match u.array {
+            None => (
+                String::new(),
+                format!("{} = {unpack}({});", u.private, u.member),
+            ),
+            Some(n) => (
+                format!("[{n}]"),
+                format!(
+                    "for (int effectc_i = 0; effectc_i < {n}; effectc_i++) {{ {}[effectc_i] = {unpack}({}[effectc_i]); }}",
+                    u.private, u.member
+                ),
+            ),
+        };
+        items.push(Item::Text(
+            format!("{} {}{array};", u.ty, u.private),
+            span.clone(),
+        ));
+        private_inits.push(init);
+    }
+}
+
+/// The fields of a struct: (name, type, array length), padding included.
+fn fields_of<'p>(
+    name: &str,
+    plan: &'p Plan,
+) -> impl Iterator<Item = (&'p String, &'p String, Option<u32>)> {
+    let types = plan.struct_fields.get(name).into_iter().flatten();
+    let names = plan.struct_field_names.get(name).into_iter().flatten();
+    names.zip(types).map(|(n, (ty, array))| (n, ty, *array))
+}
+
+/// Lists `name`'s twin after the twins of its fields.
+fn order_twins(name: &str, plan: &Plan, out: &mut Vec<String>, depth: usize) {
+    if depth > 64 || out.iter().any(|n| n == name) || !plan.twins.contains_key(name) {
+        return;
+    }
+    for (_, ty, _) in fields_of(name, plan) {
+        order_twins(ty, plan, out, depth + 1);
+    }
+    out.push(name.to_string());
+}
+
+/// `struct effectc_std140_L { vec3 p; vec4 w[2]; uint on; };`: the user's struct with each
+/// field stored as the block can hold it.
+fn twin_definition(name: &str, plan: &Plan, glsl_name: &dyn Fn(&str) -> String) -> String {
+    let mut text = format!("struct {} {{\n", twin_name(name));
+    for (field, ty, array) in fields_of(name, plan) {
+        let stored = plan
+            .twins
+            .get(ty)
+            .cloned()
+            .unwrap_or_else(|| stored_type(ty, array));
+        let array = array.map(|n| format!("[{n}]")).unwrap_or_default();
+        text.push_str(&format!("    {stored} {}{array};\n", glsl_name(field)));
+    }
+    text.push_str("};");
+    text
+}
+
+/// `L effectc_unpack_L(effectc_std140_L s)`: the twin's fields converted back, element by
+/// element where the twin stores an array differently.
+fn unpack_function(name: &str, plan: &Plan, glsl_name: &dyn Fn(&str) -> String) -> String {
+    let mut text = format!(
+        "{name} {}({} s) {{\n    {name} r;\n",
+        unpack_name(name),
+        twin_name(name)
+    );
+    for (field, ty, array) in fields_of(name, plan) {
+        let f = glsl_name(field);
+        let nested = plan.twins.contains_key(ty);
+        let packing = packing(ty, array);
+        // The value of one stored element (`at` indexes an array).
+        let value = |at: &str| {
+            let stored = format!("s.{f}{at}");
+            if nested {
+                return format!("{}({stored})", unpack_name(ty));
+            }
+            match packing {
+                Some(Packing::Bool(1)) => format!("{stored} != 0u"),
+                Some(Packing::Bool(n)) => format!("notEqual({stored}, uvec{n}(0u))"),
+                Some(Packing::BoolArray(1)) => format!("{stored}.x != 0u"),
+                Some(Packing::BoolArray(n)) => {
+                    let lanes = ["x", "xy", "xyz", "xyzw"][(n as usize).clamp(1, 4) - 1];
+                    format!("notEqual({stored}.{lanes}, uvec{n}(0u))")
+                }
+                Some(Packing::Padded(_, swizzle)) => format!("{stored}.{swizzle}"),
+                None => stored,
+            }
+        };
+        match array {
+            Some(n) if nested || packing.is_some() => text.push_str(&format!(
+                "    for (int i = 0; i < {n}; i++) {{ r.{f}[i] = {}; }}\n",
+                value("[i]")
+            )),
+            _ => text.push_str(&format!("    r.{f} = {};\n", value(""))),
+        }
+    }
+    text.push_str("    return r;\n}");
+    text
 }
 
 /// Defines a struct the other stage declared, after the structs of its fields.

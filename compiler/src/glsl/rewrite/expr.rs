@@ -302,6 +302,8 @@ impl<'a> Rewriter<'a> {
                     ))
                 } else if let Some(width) = self.globals.bools.get(&n) {
                     Some(bool_of_uint(&n, *width, span))
+                } else if let Some(private) = self.globals.unpacked.get(&n) {
+                    Some(var(private, span))
                 } else if self.globals.padded.contains_key(&n)
                     || self.globals.bool_arrays.contains_key(&n)
                 {
@@ -327,7 +329,9 @@ impl<'a> Rewriter<'a> {
                     && !self.is_local(&v.0)
                     && let Some(members) = self.globals.blocks.get(v.0.as_str())
                 {
-                    members.get(field.0.as_str()).map(|flat| var(flat, span))
+                    members
+                        .get(field.0.as_str())
+                        .map(|flat| var(self.globals.unpacked.get(flat).unwrap_or(flat), span))
                 } else {
                     self.expr(base);
                     None

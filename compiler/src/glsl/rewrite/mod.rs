@@ -26,7 +26,8 @@ use super::show::{self, Item};
 use crate::Stage;
 use crate::binding::{
     BLOCK_NAME, Packing, TEXTURE_GROUP, UNIFORM_BINDING, UNIFORM_GROUP, block_member, is_integer,
-    matrix_columns, packing, sampler_binding, std140, stored_type, texture_binding,
+    matrix_columns, packing, sampler_binding, std140, stored_type, texture_binding, twin_name,
+    unpack_name,
 };
 use crate::diag::{Code, Diagnostic, Span};
 use crate::plan::Plan;
@@ -332,9 +333,21 @@ pub fn rewrite(
         }
     }
 
-    // The shared uniform block: every stage declares all members so the layouts agree.
+    // The shared uniform block: every stage declares all members so the layouts agree. A struct
+    // uniform held as its storage twin is read through a private copy of the user's type.
+    let mut unpacked: Vec<declare::Unpacked> = Vec::new();
     for u in &plan.block {
         let member = block_member(&glsl_name(&u.name));
+        if plan.twins.contains_key(&u.ty) && info.uniforms.iter().any(|d| d.name == u.name) {
+            let private = namer.fresh(&format!("effectc_{member}"));
+            globals.unpacked.insert(member.clone(), private.clone());
+            unpacked.push(declare::Unpacked {
+                member: member.clone(),
+                private,
+                ty: u.ty.clone(),
+                array: u.array,
+            });
+        }
         match packing(&u.ty, u.array) {
             Some(Packing::Bool(n)) => {
                 globals.bools.insert(member.clone(), n);
@@ -365,7 +378,15 @@ pub fn rewrite(
             ast::ExternalDeclarationData::Preprocessor(_) => {}
             ast::ExternalDeclarationData::FunctionDefinition(mut f) => {
                 if !block_emitted {
-                    emit_block(&mut items, plan, &structs_defined, &glsl_name, span.clone());
+                    emit_block(
+                        &mut items,
+                        plan,
+                        &structs_defined,
+                        &glsl_name,
+                        span.clone(),
+                        &unpacked,
+                        &mut private_inits,
+                    );
                     block_emitted = true;
                 }
                 let mut rw = Rewriter::new(&globals, &user_functions, &parsed);
@@ -486,7 +507,15 @@ pub fn rewrite(
         }
     }
     if !block_emitted {
-        emit_block(&mut items, plan, &structs_defined, &glsl_name, None);
+        emit_block(
+            &mut items,
+            plan,
+            &structs_defined,
+            &glsl_name,
+            None,
+            &unpacked,
+            &mut private_inits,
+        );
     }
 
     if !errors.is_empty() {
@@ -575,6 +604,8 @@ struct Globals {
     padded: HashMap<String, &'static str>,
     /// Block members that are `bool` arrays: their width.
     bool_arrays: HashMap<String, u32>,
+    /// Struct uniforms held as storage twins: block member → the private copy code reads.
+    unpacked: HashMap<String, String>,
     /// Names of the `isnan`/`isinf` polyfills (naga cannot write either to WGSL).
     isnan: String,
     isinf: String,
