@@ -147,34 +147,44 @@ fn pair(gpu: &Gpu, count: usize, extras: Extras) -> (Scene, HandWritten) {
     (s, hand)
 }
 
+/// Frames measured against each other, interleaved.
+const N: usize = 400;
+
+/// Measures `a` against `b` interleaved and prints their medians and ratio.
+fn compare(what: &str, names: [&str; 2], a: impl FnMut(), b: impl FnMut()) {
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    let (ta, tb) = interleaved(N, a, b);
+    eprintln!(
+        "{what}, interleaved medians of {N} frames: {} {:.3} ms, {} {:.3} ms, ratio {:.3}",
+        names[0],
+        ms(ta),
+        names[1],
+        ms(tb),
+        ms(ta) / ms(tb)
+    );
+}
+
 fn overhead(c: &mut Criterion) {
     let gpu = Gpu::new(Backend::Auto).unwrap();
-    const N: usize = 400;
-    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    let timestamps = gpu
+        .device
+        .features()
+        .contains(wgpu::Features::TIMESTAMP_QUERY);
+    let plain = Extras::default();
+    let timed = Extras {
+        timestamps: true,
+        ..plain
+    };
     // The runtime against the hand-written program, the same work on both sides.
-    for (count, extras, what) in [
-        (1, Extras::default(), "1 object"),
-        (100, Extras::default(), "100 objects"),
-        (
-            1,
-            Extras {
-                timestamps: true,
-                ..Extras::default()
-            },
-            "1 object, GPU-timed",
-        ),
-    ] {
-        if extras.timestamps
-            && !gpu
-                .device
-                .features()
-                .contains(wgpu::Features::TIMESTAMP_QUERY)
-        {
-            continue;
-        }
+    let mut pairs = vec![(1, plain, "1 object"), (100, plain, "100 objects")];
+    if timestamps {
+        pairs.push((1, timed, "1 object, GPU-timed"));
+    }
+    for (count, extras, what) in pairs {
         let (mut s, hand) = pair(&gpu, count, extras);
-        let (a, b) = interleaved(
-            N,
+        compare(
+            &format!("overhead, {what}"),
+            ["runtime", "hand-written"],
             || {
                 black_box(s.render(&gpu).unwrap());
             },
@@ -182,62 +192,40 @@ fn overhead(c: &mut Criterion) {
                 black_box(hand.frame(&gpu));
             },
         );
-        eprintln!(
-            "overhead, {what}, interleaved medians of {N} frames: runtime {:.3} ms, hand-written {:.3} ms, ratio {:.3}",
-            ms(a),
-            ms(b),
-            ms(a) / ms(b)
-        );
     }
     // What each piece of work beyond the frame itself costs, priced on the hand-written
     // program against itself without it.
-    let (_, plain) = pair(&gpu, 1, Extras::default());
-    for (what, extras) in [
+    let (_, without) = pair(&gpu, 1, plain);
+    let mut extras = vec![
         (
             "error scopes",
             Extras {
                 error_scopes: true,
-                ..Extras::default()
+                ..plain
             },
         ),
         (
             "views made per frame",
             Extras {
                 views_per_frame: true,
-                ..Extras::default()
+                ..plain
             },
         ),
-        (
-            "pass timestamps",
-            Extras {
-                timestamps: true,
-                ..Extras::default()
-            },
-        ),
-    ] {
-        if extras.timestamps
-            && !gpu
-                .device
-                .features()
-                .contains(wgpu::Features::TIMESTAMP_QUERY)
-        {
-            continue;
-        }
+    ];
+    if timestamps {
+        extras.push(("pass timestamps", timed));
+    }
+    for (what, extras) in extras {
         let (_, with) = pair(&gpu, 1, extras);
-        let (a, b) = interleaved(
-            N,
+        compare(
+            &format!("cost of {what}"),
+            ["with", "without"],
             || {
                 black_box(with.frame(&gpu));
             },
             || {
-                black_box(plain.frame(&gpu));
+                black_box(without.frame(&gpu));
             },
-        );
-        eprintln!(
-            "cost of {what}, interleaved medians of {N} frames: with {:.3} ms, without {:.3} ms, ratio {:.3}",
-            ms(a),
-            ms(b),
-            ms(a) / ms(b)
         );
     }
     let (mut s, hand) = pair(&gpu, 1, Extras::default());
