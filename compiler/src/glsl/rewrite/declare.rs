@@ -164,12 +164,9 @@ fn unpack_function(name: &str, plan: &Plan, glsl_name: &dyn Fn(&str) -> String) 
                 return format!("{}({stored})", unpack_name(ty));
             }
             match packing {
-                Some(Packing::Bool(1)) => format!("{stored} != 0u"),
-                Some(Packing::Bool(n)) => format!("notEqual({stored}, uvec{n}(0u))"),
-                Some(Packing::BoolArray(1)) => format!("{stored}.x != 0u"),
+                Some(Packing::Bool(n)) => bool_of_uint_text(&stored, n),
                 Some(Packing::BoolArray(n)) => {
-                    let lanes = ["x", "xy", "xyz", "xyzw"][(n as usize).clamp(1, 4) - 1];
-                    format!("notEqual({stored}.{lanes}, uvec{n}(0u))")
+                    bool_of_uint_text(&format!("{stored}.{}", bool_lanes(n)), n)
                 }
                 Some(Packing::Padded(_, swizzle)) => format!("{stored}.{swizzle}"),
                 None => stored,

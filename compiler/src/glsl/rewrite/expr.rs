@@ -354,7 +354,7 @@ impl<'a> Rewriter<'a> {
                             ast::ExprData::Bracket(base.clone(), index.clone()),
                             span,
                         );
-                        let swizzle = ["x", "xy", "xyz", "xyzw"][(*width as usize).clamp(1, 4) - 1];
+                        let swizzle = bool_lanes(*width);
                         let lanes = ast::Expr::new(
                             ast::ExprData::Dot(Box::new(element), ident(swizzle, span)),
                             span,

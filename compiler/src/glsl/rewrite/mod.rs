@@ -655,6 +655,20 @@ fn bool_of_uint(name: &str, width: u32, span: Option<lang_util::position::NodeSp
     bool_of_uint_expr(var(name, span), width, span)
 }
 
+/// The lanes of a `uvec4` that hold a `bool` array element of `width` lanes: `x` … `xyzw`.
+fn bool_lanes(width: u32) -> &'static str {
+    ["x", "xy", "xyz", "xyzw"][(width as usize).clamp(1, 4) - 1]
+}
+
+/// [`bool_of_uint_expr`] as GLSL text, for the declarations the legalizer writes.
+fn bool_of_uint_text(e: &str, width: u32) -> String {
+    if width == 1 {
+        format!("{e} != 0u")
+    } else {
+        format!("notEqual({e}, uvec{width}(0u))")
+    }
+}
+
 /// `e != 0u` (or `notEqual(e, uvecN(0u))`): a stored `uint` read as the `bool` it holds.
 fn bool_of_uint_expr(
     e: ast::Expr,
