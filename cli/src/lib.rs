@@ -342,7 +342,7 @@ fn compile_all(
     let mut unchanged = 0;
     for path in &args.paths {
         match compile_input(path, args, output, &options, reporter) {
-            Compiled::Unchanged => unchanged += 1,
+            Compiled::Unchanged { .. } => unchanged += 1,
             Compiled::Done { .. } => {}
             Compiled::Failed => failed += 1,
         }
@@ -370,8 +370,9 @@ fn compile_all(
 
 /// What compiling one input did.
 enum Compiled {
-    /// The output folder's cache says its inputs did not change: not compiled again.
-    Unchanged,
+    /// The output folder's cache says its inputs did not change: not compiled again; the files
+    /// its last compile read.
+    Unchanged { read: Vec<PathBuf> },
     /// Compiled (and written, with an output folder); the files it read.
     Done { read: Vec<PathBuf> },
     /// It did not compile, or its outputs could not be written: nothing was written.
@@ -390,9 +391,9 @@ fn compile_input(
 ) -> Compiled {
     if let Some(dir) = output
         && !args.force
-        && compiler::cache::is_fresh(dir, path, options)
+        && let Some(read) = compiler::cache::fresh_inputs(dir, path, options)
     {
-        return Compiled::Unchanged;
+        return Compiled::Unchanged { read };
     }
     let out = match compile_one(path, args.stage.map(to_stage), options) {
         Ok(out) => out,

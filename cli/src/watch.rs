@@ -193,7 +193,11 @@ fn compile_round(
     };
     for path in &args.compile.paths {
         match crate::compile_input(path, &args.compile, Some(&args.output), options, reporter) {
-            crate::Compiled::Unchanged => round.unchanged += 1,
+            // A first round that finds everything up to date still follows every file read.
+            crate::Compiled::Unchanged { read: r } => {
+                read.extend(r);
+                round.unchanged += 1;
+            }
             crate::Compiled::Done { read: r } => {
                 read.extend(r);
                 round.compiled += 1;

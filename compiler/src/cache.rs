@@ -67,23 +67,28 @@ const CACHED_FILE_LIMIT: u64 = 64 << 20;
 /// output is present and unmodified. Anything else — a missing, stale or corrupted entry, an
 /// edited output — is `false`, and the effect is compiled again.
 pub fn is_fresh(dir: &Path, source: &Path, options: &Options) -> bool {
+    fresh_inputs(dir, source, options).is_some()
+}
+
+/// The files the last compile of `source` read (its stages, every `#include`), where its
+/// outputs in `dir` are up to date as [`is_fresh`] decides; `None` where they are not. A watch
+/// follows these files although it compiled nothing.
+pub fn fresh_inputs(dir: &Path, source: &Path, options: &Options) -> Option<Vec<PathBuf>> {
     let path = dir.join(CACHE_DIR).join(manifest_name(source));
     // The manifest and the files it names are read as regular files within a limit: an entry
     // naming a pipe or a device would otherwise hang the check.
     let read = |p: &Path| crate::confine::read_file(p, CACHED_FILE_LIMIT);
-    let Some(text) = read(&path).ok().and_then(|b| String::from_utf8(b).ok()) else {
-        return false;
-    };
-    let Ok(m) = ron::from_str::<Manifest>(&text) else {
-        return false;
-    };
+    let text = read(&path).ok().and_then(|b| String::from_utf8(b).ok())?;
+    let m = ron::from_str::<Manifest>(&text).ok()?;
     let canonical = std::fs::canonicalize(source).unwrap_or_else(|_| source.to_path_buf());
     if m.compiler != COMPILER_VERSION || m.source != canonical || m.options != options_key(options)
     {
-        return false;
+        return None;
     }
     let same = |p: &Path, hash: &str| read(p).is_ok_and(|b| sha256(&b) == hash);
-    m.inputs.iter().all(|(p, h)| same(p, h)) && m.outputs.iter().all(|(n, h)| same(&dir.join(n), h))
+    let fresh = m.inputs.iter().all(|(p, h)| same(p, h))
+        && m.outputs.iter().all(|(n, h)| same(&dir.join(n), h));
+    fresh.then(|| m.inputs.into_iter().map(|(p, _)| p).collect())
 }
 
 /// The manifest to write with a compile's files: (path relative to the output folder, bytes).

@@ -226,25 +226,34 @@ fn watch_survives_a_broken_edit_and_recompiles_on_the_fix() {
         return;
     };
     let dir = tempfile::tempdir().expect("temp dir");
-    let d = dir.path();
+    // The effect in `fx/`, the include it reads in `lib/` beside it: a folder the watch learns of
+    // only from what the compile read.
+    let (root, d, lib) = (dir.path(), dir.path().join("fx"), dir.path().join("lib"));
+    std::fs::create_dir_all(&d).expect("fx");
+    std::fs::create_dir_all(&lib).expect("lib");
+    std::fs::write(root.join(".effectc-root"), "").expect("root marker");
     std::fs::copy(
         at_root().join("effects/texture.vert"),
         d.join("texture.vert"),
     )
     .expect("copy");
     std::fs::copy(at_root().join("effects/texture.ron"), d.join("texture.ron")).expect("copy");
-    // The fragment stage reads an include, which the watch must follow too.
-    let good = "#version 150\n#include \"tint.glsl\"\nin vec2 uv;\nuniform sampler2D diffuseMap;\nout vec4 fragColor;\nvoid main()\n{\n    fragColor = tint(texture(diffuseMap, uv));\n}\n";
+    let good = "#version 150\n#include \"../lib/tint.glsl\"\nin vec2 uv;\nuniform sampler2D diffuseMap;\nout vec4 fragColor;\nvoid main()\n{\n    fragColor = tint(texture(diffuseMap, uv));\n}\n";
     std::fs::write(d.join("texture.frag"), good).expect("frag");
-    std::fs::write(d.join("tint.glsl"), "vec4 tint(vec4 c) { return c; }\n").expect("include");
+    std::fs::write(lib.join("tint.glsl"), "vec4 tint(vec4 c) { return c; }\n").expect("include");
     let scene = std::fs::read_to_string(at_root().join("effects/scenes/texture.ron"))
         .expect("scene")
         .replace("\"../texture.ron\"", "\"texture.ron\"");
     std::fs::write(d.join("scene.ron"), scene).expect("scene");
     let (out, frame) = (d.join("out"), d.join("frame.png"));
+    // Compiled once before the watch starts: its first round finds the cache up to date and
+    // compiles nothing, and must still follow the include.
+    let effect = d.join("texture.ron").display().to_string();
+    let (code, _, err) = effectc(&["compile", &effect, "-o", &out.display().to_string()]);
+    assert_eq!(code, 0, "{err}");
     let args = [
         "watch".to_string(),
-        d.join("texture.ron").display().to_string(),
+        effect,
         "-o".into(),
         out.display().to_string(),
         "--render".into(),
@@ -291,7 +300,7 @@ fn watch_survives_a_broken_edit_and_recompiles_on_the_fix() {
     let wgsl = || std::fs::read(out.join("texture.frag.wgsl")).expect("the WGSL");
     let first = next("starting");
     assert!(
-        first.contains("1 compiled") && first.contains("rendered"),
+        first.contains("0 compiled, 1 unchanged") && first.contains("rendered"),
         "{first}"
     );
     let (wgsl_good, frame_good) = (wgsl(), std::fs::read(&frame).expect("the frame"));
@@ -318,7 +327,7 @@ fn watch_survives_a_broken_edit_and_recompiles_on_the_fix() {
     );
     assert_eq!(wgsl(), wgsl_good, "the fixed stage is the first one again");
     std::fs::write(
-        d.join("tint.glsl"),
+        lib.join("tint.glsl"),
         "vec4 tint(vec4 c) { return c * vec4(1.0, 0.2, 0.2, 1.0); }\n",
     )
     .expect("include");
