@@ -213,14 +213,10 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
     let access = compiler::confine::Access::allowing_outside(cli.allow_outside);
     let json = reporter.json;
     // The scene commands print their own JSON object (with any compile diagnostics in it); the
-    // watch prints as it goes, for people.
+    // watch one per round.
     if matches!(
         cli.command,
-        Command::Render(_)
-            | Command::Accuracy(_)
-            | Command::Web(_)
-            | Command::Watch(_)
-            | Command::Completions { .. }
+        Command::Render(_) | Command::Accuracy(_) | Command::Web(_) | Command::Completions { .. }
     ) {
         reporter.json = false;
     }
@@ -231,7 +227,12 @@ fn run_cli(cli: Cli, out: &mut dyn Write, err: &mut dyn Write, stderr_is_termina
         }
         Command::Web(args) => render::run_web(&args, cli.allow_outside, json, out, reporter.err),
         Command::Playground(args) => playground::run(&args, out, reporter.err),
-        Command::Watch(args) => watch::run(&args, cli.allow_outside, out, &mut reporter),
+        Command::Watch(args) => {
+            let code = watch::run(&args, cli.allow_outside, out, &mut reporter);
+            // Its rounds printed their diagnostics; nothing is left to print at the end.
+            reporter.json = false;
+            code
+        }
         Command::Completions { shell } => {
             use clap::CommandFactory as _;
             clap_complete::generate(shell, &mut Cli::command(), "effectc", out);

@@ -5,7 +5,9 @@
 //! Each round is `effectc compile`'s: the cache skips every effect whose inputs are unchanged,
 //! so only what changed is compiled, and a failed compile writes nothing, so the last good
 //! outputs stay. Diagnostics go to stderr as they come; one status line per round goes to
-//! stdout. A bad edit never ends the watch; only an error of the watcher itself does.
+//! stdout (with `--message-format json`, one JSON object per round and line instead, its
+//! diagnostics in it). A bad edit never ends the watch; only an error of the watcher itself
+//! does.
 //!
 //! Consumes file-system events (notify: writes, creations, removals and renames, not reads;
 //! a round starts when they have been quiet for [`DEBOUNCE`]); produces the outputs, the frame,
@@ -48,6 +50,8 @@ pub fn run(
     out: &mut dyn Write,
     reporter: &mut Reporter,
 ) -> u8 {
+    // A JSON round carries its own diagnostics: the reporter collects them, the round takes them.
+    let json = reporter.json;
     let access = compiler::confine::Access::allowing_outside(allow_outside);
     let options = match crate::compile_options(&args.compile, &access, true) {
         Ok(o) => o,
@@ -88,7 +92,12 @@ pub fn run(
         read.sort();
         read.dedup();
         watch_folders(&mut watcher, &mut watched, args, &read, reporter);
-        let _ = writeln!(out, "round {round}: {line}");
+        if json {
+            let diagnostics = std::mem::take(&mut reporter.items);
+            let _ = writeln!(out, "{}", line.to_json(round, diagnostics));
+        } else {
+            let _ = writeln!(out, "round {round}: {line}");
+        }
         let _ = out.flush();
         // Wait for a change to something that is not one of our own outputs, then for quiet.
         // A change of metadata alone (times, permissions: what a read or a `touch` does) changes
@@ -157,6 +166,26 @@ struct Round {
     unchanged: usize,
     failed: usize,
     rendered: Option<Result<String, String>>,
+}
+
+impl Round {
+    /// The round as one JSON object: `round`, the counts, `diagnostics` (as `compile`'s JSON
+    /// prints them) and `rendered` (`{"frame": PATH}`, `{"error": TEXT}` or `null`).
+    fn to_json(&self, round: u64, diagnostics: Vec<serde_json::Value>) -> serde_json::Value {
+        let rendered = match &self.rendered {
+            Some(Ok(frame)) => serde_json::json!({ "frame": frame }),
+            Some(Err(e)) => serde_json::json!({ "error": e }),
+            None => serde_json::Value::Null,
+        };
+        serde_json::json!({
+            "round": round,
+            "compiled": self.compiled,
+            "unchanged": self.unchanged,
+            "failed": self.failed,
+            "diagnostics": diagnostics,
+            "rendered": rendered,
+        })
+    }
 }
 
 impl std::fmt::Display for Round {

@@ -219,9 +219,120 @@ fn watch_child_process() {
     std::process::exit(i32::from(code));
 }
 
+/// Runs `effectc watch ARGS` as a child process (see [`watch_child_process`]): the child, its
+/// round lines (`round …` or, with JSON, `{…}`) as they come, and its whole stderr once it ends.
+fn spawn_watch(
+    args: &[String],
+) -> (
+    std::process::Child,
+    std::sync::mpsc::Receiver<String>,
+    std::thread::JoinHandle<String>,
+) {
+    use std::io::BufRead as _;
+    let mut child = std::process::Command::new(std::env::current_exe().expect("test binary"))
+        .args([
+            "--exact",
+            "cli::watch_child_process",
+            "--test-threads=1",
+            "--nocapture",
+            "-q",
+        ])
+        .env("EFFECTC_WATCH_ARGS", args.join("\u{1f}"))
+        .current_dir(at_root())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let (tx, rx) = std::sync::mpsc::channel();
+    let stdout = child.stdout.take().expect("stdout");
+    std::thread::spawn(move || {
+        for line in std::io::BufReader::new(stdout)
+            .lines()
+            .map_while(Result::ok)
+        {
+            if (line.starts_with("round ") || line.starts_with('{')) && tx.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    let stderr = child.stderr.take().expect("stderr");
+    let errors = std::thread::spawn(move || {
+        let mut text = String::new();
+        let _ = std::io::Read::read_to_string(&mut std::io::BufReader::new(stderr), &mut text);
+        text
+    });
+    (child, rx, errors)
+}
+
+#[test]
+fn watch_prints_one_json_object_per_round() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let d = dir.path();
+    for f in ["texture.vert", "texture.ron"] {
+        std::fs::copy(at_root().join("effects").join(f), d.join(f)).expect("copy");
+    }
+    let good = std::fs::read_to_string(at_root().join("effects/texture.frag")).expect("frag");
+    assert!(
+        good.contains("texture("),
+        "the stage samples with texture()"
+    );
+    let frag = d.join("texture.frag");
+    std::fs::write(&frag, good.replacen("texture(", "textur(", 1)).expect("break");
+    let args = [
+        "watch".to_string(),
+        d.join("texture.ron").display().to_string(),
+        "-o".into(),
+        d.join("out").display().to_string(),
+        "--message-format".into(),
+        "json".into(),
+    ];
+    let (mut child, rx, errors) = spawn_watch(&args);
+    let next = |what: &str| -> serde_json::Value {
+        let line = rx
+            .recv_timeout(std::time::Duration::from_secs(90))
+            .unwrap_or_else(|_| panic!("no round line after {what}"));
+        serde_json::from_str(&line).unwrap_or_else(|e| panic!("not JSON ({e}): {line}"))
+    };
+    let broken = next("starting");
+    assert_eq!(
+        (&broken["round"], &broken["compiled"], &broken["failed"]),
+        (
+            &serde_json::json!(1),
+            &serde_json::json!(0),
+            &serde_json::json!(1)
+        ),
+        "{broken}"
+    );
+    assert!(broken["rendered"].is_null(), "{broken}");
+    let diagnostics = broken["diagnostics"].as_array().expect("diagnostics");
+    let first = diagnostics.first().expect("the failed round's diagnostics");
+    assert_eq!(first["severity"], "error", "{first}");
+    let file = first["labels"][0]["file"].as_str().unwrap_or_default();
+    assert!(file.ends_with("texture.frag"), "{first}");
+    std::fs::write(&frag, &good).expect("fix");
+    let fixed = next("the fix");
+    assert_eq!(
+        (&fixed["round"], &fixed["compiled"], &fixed["failed"]),
+        (
+            &serde_json::json!(2),
+            &serde_json::json!(1),
+            &serde_json::json!(0)
+        ),
+        "{fixed}"
+    );
+    assert_eq!(fixed["diagnostics"], serde_json::json!([]), "{fixed}");
+    assert!(d.join("out/texture.frag.wgsl").is_file());
+    let _ = child.kill();
+    let _ = child.wait();
+    let errors = errors.join().unwrap_or_default();
+    assert!(
+        !errors.contains("error["),
+        "diagnostics went to stdout, not stderr: {errors}"
+    );
+}
+
 #[test]
 fn watch_survives_a_broken_edit_and_recompiles_on_the_fix() {
-    use std::io::BufRead as _;
     let Some(_) = crate::render::gpu() else {
         return;
     };
@@ -261,38 +372,7 @@ fn watch_survives_a_broken_edit_and_recompiles_on_the_fix() {
         "--frame".into(),
         frame.display().to_string(),
     ];
-    let mut child = std::process::Command::new(std::env::current_exe().expect("test binary"))
-        .args([
-            "--exact",
-            "cli::watch_child_process",
-            "--test-threads=1",
-            "--nocapture",
-            "-q",
-        ])
-        .env("EFFECTC_WATCH_ARGS", args.join("\u{1f}"))
-        .current_dir(at_root())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("spawn");
-    let (tx, rx) = std::sync::mpsc::channel();
-    let stdout = child.stdout.take().expect("stdout");
-    std::thread::spawn(move || {
-        for line in std::io::BufReader::new(stdout)
-            .lines()
-            .map_while(Result::ok)
-        {
-            if line.starts_with("round ") && tx.send(line).is_err() {
-                break;
-            }
-        }
-    });
-    let stderr = child.stderr.take().expect("stderr");
-    let errors = std::thread::spawn(move || {
-        let mut text = String::new();
-        let _ = std::io::Read::read_to_string(&mut std::io::BufReader::new(stderr), &mut text);
-        text
-    });
+    let (mut child, rx, errors) = spawn_watch(&args);
     let next = |what: &str| {
         rx.recv_timeout(std::time::Duration::from_secs(90))
             .unwrap_or_else(|_| panic!("no round line after {what}"))
