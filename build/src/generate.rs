@@ -85,9 +85,9 @@ fn screaming(name: &str) -> String {
     snake(name).to_ascii_uppercase()
 }
 
-/// `light_position` → `LightPosition`.
+/// `light_position` → `LightPosition`; `_2x` → `Field2x` (a type name cannot start with a digit).
 fn camel(snake: &str) -> String {
-    snake
+    let camel: String = snake
         .split('_')
         .filter(|p| !p.is_empty())
         .map(|p| {
@@ -96,7 +96,12 @@ fn camel(snake: &str) -> String {
                 f.to_ascii_uppercase().to_string() + c.as_str()
             })
         })
-        .collect()
+        .collect();
+    if camel.starts_with(|c: char| c.is_ascii_digit()) {
+        format!("Field{camel}")
+    } else {
+        camel
+    }
 }
 
 /// The module an effect named `name` gets.
@@ -230,11 +235,11 @@ pub struct TextureUnit {
     );
     if wgpu {
         s.push_str(
-            "    pub view_dimension: wgpu::TextureViewDimension,
-    pub sample_type: wgpu::TextureSampleType,
+            "    pub view_dimension: ::wgpu::TextureViewDimension,
+    pub sample_type: ::wgpu::TextureSampleType,
     /// Its sampler state as WebGPU samples it (GL's rules applied: no mipmap filter, the base
     /// level only).
-    pub sampler_descriptor: wgpu::SamplerDescriptor<'static>,
+    pub sampler_descriptor: ::wgpu::SamplerDescriptor<'static>,
 ",
         );
     }
@@ -360,7 +365,7 @@ fn uniforms(m: &mut String, b: &Bundle, block: &UniformBlock) -> Result<(), Stri
                             let el = types.unique(format!("{}Element", camel(&name)));
                             let _ = writeln!(
                                 elements,
-                                "    /// An element of `{}`: a {} padded to its array's {}-byte stride.\n    #[repr(C)]\n    #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]\n    pub struct {el} {{\n        pub value: {},\n        pub _pad: [u8; {pad}],\n    }}\n",
+                                "    /// An element of `{}`: a {} padded to its array's {}-byte stride.\n    #[repr(C)]\n    #[derive(Clone, Copy, Debug, PartialEq, ::bytemuck::Pod, ::bytemuck::Zeroable)]\n    pub struct {el} {{\n        pub value: {},\n        pub _pad: [u8; {pad}],\n    }}\n",
                                 comment(&member.name),
                                 comment(&member.ty),
                                 a.stride,
@@ -395,12 +400,12 @@ fn uniforms(m: &mut String, b: &Bundle, block: &UniformBlock) -> Result<(), Stri
                 let _ = writeln!(body, "        /// {doc}.\n        pub {name}: {ty},");
                 let _ = writeln!(
                     asserts,
-                    "        assert!(core::mem::offset_of!(Uniforms, {name}) == {});",
+                    "        assert!(::core::mem::offset_of!(Uniforms, {name}) == {});",
                     member.offset
                 );
                 let _ = writeln!(
                     table,
-                    "        super::UniformField {{ glsl: {:?}, rust: {:?}, offset: core::mem::offset_of!(Uniforms, {name}), size: core::mem::size_of::<{ty}>() }},",
+                    "        super::UniformField {{ glsl: {:?}, rust: {:?}, offset: ::core::mem::offset_of!(Uniforms, {name}), size: ::core::mem::size_of::<{ty}>() }},",
                     member.name, name
                 );
                 if member.array.is_none()
@@ -425,17 +430,17 @@ fn uniforms(m: &mut String, b: &Bundle, block: &UniformBlock) -> Result<(), Stri
     );
     let _ = writeln!(
         m,
-        "    /// The uniform block of `{}`, field for field (std140: explicit padding, no implicit).\n    #[repr(C)]\n    #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]\n    pub struct Uniforms {{\n{body}    }}\n",
+        "    /// The uniform block of `{}`, field for field (std140: explicit padding, no implicit).\n    #[repr(C)]\n    #[derive(Clone, Copy, Debug, PartialEq, ::bytemuck::Pod, ::bytemuck::Zeroable)]\n    pub struct Uniforms {{\n{body}    }}\n",
         comment(&b.name)
     );
     let _ = writeln!(
         m,
-        "    const _: () = {{\n        assert!(core::mem::size_of::<Uniforms>() == {});\n{asserts}    }};\n",
+        "    const _: () = {{\n        assert!(::core::mem::size_of::<Uniforms>() == {});\n{asserts}    }};\n",
         block.size
     );
     let _ = writeln!(
         m,
-        "    impl Default for Uniforms {{\n        /// The effect file's defaults; zero where it gives none.\n        fn default() -> Uniforms {{\n            #[allow(unused_mut)]\n            let mut u: Uniforms = bytemuck::Zeroable::zeroed();\n{defaults}            u\n        }}\n    }}\n"
+        "    impl Default for Uniforms {{\n        /// The effect file's defaults; zero where it gives none.\n        fn default() -> Uniforms {{\n            #[allow(unused_mut)]\n            let mut u: Uniforms = ::bytemuck::Zeroable::zeroed();\n{defaults}            u\n        }}\n    }}\n"
     );
     let _ = writeln!(
         m,
@@ -524,7 +529,7 @@ fn textures(m: &mut String, textures: &[TextureBinding], wgpu: bool) {
         if wgpu {
             let _ = writeln!(
                 items,
-                "            view_dimension: wgpu::TextureViewDimension::{},\n            sample_type: {},\n            sampler_descriptor: {},",
+                "            view_dimension: ::wgpu::TextureViewDimension::{},\n            sample_type: {},\n            sampler_descriptor: {},",
                 view_dimension(t.kind),
                 sample_type(t.kind),
                 sampler_descriptor(t)
@@ -550,22 +555,22 @@ fn view_dimension(kind: TextureKind) -> &'static str {
 
 fn sample_type(kind: TextureKind) -> &'static str {
     if kind.is_depth() {
-        "wgpu::TextureSampleType::Depth"
+        "::wgpu::TextureSampleType::Depth"
     } else {
-        "wgpu::TextureSampleType::Float { filterable: true }"
+        "::wgpu::TextureSampleType::Float { filterable: true }"
     }
 }
 
 fn compare(c: CompareFunction) -> &'static str {
     match c {
-        CompareFunction::Never => "wgpu::CompareFunction::Never",
-        CompareFunction::Less => "wgpu::CompareFunction::Less",
-        CompareFunction::Equal => "wgpu::CompareFunction::Equal",
-        CompareFunction::LessEqual => "wgpu::CompareFunction::LessEqual",
-        CompareFunction::Greater => "wgpu::CompareFunction::Greater",
-        CompareFunction::NotEqual => "wgpu::CompareFunction::NotEqual",
-        CompareFunction::GreaterEqual => "wgpu::CompareFunction::GreaterEqual",
-        CompareFunction::Always => "wgpu::CompareFunction::Always",
+        CompareFunction::Never => "::wgpu::CompareFunction::Never",
+        CompareFunction::Less => "::wgpu::CompareFunction::Less",
+        CompareFunction::Equal => "::wgpu::CompareFunction::Equal",
+        CompareFunction::LessEqual => "::wgpu::CompareFunction::LessEqual",
+        CompareFunction::Greater => "::wgpu::CompareFunction::Greater",
+        CompareFunction::NotEqual => "::wgpu::CompareFunction::NotEqual",
+        CompareFunction::GreaterEqual => "::wgpu::CompareFunction::GreaterEqual",
+        CompareFunction::Always => "::wgpu::CompareFunction::Always",
     }
 }
 
@@ -574,19 +579,19 @@ fn compare(c: CompareFunction) -> &'static str {
 fn sampler_descriptor(t: &TextureBinding) -> String {
     let s = effectc_compiler::sampling::sampling(&t.sampler_state);
     let address = |w: WrapMode| match w {
-        WrapMode::Repeat => "wgpu::AddressMode::Repeat",
-        WrapMode::MirroredRepeat => "wgpu::AddressMode::MirrorRepeat",
-        WrapMode::ClampToEdge => "wgpu::AddressMode::ClampToEdge",
+        WrapMode::Repeat => "::wgpu::AddressMode::Repeat",
+        WrapMode::MirroredRepeat => "::wgpu::AddressMode::MirrorRepeat",
+        WrapMode::ClampToEdge => "::wgpu::AddressMode::ClampToEdge",
     };
     let filter = |linear: bool| {
         if linear {
-            "wgpu::FilterMode::Linear"
+            "::wgpu::FilterMode::Linear"
         } else {
-            "wgpu::FilterMode::Nearest"
+            "::wgpu::FilterMode::Nearest"
         }
     };
     format!(
-        "wgpu::SamplerDescriptor {{
+        "::wgpu::SamplerDescriptor {{
                 label: Some({:?}),
                 address_mode_u: {},
                 address_mode_v: {},
@@ -607,9 +612,9 @@ fn sampler_descriptor(t: &TextureBinding) -> String {
         filter(s.mag_linear),
         filter(s.min_linear),
         if s.mipmap_linear {
-            "wgpu::MipmapFilterMode::Linear"
+            "::wgpu::MipmapFilterMode::Linear"
         } else {
-            "wgpu::MipmapFilterMode::Nearest"
+            "::wgpu::MipmapFilterMode::Nearest"
         },
         float(s.lod_min),
         float(s.lod_max),
@@ -642,7 +647,7 @@ fn vertex(m: &mut String, b: &Bundle, wgpu: bool) {
     inputs.sort_by_key(|i| i.location);
     if inputs.is_empty() {
         if wgpu {
-            m.push_str("    /// The vertex stage reads no vertex buffer.\n    pub const VERTEX_BUFFERS: &[wgpu::VertexBufferLayout<'static>] = &[];\n\n");
+            m.push_str("    /// The vertex stage reads no vertex buffer.\n    pub const VERTEX_BUFFERS: &[::wgpu::VertexBufferLayout<'static>] = &[];\n\n");
         }
         return;
     }
@@ -665,18 +670,18 @@ fn vertex(m: &mut String, b: &Bundle, wgpu: bool) {
         );
         let _ = writeln!(
             attributes,
-            "        wgpu::VertexAttribute {{ format: wgpu::VertexFormat::{}, offset: core::mem::offset_of!(Vertex, {name}) as u64, shader_location: {} }},",
+            "        ::wgpu::VertexAttribute {{ format: ::wgpu::VertexFormat::{}, offset: ::core::mem::offset_of!(Vertex, {name}) as u64, shader_location: {} }},",
             i.format, i.location
         );
     }
     let _ = writeln!(
         m,
-        "    /// One vertex: every vertex input, interleaved in location order.\n    #[repr(C)]\n    #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]\n    pub struct Vertex {{\n{fields}    }}\n"
+        "    /// One vertex: every vertex input, interleaved in location order.\n    #[repr(C)]\n    #[derive(Clone, Copy, Debug, Default, PartialEq, ::bytemuck::Pod, ::bytemuck::Zeroable)]\n    pub struct Vertex {{\n{fields}    }}\n"
     );
     if wgpu {
         let _ = writeln!(
             m,
-            "    pub const VERTEX_ATTRIBUTES: &[wgpu::VertexAttribute] = &[\n{attributes}    ];\n    /// One buffer of [`Vertex`]es.\n    pub const VERTEX_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {{\n        array_stride: core::mem::size_of::<Vertex>() as u64,\n        step_mode: wgpu::VertexStepMode::Vertex,\n        attributes: VERTEX_ATTRIBUTES,\n    }};\n    pub const VERTEX_BUFFERS: &[wgpu::VertexBufferLayout<'static>] = &[VERTEX_LAYOUT];\n"
+            "    pub const VERTEX_ATTRIBUTES: &[::wgpu::VertexAttribute] = &[\n{attributes}    ];\n    /// One buffer of [`Vertex`]es.\n    pub const VERTEX_LAYOUT: ::wgpu::VertexBufferLayout<'static> = ::wgpu::VertexBufferLayout {{\n        array_stride: ::core::mem::size_of::<Vertex>() as u64,\n        step_mode: ::wgpu::VertexStepMode::Vertex,\n        attributes: VERTEX_ATTRIBUTES,\n    }};\n    pub const VERTEX_BUFFERS: &[::wgpu::VertexBufferLayout<'static>] = &[VERTEX_LAYOUT];\n"
         );
     }
 }
@@ -687,7 +692,7 @@ fn bind_groups(m: &mut String, b: &Bundle) {
     let mut entries: Vec<(u32, u32, String)> = Vec::new();
     let entry = |binding: u32, ty: String| {
         format!(
-            "wgpu::BindGroupLayoutEntry {{ binding: {binding}, visibility: wgpu::ShaderStages::VERTEX_FRAGMENT, ty: {ty}, count: None }}"
+            "::wgpu::BindGroupLayoutEntry {{ binding: {binding}, visibility: ::wgpu::ShaderStages::VERTEX_FRAGMENT, ty: {ty}, count: None }}"
         )
     };
     if let Some(u) = &b.uniform_block {
@@ -697,7 +702,7 @@ fn bind_groups(m: &mut String, b: &Bundle) {
             entry(
                 u.slot.binding,
                 format!(
-                    "wgpu::BindingType::Buffer {{ ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: wgpu::BufferSize::new({}) }}",
+                    "::wgpu::BindingType::Buffer {{ ty: ::wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: ::wgpu::BufferSize::new({}) }}",
                     u.size
                 ),
             ),
@@ -710,7 +715,7 @@ fn bind_groups(m: &mut String, b: &Bundle) {
             entry(
                 t.texture.binding,
                 format!(
-                    "wgpu::BindingType::Texture {{ sample_type: {}, view_dimension: wgpu::TextureViewDimension::{}, multisampled: false }}",
+                    "::wgpu::BindingType::Texture {{ sample_type: {}, view_dimension: ::wgpu::TextureViewDimension::{}, multisampled: false }}",
                     sample_type(t.kind),
                     view_dimension(t.kind)
                 ),
@@ -722,7 +727,7 @@ fn bind_groups(m: &mut String, b: &Bundle) {
             entry(
                 t.sampler.binding,
                 format!(
-                    "wgpu::BindingType::Sampler(wgpu::SamplerBindingType::{})",
+                    "::wgpu::BindingType::Sampler(::wgpu::SamplerBindingType::{})",
                     if t.kind.is_depth() {
                         "Comparison"
                     } else {
@@ -744,7 +749,7 @@ fn bind_groups(m: &mut String, b: &Bundle) {
     }
     let _ = writeln!(
         m,
-        "    /// Each bind group's layout entries, indexed by group number.\n    pub const BIND_GROUPS: &[&[wgpu::BindGroupLayoutEntry]] = &[\n{text}    ];\n"
+        "    /// Each bind group's layout entries, indexed by group number.\n    pub const BIND_GROUPS: &[&[::wgpu::BindGroupLayoutEntry]] = &[\n{text}    ];\n"
     );
 }
 
@@ -754,23 +759,23 @@ fn render_state(m: &mut String, b: &Bundle) {
     let (depth_compare, depth_write) = if r.depth_test {
         (compare(r.depth_compare), r.depth_write)
     } else {
-        ("wgpu::CompareFunction::Always", false)
+        ("::wgpu::CompareFunction::Always", false)
     };
     let cull = match r.cull {
         CullMode::None => "None",
-        CullMode::Front => "Some(wgpu::Face::Front)",
-        CullMode::Back => "Some(wgpu::Face::Back)",
+        CullMode::Front => "Some(::wgpu::Face::Front)",
+        CullMode::Back => "Some(::wgpu::Face::Back)",
     };
     let blend = match r.blend {
         BlendMode::Opaque => "None",
-        BlendMode::Alpha => "Some(wgpu::BlendState::ALPHA_BLENDING)",
-        BlendMode::Premultiplied => "Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING)",
+        BlendMode::Alpha => "Some(::wgpu::BlendState::ALPHA_BLENDING)",
+        BlendMode::Premultiplied => "Some(::wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING)",
         BlendMode::Additive => {
-            "Some(wgpu::BlendState { color: wgpu::BlendComponent { src_factor: wgpu::BlendFactor::One, dst_factor: wgpu::BlendFactor::One, operation: wgpu::BlendOperation::Add }, alpha: wgpu::BlendComponent::OVER })"
+            "Some(::wgpu::BlendState { color: ::wgpu::BlendComponent { src_factor: ::wgpu::BlendFactor::One, dst_factor: ::wgpu::BlendFactor::One, operation: ::wgpu::BlendOperation::Add }, alpha: ::wgpu::BlendComponent::OVER })"
         }
     };
     let _ = writeln!(
         m,
-        "    /// Which faces are culled (front faces wind counter-clockwise).\n    pub const CULL_MODE: Option<wgpu::Face> = {cull};\n    pub const DEPTH_WRITE: bool = {depth_write};\n    pub const DEPTH_COMPARE: wgpu::CompareFunction = {depth_compare};\n    pub const BLEND: Option<wgpu::BlendState> = {blend};"
+        "    /// Which faces are culled (front faces wind counter-clockwise).\n    pub const CULL_MODE: Option<::wgpu::Face> = {cull};\n    pub const DEPTH_WRITE: bool = {depth_write};\n    pub const DEPTH_COMPARE: ::wgpu::CompareFunction = {depth_compare};\n    pub const BLEND: Option<::wgpu::BlendState> = {blend};"
     );
 }

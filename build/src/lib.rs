@@ -20,7 +20,9 @@
 //! one module per effect ([`generate`] says what it holds), plus cargo's directives on stdout:
 //! `rerun-if-changed` for every file a compile read (stages and `#include`s too), each warning
 //! as `cargo::warning`, each error as `cargo::error`. The generated code needs `bytemuck` (with
-//! `derive`) and, unless [`Build::wgpu`] turns it off, `wgpu` as dependencies of the crate.
+//! `derive`, and `min_const_generics` for uniform arrays of more than 32 elements: wgpu turns
+//! it on, a crate without wgpu must) and, unless [`Build::wgpu`] turns it off, `wgpu` as
+//! dependencies of the crate.
 
 #![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -67,6 +69,16 @@ pub enum Error {
     )]
     NameClash {
         module: String,
+        first: PathBuf,
+        second: PathBuf,
+    },
+    #[error(
+        "`{}` and `{}` would both write `{file}` (outputs are named after the effect file); rename one of them",
+        first.display(),
+        second.display()
+    )]
+    FileClash {
+        file: String,
         first: PathBuf,
         second: PathBuf,
     },
@@ -222,7 +234,7 @@ impl Build {
         let mut paths = Vec::new();
         for input in &self.inputs {
             // A folder: cargo rescans it, so a new effect file runs the build script again.
-            directives.push(format!("cargo::rerun-if-changed={}", input.display()));
+            directives.push(rerun_if_changed(input));
             paths.extend(effect_files(input)?);
         }
         let options = effectc_compiler::Options {
@@ -268,7 +280,7 @@ impl Build {
         read.sort();
         read.dedup();
         for p in &read {
-            directives.push(format!("cargo::rerun-if-changed={}", p.display()));
+            directives.push(rerun_if_changed(p));
         }
         if errors > 0 {
             return Err(Error::Compile {
@@ -281,6 +293,9 @@ impl Build {
         let mut modules: Vec<(String, PathBuf)> = Vec::new();
         let mut effects = Vec::new();
         let mut files: Vec<(String, Vec<u8>)> = Vec::new();
+        // Which effect writes each output file: effects of one file name in two folders would
+        // write the same files.
+        let mut writers: std::collections::HashMap<String, PathBuf> = Default::default();
         for (path, output) in compiled {
             let module = generate::module_name(&output.bundle.name);
             if let Some((_, first)) = modules.iter().find(|(m, _)| *m == module) {
@@ -289,6 +304,15 @@ impl Build {
                     first: first.clone(),
                     second: path,
                 });
+            }
+            for (file, _) in &output.files {
+                if let Some(first) = writers.insert(file.clone(), path.clone()) {
+                    return Err(Error::FileClash {
+                        file: file.clone(),
+                        first,
+                        second: path,
+                    });
+                }
             }
             modules.push((module.clone(), path.clone()));
             files.extend(output.files);
@@ -310,6 +334,18 @@ impl Build {
             source,
         })?;
         Ok((effects, read))
+    }
+}
+
+/// Cargo's directive to run the build script again when `path` changes. Cargo reads directives
+/// as UTF-8 text: a path that is not cannot be named, and is said so as a warning.
+fn rerun_if_changed(path: &Path) -> String {
+    match path.to_str() {
+        Some(p) => format!("cargo::rerun-if-changed={p}"),
+        None => format!(
+            "cargo::warning=effectc-build cannot ask cargo to watch `{}`: its path is not UTF-8, so an edit of it will not run the build script again",
+            path.display()
+        ),
     }
 }
 

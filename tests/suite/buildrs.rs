@@ -270,6 +270,40 @@ fn generated_structs_mirror_every_std140_shape_of_the_layout_zoo() {
 }
 
 #[test]
+fn names_rust_cannot_take_as_they_are_still_generate_code_that_compiles() {
+    // `tests/layout/names.ron`: the effect `wgpu`, whose module sits beside the zoo's (every
+    // generated path is absolute, so it shadows nothing), and uniforms named `match`, `self`,
+    // `lightPos` and `light_pos`, `_2x[3]`, `bones[40]`. That this file compiled is the test
+    // of the identifiers; the layout is checked as every module's is.
+    let root = at_root();
+    let names = generated!(zoo_effects; wgpu);
+    check(&names[0], &compile(&root.join("tests/layout/names.ron")));
+    let u = zoo_effects::wgpu::Uniforms::default();
+    assert_eq!(u.match_, 0.5);
+    let _: f32 = u.self_;
+    assert_eq!(
+        u.light_pos,
+        [1.0, 2.0, 3.0],
+        "lightPos keeps the plain name"
+    );
+    let _: [f32; 3] = u.light_pos_2;
+    let _: [zoo_effects::wgpu::Field2xElement; 3] = u._2x;
+    let _: [[[f32; 4]; 4]; 40] = u.bones;
+    assert_eq!(
+        names[0].fields.iter().map(|f| f.0).collect::<Vec<_>>(),
+        [
+            "modelToClip",
+            "match",
+            "self",
+            "lightPos",
+            "light_pos",
+            "_2x",
+            "bones"
+        ]
+    );
+}
+
+#[test]
 fn the_example_draws_the_texture_effect_with_wgpu_alone() {
     use effectc_example_wgpu::{BACKGROUND, CELLS, DARK, EXTENT, LIGHT, draw};
     let size = 96;
@@ -445,6 +479,34 @@ fn build_reruns_on_every_file_read_and_reports_diagnostics_to_cargo() {
         let e = effectc_build::compile(dir.path()).expect_err("no OUT_DIR");
         assert!(matches!(e, effectc_build::Error::NoOutDir), "{e}");
     }
+}
+
+#[test]
+fn effects_of_one_file_name_in_two_folders_are_refused_before_anything_is_written() {
+    // Outputs are named after the effect file, so `a/texture.ron` and `b/texture.ron` would
+    // write the same files, though their effects (and modules) are named apart.
+    let (a, b) = (
+        effect_folder("vec4 tint(vec4 c) { return c; }\n"),
+        effect_folder("vec4 tint(vec4 c) { return c; }\n"),
+    );
+    let ron = std::fs::read_to_string(b.path().join("texture.ron")).expect("texture.ron");
+    let renamed = ron.replacen("name: \"texture\"", "name: \"texture_b\"", 1);
+    assert_ne!(renamed, ron, "the effect's name is set in its file");
+    std::fs::write(b.path().join("texture.ron"), renamed).expect("rename");
+    let out = tempfile::tempdir().expect("temp dir");
+    let e = effectc_build::Build::new()
+        .input(a.path())
+        .input(b.path())
+        .out_dir(out.path())
+        .cargo_directives(false)
+        .compile()
+        .expect_err("a file clash");
+    let effectc_build::Error::FileClash { file, .. } = &e else {
+        panic!("not a FileClash: {e}");
+    };
+    assert!(file.starts_with("texture."), "{e}");
+    assert!(e.to_string().contains("rename one of them"), "{e}");
+    assert!(!out.path().join("effectc").exists(), "nothing written");
 }
 
 #[test]
