@@ -345,7 +345,7 @@ fn compile_all(
         match compile_input(path, args, output, &options, reporter) {
             Compiled::Unchanged { .. } => unchanged += 1,
             Compiled::Done { .. } => {}
-            Compiled::Failed => failed += 1,
+            Compiled::Failed { .. } => failed += 1,
         }
     }
     if !reporter.json && args.paths.len() > 1 {
@@ -376,8 +376,9 @@ enum Compiled {
     Unchanged { read: Vec<PathBuf> },
     /// Compiled (and written, with an output folder); the files it read.
     Done { read: Vec<PathBuf> },
-    /// It did not compile, or its outputs could not be written: nothing was written.
-    Failed,
+    /// It did not compile, or its outputs could not be written: nothing was written; the files
+    /// it read before it failed (fixing any of them may fix it).
+    Failed { read: Vec<PathBuf> },
 }
 
 /// Compiles one input as `compile` does, into `output` (or only checks, without one): skipped
@@ -400,10 +401,14 @@ fn compile_input(
         Ok(out) => out,
         Err(f) => {
             reporter.report(&f.diagnostics, &f.sources);
-            return Compiled::Failed;
+            let read = f.sources.names().map(PathBuf::from).filter(|p| p.is_file());
+            return Compiled::Failed {
+                read: read.collect(),
+            };
         }
     };
     reporter.report(&out.warnings, &out.sources);
+    let read = out.read.iter().map(|(p, _)| p.clone()).collect();
     let mut files = out.files.clone();
     // Effects with warnings are compiled again each time, so the warnings show.
     if out.warnings.is_empty() {
@@ -423,11 +428,9 @@ fn compile_input(
             path.display(),
             dir.display()
         );
-        return Compiled::Failed;
+        return Compiled::Failed { read };
     }
-    Compiled::Done {
-        read: out.read.into_iter().map(|(p, _)| p).collect(),
-    }
+    Compiled::Done { read }
 }
 
 /// `effectc explain`: one code's class and meaning, or the whole table.

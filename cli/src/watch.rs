@@ -70,7 +70,8 @@ pub fn run(
     };
     let mut gpu = None;
     let mut watched: BTreeSet<PathBuf> = BTreeSet::new();
-    // Every file a compile or the scene read, over all rounds (a failed compile lists none).
+    // Every file a compile or the scene read, over all rounds (a failed compile, what it read
+    // before it failed).
     let mut read: Vec<PathBuf> = Vec::new();
     let ours = Ours::new(&args.output, args.frame.as_deref());
     for round in 1.. {
@@ -129,7 +130,10 @@ pub fn run(
 }
 
 /// Watches every folder holding a file any compile read (and the inputs themselves, which a
-/// failed compile may not have listed) that is not watched yet.
+/// failed compile may not have listed) that is not watched yet. A folder that is gone (a branch
+/// switch, a folder moved away) loses its watch with it: it is dropped, and its nearest
+/// existing ancestor watched instead, so the folder coming back starts a round that watches it
+/// again.
 fn watch_folders(
     watcher: &mut notify::RecommendedWatcher,
     watched: &mut BTreeSet<PathBuf>,
@@ -137,6 +141,11 @@ fn watch_folders(
     read: &[PathBuf],
     reporter: &mut Reporter,
 ) {
+    let gone: Vec<PathBuf> = watched.iter().filter(|f| !f.is_dir()).cloned().collect();
+    for f in gone {
+        let _ = watcher.unwatch(&f);
+        watched.remove(&f);
+    }
     let folders: BTreeSet<PathBuf> = args
         .compile
         .paths
@@ -144,6 +153,11 @@ fn watch_folders(
         .chain(args.render.iter())
         .chain(read.iter())
         .filter_map(|p| folder_of(p))
+        .map(|f| {
+            // A relative folder's last ancestor is the empty path: the current folder.
+            let here = f.ancestors().find(|a| a.is_dir()).map(Path::to_path_buf);
+            here.unwrap_or_else(|| PathBuf::from("."))
+        })
         .collect();
     for f in folders {
         if watched.contains(&f) {
@@ -231,7 +245,10 @@ fn compile_round(
                 read.extend(r);
                 round.compiled += 1;
             }
-            crate::Compiled::Failed => round.failed += 1,
+            crate::Compiled::Failed { read: r } => {
+                read.extend(r);
+                round.failed += 1;
+            }
         }
     }
     round

@@ -265,19 +265,28 @@ fn spawn_watch(
 }
 
 #[test]
-fn watch_prints_one_json_object_per_round() {
+fn watch_in_json_follows_a_broken_include_and_its_folder_deleted_and_restored() {
+    // The effect in `fx/`; its include in `lib/`, broken from the start: the first round fails,
+    // and only the failed compile's sources say that `lib/` is worth watching.
     let dir = tempfile::tempdir().expect("temp dir");
-    let d = dir.path();
+    let (root, d, lib) = (dir.path(), dir.path().join("fx"), dir.path().join("lib"));
+    std::fs::create_dir_all(&d).expect("fx");
+    std::fs::create_dir_all(&lib).expect("lib");
+    std::fs::write(root.join(".effectc-root"), "").expect("root marker");
     for f in ["texture.vert", "texture.ron"] {
         std::fs::copy(at_root().join("effects").join(f), d.join(f)).expect("copy");
     }
-    let good = std::fs::read_to_string(at_root().join("effects/texture.frag")).expect("frag");
-    assert!(
-        good.contains("texture("),
-        "the stage samples with texture()"
+    std::fs::write(
+        d.join("texture.frag"),
+        "#version 150\n#include \"../lib/tint.glsl\"\nin vec2 uv;\nuniform sampler2D diffuseMap;\nout vec4 fragColor;\nvoid main()\n{\n    fragColor = tint(texture(diffuseMap, uv));\n}\n",
+    )
+    .expect("frag");
+    let (good, broken) = (
+        "vec4 tint(vec4 c) { return c; }\n",
+        "vec4 tint(vec4 c) { return c * ; }\n",
     );
-    let frag = d.join("texture.frag");
-    std::fs::write(&frag, good.replacen("texture(", "textur(", 1)).expect("break");
+    let tint = lib.join("tint.glsl");
+    std::fs::write(&tint, broken).expect("include");
     let args = [
         "watch".to_string(),
         d.join("texture.ron").display().to_string(),
@@ -293,35 +302,42 @@ fn watch_prints_one_json_object_per_round() {
             .unwrap_or_else(|_| panic!("no round line after {what}"));
         serde_json::from_str(&line).unwrap_or_else(|e| panic!("not JSON ({e}): {line}"))
     };
-    let broken = next("starting");
-    assert_eq!(
-        (&broken["round"], &broken["compiled"], &broken["failed"]),
-        (
-            &serde_json::json!(1),
-            &serde_json::json!(0),
-            &serde_json::json!(1)
-        ),
-        "{broken}"
-    );
-    assert!(broken["rendered"].is_null(), "{broken}");
-    let diagnostics = broken["diagnostics"].as_array().expect("diagnostics");
-    let first = diagnostics.first().expect("the failed round's diagnostics");
-    assert_eq!(first["severity"], "error", "{first}");
-    let file = first["labels"][0]["file"].as_str().unwrap_or_default();
-    assert!(file.ends_with("texture.frag"), "{first}");
-    std::fs::write(&frag, &good).expect("fix");
-    let fixed = next("the fix");
-    assert_eq!(
-        (&fixed["round"], &fixed["compiled"], &fixed["failed"]),
-        (
-            &serde_json::json!(2),
-            &serde_json::json!(1),
-            &serde_json::json!(0)
-        ),
-        "{fixed}"
-    );
+    let counts = |r: &serde_json::Value| {
+        let n = |k: &str| r[k].as_u64().unwrap_or(u64::MAX);
+        (n("round"), n("compiled"), n("unchanged"), n("failed"))
+    };
+    let first = next("starting");
+    assert_eq!(counts(&first), (1, 0, 0, 1), "{first}");
+    assert!(first["rendered"].is_null(), "{first}");
+    let diagnostics = first["diagnostics"].as_array().expect("diagnostics");
+    let error = diagnostics.first().expect("the failed round's diagnostics");
+    assert_eq!(error["severity"], "error", "{error}");
+    let file = error["labels"][0]["file"].as_str().unwrap_or_default();
+    assert!(file.ends_with("tint.glsl"), "{error}");
+
+    std::fs::write(&tint, good).expect("fix");
+    let fixed = next("the include's fix");
+    assert_eq!(counts(&fixed), (2, 1, 0, 0), "{fixed}");
     assert_eq!(fixed["diagnostics"], serde_json::json!([]), "{fixed}");
     assert!(d.join("out/texture.frag.wgsl").is_file());
+
+    // `lib/` deleted (its watch goes with it), then restored: the watch must see it come back.
+    std::fs::remove_dir_all(&lib).expect("remove lib");
+    let gone = next("the folder's removal");
+    assert_eq!(counts(&gone).3, 1, "the include is missing: {gone}");
+    // A round may also start between the folder's creation and its file's: wait for the one
+    // that finds the include again (the same text as compiled last: nothing to compile).
+    std::fs::create_dir_all(&lib).expect("restore lib");
+    std::fs::write(&tint, good).expect("restore the include");
+    let mut back = next("the folder's return");
+    while counts(&back).3 != 0 {
+        back = next("the include's return");
+    }
+    assert_eq!(counts(&back).2, 1, "{back}");
+    // And `lib/` is watched again: an edit of the include compiles.
+    std::fs::write(&tint, "vec4 tint(vec4 c) { return c.bgra; }\n").expect("edit");
+    let edited = next("the restored include's edit");
+    assert_eq!(counts(&edited).1, 1, "{edited}");
     let _ = child.kill();
     let _ = child.wait();
     let errors = errors.join().unwrap_or_default();
