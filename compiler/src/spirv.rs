@@ -50,6 +50,8 @@ pub fn read(bytes: &[u8], what: &str) -> Result<Read, Vec<Diagnostic>> {
     calls_resolve(&module).map_err(invalid)?;
     types_fit(&module).map_err(invalid)?;
     coordinates_are_values(&module).map_err(invalid)?;
+    // Last before the split, which numbers its new ids from the bound up.
+    ids_within_bound(&module).map_err(invalid)?;
     let io_names = io_names(&module);
     split_combined(&mut module).map_err(|why| {
         vec![Diagnostic::error(
@@ -114,6 +116,31 @@ fn instructions_fit(words: &[u32]) -> Result<(), String> {
             ));
         }
         at += count;
+    }
+    Ok(())
+}
+
+/// Every id the module defines or names is below its header's bound, as SPIR-V requires. The
+/// split numbers its new ids from the bound up, so an id past it in the user's module would
+/// name one of them: a sample whose coordinate was such an id read the split's sampler there,
+/// and naga 30's frontend reached `unreachable!` (`front/spv/image.rs:79`; found by the
+/// `spirv_effect` fuzz target, `tests/bad/fuzz_spirv_id_past_bound`).
+fn ids_within_bound(module: &Module) -> Result<(), String> {
+    let Some(bound) = module.header.as_ref().map(|h| h.bound) else {
+        return Err("the module has no header".into());
+    };
+    for i in module.all_inst_iter() {
+        let named = i.operands.iter().filter_map(|o| match o {
+            Operand::IdRef(id) | Operand::IdScope(id) | Operand::IdMemorySemantics(id) => Some(*id),
+            _ => None,
+        });
+        let ids = i.result_id.into_iter().chain(i.result_type).chain(named);
+        if let Some(id) = ids.into_iter().find(|&id| id >= bound) {
+            return Err(format!(
+                "`Op{:?}` names %{id}, past the module's id bound {bound}",
+                i.class.opcode
+            ));
+        }
     }
     Ok(())
 }
