@@ -50,6 +50,7 @@ pub fn read(bytes: &[u8], what: &str) -> Result<Read, Vec<Diagnostic>> {
     calls_resolve(&module).map_err(invalid)?;
     types_fit(&module).map_err(invalid)?;
     coordinates_are_values(&module).map_err(invalid)?;
+    composite_indices_fit(&module).map_err(invalid)?;
     // Last before the split, which numbers its new ids from the bound up.
     ids_within_bound(&module).map_err(invalid)?;
     let io_names = io_names(&module);
@@ -243,6 +244,70 @@ fn coordinates_are_values(module: &Module) -> Result<(), String> {
                 i.class.opcode,
                 if signed == 1 { "i" } else { "u" }
             ));
+        }
+    }
+    Ok(())
+}
+
+/// Every `OpCompositeExtract` and `OpCompositeInsert` index is within the composite it walks
+/// (a vector's or matrix's size, a struct's members, an array's constant length): naga 30's
+/// frontend indexes its component list with the literal unchecked (`front/spv/mod.rs:1406`, a
+/// panic; found by the `spirv_effect` fuzz target, `tests/bad/fuzz_spirv_composite_index`).
+fn composite_indices_fit(module: &Module) -> Result<(), String> {
+    let defs: BTreeMap<Word, &Instruction> = module
+        .types_global_values
+        .iter()
+        .filter_map(|i| Some((i.result_id?, i)))
+        .collect();
+    let body = || {
+        module
+            .functions
+            .iter()
+            .flat_map(|f| f.blocks.iter().flat_map(|b| &b.instructions))
+    };
+    // Every value's type: globals' and the functions' results and parameters.
+    let type_of: BTreeMap<Word, Word> = module
+        .types_global_values
+        .iter()
+        .chain(module.functions.iter().flat_map(|f| &f.parameters))
+        .chain(body())
+        .filter_map(|i| Some((i.result_id?, i.result_type?)))
+        .collect();
+    for i in body() {
+        // The composite's type, and where the literal indices start.
+        let (composite, first) = match i.class.opcode {
+            Op::CompositeExtract => (id(i.operands.first()).and_then(|c| type_of.get(&c)), 1),
+            Op::CompositeInsert => (i.result_type.as_ref(), 2),
+            _ => continue,
+        };
+        let mut ty = composite.and_then(|t| defs.get(t).copied());
+        for o in i.operands.iter().skip(first) {
+            let (Operand::LiteralBit32(index), Some(t)) = (o, ty) else {
+                break;
+            };
+            let (count, child) = match t.class.opcode {
+                Op::TypeVector | Op::TypeMatrix => (literal(t, 1), id(t.operands.first())),
+                Op::TypeStruct => (
+                    u32::try_from(t.operands.len()).ok(),
+                    id(t.operands.get(*index as usize)),
+                ),
+                Op::TypeArray => {
+                    let length = id(t.operands.get(1)).and_then(|c| defs.get(&c));
+                    let length = length.filter(|c| c.class.opcode == Op::Constant);
+                    (length.and_then(|c| literal(c, 0)), id(t.operands.first()))
+                }
+                _ => break,
+            };
+            if let Some(count) = count
+                && *index >= count
+            {
+                return Err(format!(
+                    "`Op{:?}` takes index {index} into %{}, which has only {count}",
+                    i.class.opcode,
+                    t.result_id.unwrap_or_default()
+                ));
+            }
+            ty = child.and_then(|c| defs.get(&c).copied());
         }
     }
     Ok(())
