@@ -49,8 +49,10 @@ pub fn read(bytes: &[u8], what: &str) -> Result<Read, Vec<Diagnostic>> {
     let mut module = rspirv::dr::load_words(&words).map_err(|e| invalid(e.to_string()))?;
     calls_resolve(&module).map_err(invalid)?;
     types_fit(&module).map_err(invalid)?;
-    coordinates_are_values(&module).map_err(invalid)?;
-    composite_indices_fit(&module).map_err(invalid)?;
+    let index = Index::of(&module);
+    coordinates_are_values(&module, &index).map_err(invalid)?;
+    composite_indices_fit(&module, &index).map_err(invalid)?;
+    operands_are_numbers(&module, &index).map_err(invalid)?;
     // Last before the split, which numbers its new ids from the bound up.
     ids_within_bound(&module).map_err(invalid)?;
     let io_names = io_names(&module);
@@ -152,25 +154,8 @@ fn ids_within_bound(module: &Module) -> Result<(), String> {
 /// needs the 32-bit integer vector of the image's size declared: naga looks it up and `expect`s
 /// it (`front/spv/image.rs:93`; it declares only the float one itself;
 /// `tests/bad/fuzz_spirv_integer_coordinate`).
-fn coordinates_are_values(module: &Module) -> Result<(), String> {
-    // Types and constants by id; every value's type.
-    let defs: BTreeMap<Word, &Instruction> = module
-        .types_global_values
-        .iter()
-        .filter_map(|i| Some((i.result_id?, i)))
-        .collect();
-    let instructions = module
-        .types_global_values
-        .iter()
-        .chain(module.functions.iter().flat_map(|f| {
-            f.parameters
-                .iter()
-                .chain(f.blocks.iter().flat_map(|b| &b.instructions))
-        }));
-    let type_of: BTreeMap<Word, &Instruction> = instructions
-        .clone()
-        .filter_map(|i| Some((i.result_id?, *defs.get(&i.result_type?)?)))
-        .collect();
+fn coordinates_are_values(module: &Module, index: &Index) -> Result<(), String> {
+    let Index { defs, type_of } = index;
     // The 32-bit integer vectors declared: (size, signedness).
     let int_vectors: BTreeSet<(u32, u32)> = module
         .types_global_values
@@ -201,7 +186,7 @@ fn coordinates_are_values(module: &Module) -> Result<(), String> {
                 | Op::ImageQueryLod
         )
     };
-    for i in instructions.filter(|i| samples(i.class.opcode)) {
+    for i in body(module).filter(|i| samples(i.class.opcode)) {
         // The coordinate follows the (sampled) image in each of them.
         let Some(coordinate) = id(i.operands.get(1)) else {
             continue;
@@ -253,34 +238,18 @@ fn coordinates_are_values(module: &Module) -> Result<(), String> {
 /// (a vector's or matrix's size, a struct's members, an array's constant length): naga 30's
 /// frontend indexes its component list with the literal unchecked (`front/spv/mod.rs:1406`, a
 /// panic; found by the `spirv_effect` fuzz target, `tests/bad/fuzz_spirv_composite_index`).
-fn composite_indices_fit(module: &Module) -> Result<(), String> {
-    let defs: BTreeMap<Word, &Instruction> = module
-        .types_global_values
-        .iter()
-        .filter_map(|i| Some((i.result_id?, i)))
-        .collect();
-    let body = || {
-        module
-            .functions
-            .iter()
-            .flat_map(|f| f.blocks.iter().flat_map(|b| &b.instructions))
-    };
-    // Every value's type: globals' and the functions' results and parameters.
-    let type_of: BTreeMap<Word, Word> = module
-        .types_global_values
-        .iter()
-        .chain(module.functions.iter().flat_map(|f| &f.parameters))
-        .chain(body())
-        .filter_map(|i| Some((i.result_id?, i.result_type?)))
-        .collect();
-    for i in body() {
+fn composite_indices_fit(module: &Module, index: &Index) -> Result<(), String> {
+    let Index { defs, type_of } = index;
+    for i in body(module) {
         // The composite's type, and where the literal indices start.
-        let (composite, first) = match i.class.opcode {
-            Op::CompositeExtract => (id(i.operands.first()).and_then(|c| type_of.get(&c)), 1),
-            Op::CompositeInsert => (i.result_type.as_ref(), 2),
+        let (mut ty, first) = match i.class.opcode {
+            Op::CompositeExtract => (
+                id(i.operands.first()).and_then(|c| type_of.get(&c).copied()),
+                1,
+            ),
+            Op::CompositeInsert => (i.result_type.and_then(|t| defs.get(&t).copied()), 2),
             _ => continue,
         };
-        let mut ty = composite.and_then(|t| defs.get(t).copied());
         for o in i.operands.iter().skip(first) {
             let (Operand::LiteralBit32(index), Some(t)) = (o, ty) else {
                 break;
@@ -311,6 +280,143 @@ fn composite_indices_fit(module: &Module) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// The operands and result of every arithmetic, comparison, bitwise, logical and conversion
+/// instruction are numbers or booleans (scalars or vectors): naga 30's frontend `unwrap`s the
+/// scalar kind of their types (`front/spv/mod.rs:1148`, a panic on a pointer; found by the
+/// `spirv_effect` fuzz target, `tests/bad/fuzz_spirv_pointer_operand`).
+fn operands_are_numbers(module: &Module, index: &Index) -> Result<(), String> {
+    let Index { defs, type_of } = index;
+    let number = |t: &Instruction| match t.class.opcode {
+        Op::TypeInt | Op::TypeFloat | Op::TypeBool => true,
+        Op::TypeVector => id(t.operands.first())
+            .and_then(|c| defs.get(&c))
+            .is_some_and(|c| matches!(c.class.opcode, Op::TypeInt | Op::TypeFloat | Op::TypeBool)),
+        _ => false,
+    };
+    for i in body(module).filter(|i| numeric_op(i.class.opcode)) {
+        let result = i.result_type.and_then(|t| defs.get(&t).copied());
+        let operands = i.operands.iter().filter_map(|o| match o {
+            Operand::IdRef(v) => Some((*v, type_of.get(v).copied())),
+            _ => None,
+        });
+        let result = (i.result_id.unwrap_or_default(), result);
+        if let Some((v, _)) = std::iter::once(result)
+            .chain(operands)
+            .find(|(_, t)| t.is_some_and(|t| !number(t)))
+        {
+            return Err(format!(
+                "`Op{:?}` takes or gives %{v}, which is no number, boolean or vector of them",
+                i.class.opcode
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The instructions whose operands and result are all scalars or vectors of numbers or booleans.
+fn numeric_op(op: Op) -> bool {
+    use Op::*;
+    matches!(
+        op,
+        SNegate
+            | FNegate
+            | IAdd
+            | FAdd
+            | ISub
+            | FSub
+            | IMul
+            | FMul
+            | UDiv
+            | SDiv
+            | FDiv
+            | UMod
+            | SRem
+            | SMod
+            | FRem
+            | FMod
+            | VectorTimesScalar
+            | Dot
+            | IEqual
+            | INotEqual
+            | UGreaterThan
+            | SGreaterThan
+            | UGreaterThanEqual
+            | SGreaterThanEqual
+            | ULessThan
+            | SLessThan
+            | ULessThanEqual
+            | SLessThanEqual
+            | FOrdEqual
+            | FUnordEqual
+            | FOrdNotEqual
+            | FUnordNotEqual
+            | FOrdLessThan
+            | FUnordLessThan
+            | FOrdGreaterThan
+            | FUnordGreaterThan
+            | FOrdLessThanEqual
+            | FUnordLessThanEqual
+            | FOrdGreaterThanEqual
+            | FUnordGreaterThanEqual
+            | ShiftRightLogical
+            | ShiftRightArithmetic
+            | ShiftLeftLogical
+            | BitwiseOr
+            | BitwiseXor
+            | BitwiseAnd
+            | Not
+            | LogicalEqual
+            | LogicalNotEqual
+            | LogicalOr
+            | LogicalAnd
+            | LogicalNot
+            | IsNan
+            | IsInf
+            | Any
+            | All
+            | ConvertFToU
+            | ConvertFToS
+            | ConvertSToF
+            | ConvertUToF
+            | UConvert
+            | SConvert
+            | FConvert
+    )
+}
+
+/// Types and constants by id, and every value's type: what the checks before naga look up.
+struct Index<'m> {
+    defs: BTreeMap<Word, &'m Instruction>,
+    type_of: BTreeMap<Word, &'m Instruction>,
+}
+
+impl<'m> Index<'m> {
+    fn of(module: &'m Module) -> Index<'m> {
+        let defs: BTreeMap<Word, &Instruction> = module
+            .types_global_values
+            .iter()
+            .filter_map(|i| Some((i.result_id?, i)))
+            .collect();
+        let values = module
+            .types_global_values
+            .iter()
+            .chain(module.functions.iter().flat_map(|f| &f.parameters))
+            .chain(body(module));
+        let type_of = values
+            .filter_map(|i| Some((i.result_id?, *defs.get(&i.result_type?)?)))
+            .collect();
+        Index { defs, type_of }
+    }
+}
+
+/// Every instruction in the module's function bodies.
+fn body(module: &Module) -> impl Iterator<Item = &Instruction> + Clone {
+    module
+        .functions
+        .iter()
+        .flat_map(|f| f.blocks.iter().flat_map(|b| &b.instructions))
 }
 
 /// A literal word operand.
