@@ -61,6 +61,16 @@ pub fn read(bytes: &[u8], what: &str) -> Result<Read, Vec<Diagnostic>> {
     operands_are_numbers(&module, &index).map_err(invalid)?;
     // Last before the split, which numbers its new ids from the bound up.
     ids_within_bound(&module).map_err(invalid)?;
+    validate(&words).map_err(|(why, at)| {
+        let mut d = Diagnostic::error(
+            Code::InvalidSpirv,
+            format!("{what} is not a valid SPIR-V module: {why}"),
+        );
+        if !at.is_empty() {
+            d = d.with_note(format!("at `{at}`"));
+        }
+        vec![d.with_note("SPIRV-Tools' validator (what `spirv-val` runs) refused it")]
+    })?;
     let io_names = io_names(&module);
     split_combined(&mut module).map_err(|why| {
         vec![Diagnostic::error(
@@ -84,6 +94,38 @@ pub fn read(bytes: &[u8], what: &str) -> Result<Read, Vec<Diagnostic>> {
             )]
         })?;
     Ok(Read { module, io_names })
+}
+
+/// SPIRV-Tools' validator, the one `spirv-val` runs: naga's frontend assumes a valid module and
+/// panics on many invalid ones, so none reaches it. The checks above come first for their plainer
+/// messages, and they are all the wasm32 build (the playground) has: the validator is C++.
+///
+/// Universal SPIR-V 1.6 accepts every version up to 1.6 and no environment's extra rules, and
+/// scalar block layout is the most permissive layout rule: what glslang, DXC or Slang write for
+/// a graphics stage passes whatever environment they wrote it for, and naga checks the layouts.
+#[cfg(all(feature = "spirv-val", not(target_arch = "wasm32")))]
+///
+/// The error is the validator's message and the instruction it names, disassembled (or empty).
+fn validate(words: &[u32]) -> Result<(), (String, String)> {
+    use spirv_tools::val::{Validator, ValidatorOptions};
+    let options = ValidatorOptions {
+        scalar_block_layout: true,
+        ..ValidatorOptions::default()
+    };
+    spirv_tools::val::create(Some(spirv_tools::TargetEnv::Universal_1_6))
+        .validate(words, Some(options))
+        .map_err(|e| match e.diagnostic {
+            Some(d) => (d.message, d.notes.trim().to_string()),
+            None => (
+                format!("SPIRV-Tools' validator failed ({:?})", e.inner),
+                String::new(),
+            ),
+        })
+}
+
+#[cfg(not(all(feature = "spirv-val", not(target_arch = "wasm32"))))]
+fn validate(_: &[u32]) -> Result<(), (String, String)> {
+    Ok(())
 }
 
 /// The module's words: little-endian, or big-endian when the magic number says so.

@@ -492,9 +492,11 @@ fn runtime_limits_name_themselves() {
 
 #[test]
 fn wgpu_errors_outside_a_scope_are_reported_at_the_next_wait() {
-    let Some(gpu) = crate::render::gpu() else {
+    if crate::render::gpu().is_none() {
         return;
-    };
+    }
+    // A device of its own: on the suite's shared one, another test's wait could take the error.
+    let gpu = effectc_runtime::Gpu::new(effectc_runtime::Backend::Auto).expect("a second device");
     // A write past a buffer's end outside any error scope: wgpu's uncaptured-error handler
     // gets it; the next wait reports it (and only once).
     let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
