@@ -51,16 +51,7 @@ pub fn read(bytes: &[u8], what: &str) -> Result<Read, Vec<Diagnostic>> {
         )]
     };
     let words = words(bytes).map_err(invalid)?;
-    instructions_fit(&words).map_err(invalid)?;
-    let mut module = rspirv::dr::load_words(&words).map_err(|e| invalid(e.to_string()))?;
-    calls_resolve(&module).map_err(invalid)?;
-    types_fit(&module).map_err(invalid)?;
-    let index = Index::of(&module);
-    coordinates_are_values(&module, &index).map_err(invalid)?;
-    composite_indices_fit(&module, &index).map_err(invalid)?;
-    operands_are_numbers(&module, &index).map_err(invalid)?;
-    // Last before the split, which numbers its new ids from the bound up.
-    ids_within_bound(&module).map_err(invalid)?;
+    // First: rspirv's loader and naga's frontend both panic on some invalid modules.
     validate(&words).map_err(|(why, at)| {
         let mut d = Diagnostic::error(
             Code::InvalidSpirv,
@@ -71,6 +62,7 @@ pub fn read(bytes: &[u8], what: &str) -> Result<Read, Vec<Diagnostic>> {
         }
         vec![d.with_note("SPIRV-Tools' validator (what `spirv-val` runs) refused it")]
     })?;
+    let mut module = checked(&words).map_err(invalid)?;
     let io_names = io_names(&module);
     split_combined(&mut module).map_err(|why| {
         vec![Diagnostic::error(
@@ -96,9 +88,26 @@ pub fn read(bytes: &[u8], what: &str) -> Result<Read, Vec<Diagnostic>> {
     Ok(Read { module, io_names })
 }
 
-/// SPIRV-Tools' validator, the one `spirv-val` runs: naga's frontend assumes a valid module and
-/// panics on many invalid ones, so none reaches it. The checks above come first for their plainer
-/// messages, and they are all the wasm32 build (the playground) has: the validator is C++.
+/// The module read by rspirv, after effectc's own checks: the cases where rspirv 0.12's loader or
+/// naga 30's frontend were seen to panic (each found by the `spirv_effect` fuzz target). Behind
+/// the validator they refuse nothing more; without it (wasm32) they are the only guard.
+fn checked(words: &[u32]) -> Result<Module, String> {
+    instructions_fit(words)?;
+    let module = rspirv::dr::load_words(words).map_err(|e| e.to_string())?;
+    calls_resolve(&module)?;
+    types_fit(&module)?;
+    let index = Index::of(&module);
+    coordinates_are_values(&module, &index)?;
+    composite_indices_fit(&module, &index)?;
+    operands_are_numbers(&module, &index)?;
+    // Last before the split, which numbers its new ids from the bound up.
+    ids_within_bound(&module)?;
+    Ok(module)
+}
+
+/// SPIRV-Tools' validator, the one `spirv-val` runs: rspirv's loader and naga's frontend assume a
+/// valid module and panic on many invalid ones, so none reaches them. The wasm32 build (the
+/// playground) has only [`checked`]: the validator is C++.
 ///
 /// Universal SPIR-V 1.6 accepts every version up to 1.6 and no environment's extra rules, and
 /// scalar block layout is the most permissive layout rule: what glslang, DXC or Slang write for
@@ -528,4 +537,40 @@ fn name_and_bind_halves(m: &mut Module, halves: &BTreeMap<Word, (Combined, Word)
         ));
     }
     m.annotations.extend(decorations);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The wasm32 build has only effectc's own checks: each SPIR-V input the fuzzer found (the
+    /// validator refuses them all first in a native build) is still refused by them alone.
+    #[test]
+    fn own_checks_refuse_every_fuzz_finding_without_the_validator() {
+        let bad = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/bad");
+        let mut cases: Vec<_> = std::fs::read_dir(&bad)
+            .into_iter()
+            .flatten()
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.to_string_lossy().contains("fuzz_spirv_"))
+            .collect();
+        cases.sort();
+        assert!(cases.len() >= 10, "the fuzz cases in {}", bad.display());
+        for case in cases {
+            let expect = std::fs::read_to_string(case.join("expect")).unwrap_or_default();
+            let stage = if expect.contains(".ron:3") {
+                "vert"
+            } else {
+                "frag"
+            };
+            let bytes = std::fs::read(case.join(format!("shader.{stage}.spv"))).unwrap_or_default();
+            let refused = words(&bytes).and_then(|w| checked(&w).map(|_| ()));
+            assert!(
+                refused.is_err(),
+                "{} passes effectc's own checks",
+                case.display()
+            );
+        }
+    }
 }

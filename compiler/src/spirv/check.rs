@@ -29,9 +29,91 @@ pub(super) fn instructions_fit(words: &[u32]) -> Result<(), String> {
                 words.len()
             ));
         }
+        if first & 0xffff == Op::SpecConstantOp as u32 {
+            spec_constant_op_allowed(words.get(at + 3).copied())
+                .map_err(|why| format!("the `OpSpecConstantOp` at word {at} {why}"))?;
+        }
         at += count;
     }
     Ok(())
+}
+
+/// An `OpSpecConstantOp`'s opcode is one the specification allows there. rspirv 0.12 parses
+/// the opcode's operands by its grammar and panics on kinds only other instructions have
+/// (`OpConstant`'s literal, `OpSwitch`'s pairs; found by the `spirv_effect` fuzz target,
+/// `tests/bad/fuzz_spirv_spec_constant_op`).
+fn spec_constant_op_allowed(opcode: Option<u32>) -> Result<(), String> {
+    use Op::*;
+    const ALLOWED: &[Op] = &[
+        // Shader
+        SConvert,
+        UConvert,
+        FConvert,
+        SNegate,
+        Not,
+        IAdd,
+        ISub,
+        IMul,
+        UDiv,
+        SDiv,
+        UMod,
+        SRem,
+        SMod,
+        ShiftRightLogical,
+        ShiftRightArithmetic,
+        ShiftLeftLogical,
+        BitwiseOr,
+        BitwiseXor,
+        BitwiseAnd,
+        VectorShuffle,
+        CompositeExtract,
+        CompositeInsert,
+        LogicalOr,
+        LogicalAnd,
+        LogicalNot,
+        LogicalEqual,
+        LogicalNotEqual,
+        Select,
+        IEqual,
+        INotEqual,
+        ULessThan,
+        SLessThan,
+        UGreaterThan,
+        SGreaterThan,
+        ULessThanEqual,
+        SLessThanEqual,
+        UGreaterThanEqual,
+        SGreaterThanEqual,
+        QuantizeToF16,
+        // Kernel
+        ConvertFToS,
+        ConvertSToF,
+        ConvertFToU,
+        ConvertUToF,
+        ConvertPtrToU,
+        ConvertUToPtr,
+        GenericCastToPtr,
+        PtrCastToGeneric,
+        Bitcast,
+        FNegate,
+        FAdd,
+        FSub,
+        FMul,
+        FDiv,
+        FRem,
+        FMod,
+        AccessChain,
+        InBoundsAccessChain,
+        PtrAccessChain,
+        InBoundsPtrAccessChain,
+    ];
+    match opcode {
+        None => Err("has no opcode operand".into()),
+        Some(n) if ALLOWED.iter().any(|&op| op as u32 == n) => Ok(()),
+        Some(n) => Err(format!(
+            "names opcode {n}, which is not allowed in a specialization constant"
+        )),
+    }
 }
 
 /// Every id the module defines or names is below its header's bound, as SPIR-V requires. The
