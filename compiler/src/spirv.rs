@@ -112,9 +112,9 @@ fn checked(words: &[u32]) -> Result<Module, String> {
 /// Universal SPIR-V 1.6 accepts every version up to 1.6 and no environment's extra rules, and
 /// scalar block layout is the most permissive layout rule: what glslang, DXC or Slang write for
 /// a graphics stage passes whatever environment they wrote it for, and naga checks the layouts.
-#[cfg(all(feature = "spirv-val", not(target_arch = "wasm32")))]
 ///
 /// The error is the validator's message and the instruction it names, disassembled (or empty).
+#[cfg(all(feature = "spirv-val", not(target_arch = "wasm32")))]
 fn validate(words: &[u32]) -> Result<(), (String, String)> {
     use spirv_tools::val::{Validator, ValidatorOptions};
     let options = ValidatorOptions {

@@ -405,7 +405,7 @@ impl<'m> Index<'m> {
 }
 
 /// Every instruction in the module's function bodies.
-fn body(module: &Module) -> impl Iterator<Item = &Instruction> + Clone {
+fn body(module: &Module) -> impl Iterator<Item = &Instruction> {
     module
         .functions
         .iter()
@@ -437,13 +437,7 @@ pub(super) fn calls_resolve(module: &Module) -> Result<(), String> {
             ));
         }
     }
-    for i in module
-        .functions
-        .iter()
-        .flat_map(|f| &f.blocks)
-        .flat_map(|b| &b.instructions)
-        .filter(|i| i.class.opcode == Op::FunctionCall)
-    {
+    for i in body(module).filter(|i| i.class.opcode == Op::FunctionCall) {
         if let Some(t) = undefined(id(i.operands.first())) {
             return Err(format!(
                 "a function call names %{t}, which is no function of the module"
