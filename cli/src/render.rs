@@ -1,5 +1,6 @@
 //! `effectc render`: loads a scene (compiling only the effects it names), renders one frame
-//! headlessly and writes it as a PNG.
+//! headlessly and writes it as a PNG — through wgpu, through OpenGL itself (`--via gl`, the
+//! effects' original GLSL on Mesa's llvmpipe), or both with their difference (`--compare`).
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -25,9 +26,16 @@ pub struct RenderArgs {
     /// Graphics API: vulkan, gl or auto.
     #[arg(long, default_value = "auto")]
     backend: Backend,
-    /// Which compiled shaders wgpu is given: wgsl or spirv.
-    #[arg(long, default_value = "wgsl")]
-    via: Via,
+    /// What draws the frame: wgpu given effectc's WGSL (wgsl) or SPIR-V (spirv), or OpenGL
+    /// given the effects' original GLSL (gl: Mesa's llvmpipe, 4.5 compatibility profile,
+    /// headless through EGL).
+    #[arg(long, value_enum, default_value = "wgsl")]
+    via: DrawnVia,
+    /// Draw the frame through wgpu and through OpenGL and compare them: writes OUTPUT (wgpu's),
+    /// OUTPUT with `.gl.png` (OpenGL's) and `.diff.png` (the difference, ×8), and prints FLIP
+    /// and PSNR. With --via spirv, wgpu is given SPIR-V.
+    #[arg(long)]
+    compare: bool,
     /// Render with the CPU reference renderer instead of wgpu (ground truth; slow).
     #[arg(long)]
     reference: bool,
@@ -52,6 +60,14 @@ pub struct RenderArgs {
     /// Seconds the frames span (T).
     #[arg(long, default_value_t = 1.0)]
     time: f32,
+}
+
+/// What draws a frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum DrawnVia {
+    Wgsl,
+    Spirv,
+    Gl,
 }
 
 /// The largest supersampling factor (a 256² frame at 16 is 4096²).
@@ -243,6 +259,9 @@ fn render(args: &RenderArgs, allow_outside: bool) -> effectc_runtime::Result<Out
             }),
         ));
     }
+    if args.via == DrawnVia::Gl && !args.compare {
+        return render_gl(args, &file, allow_outside);
+    }
     let k = args.supersample;
     if !(1..=MAX_SUPERSAMPLE).contains(&k) {
         return Err(effectc_runtime::Error::Invalid {
@@ -259,7 +278,11 @@ fn render(args: &RenderArgs, allow_outside: bool) -> effectc_runtime::Result<Out
     };
     let gpu = Gpu::new(args.backend)?;
     let options = scene::Options {
-        via: args.via,
+        via: if args.via == DrawnVia::Spirv {
+            Via::Spirv
+        } else {
+            Via::Wgsl
+        },
         width,
         height,
         msaa: args.msaa,
@@ -275,6 +298,7 @@ fn render(args: &RenderArgs, allow_outside: bool) -> effectc_runtime::Result<Out
             ),
         });
     }
+    let gl_file = args.compare.then(|| file.clone());
     let mut scene = Scene::from_file(&gpu, file, &args.scene, &options)?;
     let mut frames = Vec::new();
     let mut drawn = Vec::new();
@@ -309,10 +333,14 @@ fn render(args: &RenderArgs, allow_outside: bool) -> effectc_runtime::Result<Out
         )
     };
     let via = match args.via {
-        Via::Wgsl => "WGSL",
-        Via::Spirv => "SPIR-V",
+        DrawnVia::Spirv => "SPIR-V",
+        DrawnVia::Wgsl | DrawnVia::Gl => "WGSL",
     };
-    let json = serde_json::json!({
+    let compared = match &gl_file {
+        Some(file) => Some(compare_with_gl(args, file, &frame, allow_outside)?),
+        None => None,
+    };
+    let mut json = serde_json::json!({
         "command": "render",
         "scene": args.scene.display().to_string(),
         "output": args.output.display().to_string(),
@@ -329,9 +357,14 @@ fn render(args: &RenderArgs, allow_outside: bool) -> effectc_runtime::Result<Out
         "passes": r.passes,
         "passes_drawn": drawn,
     });
+    let mut compare_line = String::new();
+    if let (Some(c), serde_json::Value::Object(map)) = (&compared, &mut json) {
+        map.insert("compare".into(), c.json.clone());
+        compare_line = format!("\n{}", c.summary);
+    }
     Ok(Outcome {
         summary: format!(
-            "rendered {} to {} ({}×{}, {} via {})\n{} of {} effects loaded: {}\n{}{passes}",
+            "rendered {} to {} ({}×{}, {} via {})\n{} of {} effects loaded: {}\n{}{passes}{compare_line}",
             args.scene.display(),
             args.output.display(),
             frame.width,
@@ -355,6 +388,7 @@ fn sprite_sheet(frames: &[effectc_runtime::Frame]) -> effectc_runtime::Frame {
             width: 0,
             height: 0,
             pixels: effectc_runtime::Pixels::Rgba8(Vec::new()),
+            srgb: false,
             gpu_ms: None,
         };
     };
@@ -373,8 +407,131 @@ fn sprite_sheet(frames: &[effectc_runtime::Frame]) -> effectc_runtime::Frame {
         width: first.width * frames.len() as u32,
         height: first.height,
         pixels: effectc_runtime::Pixels::Rgba8(pixels),
+        srgb: first.srgb,
         gpu_ms: None,
     }
+}
+
+/// An OpenGL oracle error as the runtime's: a compile error keeps its diagnostics.
+fn from_gl(e: effectc_gl::Error) -> effectc_runtime::Error {
+    match e {
+        effectc_gl::Error::Runtime(e) => e,
+        e => effectc_runtime::Error::Invalid {
+            message: e.to_string(),
+        },
+    }
+}
+
+fn gl_options(args: &RenderArgs, allow_outside: bool) -> effectc_gl::Options {
+    effectc_gl::Options {
+        width: args.width,
+        height: args.height,
+        msaa: args.msaa,
+        allow_outside,
+    }
+}
+
+/// `--via gl`: the frame OpenGL draws from the effects' original GLSL.
+fn render_gl(
+    args: &RenderArgs,
+    file: &scene::SceneFile,
+    allow_outside: bool,
+) -> effectc_runtime::Result<Outcome> {
+    if args.frames != 1 || args.supersample != 1 {
+        return Err(effectc_runtime::Error::Invalid {
+            message: "--via gl draws one frame at time 0, without --supersample or --frames".into(),
+        });
+    }
+    let drawn = effectc_gl::render_file(file, &args.scene, &gl_options(args, allow_outside))
+        .map_err(from_gl)?;
+    drawn.frame.save_png(&args.output)?;
+    Ok(Outcome::done(
+        format!(
+            "rendered {} to {} ({}×{}, OpenGL {} on {}, the effects' original GLSL)",
+            args.scene.display(),
+            args.output.display(),
+            drawn.frame.width,
+            drawn.frame.height,
+            drawn.version,
+            drawn.renderer,
+        ),
+        serde_json::json!({
+            "command": "render",
+            "scene": args.scene.display().to_string(),
+            "output": args.output.display().to_string(),
+            "width": drawn.frame.width,
+            "height": drawn.frame.height,
+            "renderer": format!("OpenGL {} on {}", drawn.version, drawn.renderer),
+            "via": "GL",
+        }),
+    ))
+}
+
+/// What `--compare` found.
+struct Compared {
+    summary: String,
+    json: serde_json::Value,
+}
+
+/// `OUTPUT.gl.png` and `OUTPUT.diff.png` beside OUTPUT, and the figures of wgpu's frame
+/// against OpenGL's.
+fn compare_with_gl(
+    args: &RenderArgs,
+    file: &scene::SceneFile,
+    frame: &effectc_runtime::Frame,
+    allow_outside: bool,
+) -> effectc_runtime::Result<Compared> {
+    let mut options = gl_options(args, allow_outside);
+    // The same size as wgpu's frame, whatever supersampling made it.
+    options.width = Some(frame.width);
+    options.height = Some(frame.height);
+    let gl = effectc_gl::render_file(file, &args.scene, &options).map_err(from_gl)?;
+    let beside = |suffix: &str| {
+        let stem = args
+            .output
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        args.output.with_file_name(format!("{stem}.{suffix}.png"))
+    };
+    let (gl_png, diff_png) = (beside("gl"), beside("diff"));
+    gl.frame.save_png(&gl_png)?;
+    let (a, b) = (frame.to_rgba8(), gl.frame.to_rgba8());
+    let diff: Vec<u8> = a
+        .chunks_exact(4)
+        .zip(b.chunks_exact(4))
+        .flat_map(|(p, q)| {
+            let d = |i: usize| (u16::from(p[i].abs_diff(q[i])) * 8).min(255) as u8;
+            [d(0), d(1), d(2), 255]
+        })
+        .collect();
+    effectc_runtime::Frame {
+        width: frame.width,
+        height: frame.height,
+        pixels: effectc_runtime::Pixels::Rgba8(diff),
+        srgb: false,
+        gpu_ms: None,
+    }
+    .save_png(&diff_png)?;
+    let (flip, psnr, max) = effectc_runtime::accuracy::compare(&gl.frame, frame);
+    let levels = (max * 255.0).round();
+    Ok(Compared {
+        summary: format!(
+            "against OpenGL ({} on {}): FLIP mean {flip:.4}, PSNR {psnr:.1} dB, largest difference {levels} of 255; wrote {} and {}",
+            gl.version,
+            gl.renderer,
+            gl_png.display(),
+            diff_png.display()
+        ),
+        json: serde_json::json!({
+            "gl_output": gl_png.display().to_string(),
+            "diff_output": diff_png.display().to_string(),
+            "renderer": format!("OpenGL {} on {}", gl.version, gl.renderer),
+            "flip_mean": flip,
+            "psnr_db": if psnr.is_finite() { serde_json::json!(psnr) } else { serde_json::json!("inf") },
+            "max_difference": levels,
+        }),
+    })
 }
 
 #[derive(clap::Args)]

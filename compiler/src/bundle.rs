@@ -66,6 +66,11 @@ pub struct TextureBinding {
     pub texture: Slot,
     pub sampler: Slot,
     pub sampler_state: SamplerState,
+    /// Whether the texture bound here is sRGB by default (`GL_SRGB8_ALPHA8`: decoded when
+    /// sampled); otherwise it is sampled as stored (`GL_RGBA8`). A scene may override it.
+    /// Written only when set.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub srgb: bool,
     /// Stages that sample it.
     pub stages: Vec<Stage>,
 }

@@ -116,6 +116,7 @@ pub fn reflect(
             unit: *unit,
             kind,
             mipmaps: decl.is_none_or(|d| d.mipmaps),
+            srgb: decl.is_some_and(|d| d.srgb),
             texture,
             sampler,
             // A depth kind's comparison is written out (GL's LessEqual where none is given).

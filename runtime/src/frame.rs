@@ -1,5 +1,6 @@
-//! Frames read back from the GPU: RGBA8 sRGB (what a PNG holds) or RGBA32F linear (for exact
-//! numeric checks), top row first.
+//! Frames read back from the GPU: RGBA8 (what a PNG holds) or RGBA32F (for exact numeric
+//! checks), top row first; either holds what the fragment stages wrote, sRGB-encoded where the
+//! frame is sRGB (a scene's `output.srgb`, GL's `GL_FRAMEBUFFER_SRGB`).
 
 use std::path::Path;
 
@@ -18,6 +19,9 @@ pub struct Frame {
     pub width: u32,
     pub height: u32,
     pub pixels: Pixels,
+    /// Whether the values are sRGB-encoded colour (RGBA8 frames) or to be encoded when
+    /// written as 8 bits (RGBA32F frames); otherwise they are the shaders' output as stored.
+    pub srgb: bool,
     /// Time the GPU spent in the render pass, where timing was asked for ([`Scene::time_gpu`])
     /// and the adapter has timestamp queries.
     ///
@@ -26,17 +30,25 @@ pub struct Frame {
 }
 
 impl Frame {
-    /// The frame as RGBA8 sRGB (float frames are encoded, clamped to [0, 1]).
+    /// The frame as RGBA8 (float frames clamped to [0, 1], and sRGB-encoded where the frame
+    /// is sRGB).
     pub fn to_rgba8(&self) -> Vec<u8> {
+        let encode = |v: f32| {
+            if self.srgb {
+                linear_to_srgb(v)
+            } else {
+                v.clamp(0.0, 1.0)
+            }
+        };
         match &self.pixels {
             Pixels::Rgba8(p) => p.clone(),
             Pixels::Rgba32F(p) => p
                 .chunks_exact(4)
                 .flat_map(|c| {
                     [
-                        linear_to_srgb(c[0]),
-                        linear_to_srgb(c[1]),
-                        linear_to_srgb(c[2]),
+                        encode(c[0]),
+                        encode(c[1]),
+                        encode(c[2]),
                         c[3].clamp(0.0, 1.0),
                     ]
                 })
@@ -45,9 +57,9 @@ impl Frame {
         }
     }
 
-    /// The frame `k` times smaller each way, each pixel the mean of its k × k block in linear
-    /// light (a box filter, as the reference integrates a pixel): a frame rendered at k times
-    /// the size, supersampled. Encoded as it came (RGBA8 sRGB, or RGBA32F).
+    /// The frame `k` times smaller each way, each pixel the mean of its k × k block (in linear
+    /// light for an sRGB frame; a box filter, as the reference integrates a pixel): a frame
+    /// rendered at k times the size, supersampled. Encoded as it came.
     ///
     /// # Errors
     /// `k` is 0, or does not divide both dimensions.
@@ -78,7 +90,11 @@ impl Frame {
             Pixels::Rgba8(_) => Pixels::Rgba8(
                 mean.enumerate()
                     .map(|(i, v)| {
-                        let v = if i % 4 == 3 { v } else { linear_to_srgb(v) };
+                        let v = if i % 4 == 3 || !self.srgb {
+                            v
+                        } else {
+                            linear_to_srgb(v)
+                        };
                         (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
                     })
                     .collect(),
@@ -88,11 +104,13 @@ impl Frame {
             width: w,
             height: h,
             pixels,
+            srgb: self.srgb,
             gpu_ms: self.gpu_ms,
         })
     }
 
-    /// The pixel at (x, y) as linear-light floats.
+    /// The pixel at (x, y) as floats: decoded to linear light in an sRGB frame, as stored
+    /// otherwise.
     pub fn linear(&self, x: u32, y: u32) -> Option<[f32; 4]> {
         if x >= self.width || y >= self.height {
             return None;
@@ -100,7 +118,14 @@ impl Frame {
         let i = ((y * self.width + x) * 4) as usize;
         Some(match &self.pixels {
             Pixels::Rgba8(p) => {
-                let c = |v: u8| crate::texture::srgb_to_linear(f32::from(v) / 255.0);
+                let c = |v: u8| {
+                    let v = f32::from(v) / 255.0;
+                    if self.srgb {
+                        crate::texture::srgb_to_linear(v)
+                    } else {
+                        v
+                    }
+                };
                 [
                     c(p[i]),
                     c(p[i + 1]),
@@ -155,24 +180,34 @@ mod tests {
     use super::*;
 
     #[test]
-    fn reduce_averages_blocks_in_linear_light() {
-        // Black and white sRGB pixels average to linear 0.5, which is sRGB 188, not 128.
-        let frame = Frame {
+    fn reduce_averages_blocks_in_the_frames_space() {
+        let frame = |srgb| Frame {
             width: 2,
             height: 2,
             pixels: Pixels::Rgba8(vec![
                 0, 0, 0, 255, 255, 255, 255, 255, 0, 0, 0, 255, 255, 255, 255, 255,
             ]),
+            srgb,
             gpu_ms: None,
         };
-        let one = frame.reduce(2).ok();
-        assert_eq!(one.as_ref().map(|f| (f.width, f.height)), Some((1, 1)));
+        let one = |srgb| {
+            frame(srgb)
+                .reduce(2)
+                .ok()
+                .map(|f| (f.width, f.height, f.pixels))
+        };
+        // Black and white sRGB pixels average to linear 0.5, which is sRGB 188, not 128; stored
+        // values average as they are.
         assert_eq!(
-            one.map(|f| f.pixels),
-            Some(Pixels::Rgba8(vec![188, 188, 188, 255]))
+            one(true),
+            Some((1, 1, Pixels::Rgba8(vec![188, 188, 188, 255])))
         );
-        assert!(frame.reduce(3).is_err());
-        assert!(frame.reduce(0).is_err());
-        assert_eq!(frame.reduce(1).ok(), Some(frame));
+        assert_eq!(
+            one(false),
+            Some((1, 1, Pixels::Rgba8(vec![128, 128, 128, 255])))
+        );
+        assert!(frame(false).reduce(3).is_err());
+        assert!(frame(false).reduce(0).is_err());
+        assert_eq!(frame(false).reduce(1).ok(), Some(frame(false)));
     }
 }

@@ -23,7 +23,8 @@ pub const MAX_TEXTURE_SIZE: u32 = 8192;
 /// Largest image file, in bytes (read whole before its header is looked at).
 pub const MAX_IMAGE_FILE_BYTES: u64 = 512 << 20;
 
-/// One mip level of one layer: `width × height` RGBA8 texels, sRGB-encoded.
+/// One mip level of one layer: `width × height` RGBA8 texels as stored (sRGB-encoded colour
+/// where its [`Texels`] are sRGB).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Level {
     pub width: u32,
@@ -37,6 +38,10 @@ pub struct Texels {
     pub kind: TextureKind,
     /// `layers[layer][level]`.
     pub layers: Vec<Vec<Level>>,
+    /// Whether the texels are sRGB-encoded colour, decoded when sampled and filtered in linear
+    /// light (GL's `GL_SRGB8_ALPHA8`, WebGPU's `rgba8unorm-srgb`); otherwise they are sampled
+    /// and filtered as stored (`GL_RGBA8`, `rgba8unorm`), OpenGL's default.
+    pub srgb: bool,
 }
 
 impl Texels {
@@ -45,6 +50,7 @@ impl Texels {
         Texels {
             kind: TextureKind::Tex2D,
             layers: vec![vec![base]],
+            srgb: false,
         }
     }
 
@@ -70,6 +76,7 @@ impl Texels {
         Ok(Texels {
             kind: TextureKind::Cube,
             layers: faces.into_iter().map(|f| vec![f]).collect(),
+            srgb: false,
         })
     }
 
@@ -106,7 +113,9 @@ impl Texels {
     }
 
     /// Replaces every layer's levels by a full chain down to 1×1, each level filtered from the
-    /// one above it. A depth texture keeps its base level only: depth is compared, not filtered.
+    /// one above it — in linear light for sRGB texels, as stored otherwise (what
+    /// `glGenerateMipmap` does for `GL_SRGB8_ALPHA8` and `GL_RGBA8`). A depth texture keeps its
+    /// base level only: depth is compared, not filtered.
     pub fn with_mipmaps(mut self) -> Texels {
         if self.kind.is_depth() {
             return self;
@@ -117,7 +126,7 @@ impl Texels {
                 if last.width == 1 && last.height == 1 {
                     break;
                 }
-                let next = downsample(last);
+                let next = downsample(last, self.srgb);
                 layer.push(next);
             }
         }
@@ -149,6 +158,7 @@ impl Texels {
             .first()
             .ok_or_else(|| bad("a 2D array needs at least one layer".into()))?;
         let (w, h) = (first.width(), first.height());
+        let srgb = first.srgb;
         let mut out = Vec::with_capacity(layers.len());
         for (i, t) in layers.into_iter().enumerate() {
             if t.kind != TextureKind::Tex2D || t.layers.len() != 1 {
@@ -169,6 +179,7 @@ impl Texels {
         Ok(Texels {
             kind: TextureKind::Tex2DArray,
             layers: out,
+            srgb,
         })
     }
 
@@ -203,7 +214,12 @@ impl Texels {
                     .collect()
             })
             .collect();
-        Texels { kind, layers }
+        // Depth is a number, never a colour.
+        Texels {
+            kind,
+            layers,
+            srgb: false,
+        }
     }
 }
 
@@ -225,15 +241,24 @@ pub fn linear_to_srgb(c: f32) -> f32 {
     }
 }
 
-/// Halves a level (each dimension down to at least 1) with a box filter in linear light: each
-/// destination texel is the area-weighted mean of the source texels it covers, which also
-/// handles odd sizes exactly. Alpha is averaged as stored.
-fn downsample(src: &Level) -> Level {
+/// Halves a level (each dimension down to at least 1) with a box filter, in linear light for
+/// sRGB texels and on the stored values otherwise: each destination texel is the area-weighted
+/// mean of the source texels it covers, which also handles odd sizes exactly. Alpha is
+/// averaged as stored.
+fn downsample(src: &Level, srgb: bool) -> Level {
     let (sw, sh) = (src.width as usize, src.height as usize);
     let (dw, dh) = ((sw / 2).max(1), (sh / 2).max(1));
+    let decode = |v: f32| if srgb { srgb_to_linear(v) } else { v };
+    let encode = |v: f32| {
+        if srgb {
+            linear_to_srgb(v)
+        } else {
+            v.clamp(0.0, 1.0)
+        }
+    };
     let mut lut = [0f32; 256];
     for (i, v) in lut.iter_mut().enumerate() {
-        *v = srgb_to_linear(i as f32 / 255.0);
+        *v = decode(i as f32 / 255.0);
     }
     // Weights of the source texels each destination texel covers, along one axis.
     let footprints = |s: usize, d: usize| -> Vec<Vec<(usize, f32)>> {
@@ -272,7 +297,7 @@ fn downsample(src: &Level) -> Level {
             }
             let q = (y * dw + x) * 4;
             for c in 0..3 {
-                rgba[q + c] = (linear_to_srgb(acc[c]) * 255.0 + 0.5) as u8;
+                rgba[q + c] = (encode(acc[c]) * 255.0 + 0.5) as u8;
             }
             rgba[q + 3] = (acc[3].clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
         }
@@ -486,6 +511,16 @@ impl Procedural {
     /// # Errors
     /// A size of 0 or over [`MAX_TEXTURE_SIZE`].
     pub fn generate(&self) -> Result<Texels> {
+        self.generate_in(false)
+    }
+
+    /// As [`Procedural::generate`], in the given colour space: each texel holds the value the
+    /// shader reads back, encoded as sRGB for sRGB texels (so sampling decodes it to the same
+    /// value) and stored as it is otherwise.
+    ///
+    /// # Errors
+    /// As [`Procedural::generate`].
+    pub fn generate_in(&self, srgb: bool) -> Result<Texels> {
         let size = self.size();
         if size == 0 || size > MAX_TEXTURE_SIZE {
             return Err(Error::Invalid {
@@ -502,10 +537,14 @@ impl Procedural {
                         (x as f32 + 0.5) / size as f32,
                         (y as f32 + 0.5) / size as f32,
                     );
-                    rgba.extend(
-                        c.to_array()
-                            .map(|v| (linear_to_srgb(v) * 255.0 + 0.5) as u8),
-                    );
+                    rgba.extend(c.to_array().map(|v| {
+                        let v = if srgb {
+                            linear_to_srgb(v)
+                        } else {
+                            v.clamp(0.0, 1.0)
+                        };
+                        (v * 255.0 + 0.5) as u8
+                    }));
                     rgba.push(255);
                 }
             }
@@ -515,7 +554,7 @@ impl Procedural {
                 rgba,
             }
         };
-        Ok(match *self {
+        let mut texels = match *self {
             Procedural::Checker { squares, a, b, .. } => {
                 let n = squares.max(1) as f32;
                 let (a, b) = (Vec3::from(a), Vec3::from(b));
@@ -561,8 +600,7 @@ impl Procedural {
                     } else {
                         0.0
                     };
-                    // `level` encodes linear light as sRGB and the sampler decodes it, so
-                    // the shader reads back exactly this height.
+                    // `level` stores what the shader reads back: exactly this height.
                     Vec3::splat(h)
                 }))
             }
@@ -600,7 +638,9 @@ impl Procedural {
                     },
                 ))
             }
-        })
+        };
+        texels.srgb = srgb;
+        Ok(texels)
     }
 }
 
@@ -701,7 +741,8 @@ pub struct Texture {
 
 #[cfg(feature = "gpu")]
 impl Texture {
-    /// Uploads every level of every layer as `Rgba8UnormSrgb`.
+    /// Uploads every level of every layer as `Rgba8UnormSrgb` (sRGB texels) or `Rgba8Unorm`
+    /// (stored values), depth kinds as `Depth16Unorm`.
     ///
     /// # Errors
     /// wgpu rejected the texture (too large for the device, out of memory).
@@ -722,7 +763,11 @@ impl Texture {
             )
         } else {
             (
-                wgpu::TextureFormat::Rgba8UnormSrgb,
+                if texels.srgb {
+                    wgpu::TextureFormat::Rgba8UnormSrgb
+                } else {
+                    wgpu::TextureFormat::Rgba8Unorm
+                },
                 wgpu::TextureAspect::All,
                 4,
             )

@@ -14,161 +14,161 @@ use crate::render::{flip_frames, gpu};
 /// where the reference integrates the footprint (8 × 8 jittered samples), so each line says
 /// what dominates. Supersampled, every frame must agree within [`SUPERSAMPLED_MEAN`].
 const AGREEMENT: &[(&str, f32, f32, &str)] = &[
-    // measured 0.0132, 0.055
+    // measured 0.0068, 0.084
     (
         "skybox",
         0.02,
         0.1,
         "bilinear against supersampled texels at the labels' edges",
     ),
-    // measured 0.0262, 0.245
+    // measured 0.0259, 0.236
     (
         "texture",
         0.04,
         0.35,
         "trilinear blur of the grid lines on the receding faces",
     ),
-    // measured 0.0218, 0.251
+    // measured 0.0216, 0.253
     (
         "texgen_planar",
         0.035,
         0.35,
         "trilinear blur of the grid lines",
     ),
-    // measured 0.0224, 0.328
+    // measured 0.0231, 0.372
     (
         "texgen_cylindrical",
         0.035,
         0.45,
         "48 flat segments: the cylinder's texture minified towards its silhouette",
     ),
-    // measured 0.0172, 0.225
+    // measured 0.0188, 0.263
     (
         "texgen_spherical",
         0.03,
         0.35,
         "the pole, where the GPU's derivatives pick a coarse level",
     ),
-    // measured 0.0165, 0.122
+    // measured 0.0097, 0.126
     (
         "cube_envmap",
         0.025,
         0.2,
         "the sky's horizon band, minified in the ball's reflection",
     ),
-    // measured 0.0165, 0.118
+    // measured 0.0098, 0.126
     (
         "cube_envmap_perpixel",
         0.025,
         0.2,
         "the sky's horizon band, minified in the ball's reflection",
     ),
-    // measured 0.0173, 0.274
+    // measured 0.0184, 0.320
     (
         "sphere_envmap",
         0.03,
         0.4,
         "the torus's tessellation and the sphere map's rim",
     ),
-    // measured 0.0072, 0.115
+    // measured 0.0066, 0.109
     (
         "bump_map",
         0.015,
         0.2,
         "the height map's central differences read at the mip level the GPU picks, against the base level",
     ),
-    // measured 0.0120, 0.130
+    // measured 0.0127, 0.173
     (
         "multitexture",
         0.02,
         0.2,
         "the tiled detail map, trilinear with 4× anisotropy on the GPU, against supersampling",
     ),
-    // measured 0.0139, 0.185
+    // measured 0.0107, 0.185
     (
         "multitexture_light",
         0.022,
         0.28,
         "the twilight band's smoothstep of the lighting on the sphere's interpolated normals",
     ),
-    // measured 0.0056, 0.046
+    // measured 0.0019, 0.025
     (
         "gloss_map",
         0.01,
         0.08,
         "Blinn-Phong on the spheres' interpolated normals, and the gloss map's bumps under the highlight",
     ),
-    // measured 0.0250, 0.088
+    // measured 0.0198, 0.097
     (
         "showcase",
         0.04,
         0.15,
         "every effect at once and small on screen: trilinear blur and the tessellated shapes' silhouettes",
     ),
-    // measured 0.0186, 0.287
+    // measured 0.0245, 0.367
     (
         "checker_horizon",
         0.03,
         0.45,
         "isotropic trilinear filtering of the checker towards the horizon (the ladder's minification case)",
     ),
-    // measured 0.0695, 0.515
+    // measured 0.0805, 0.629
     (
         "steep_wall",
         0.11,
         0.75,
         "isotropic trilinear blur of the grid at a grazing angle (the ladder's anisotropy case: aniso16 halves it)",
     ),
-    // measured 0.0314, 0.291
+    // measured 0.0327, 0.328
     (
         "texgen_seam",
         0.05,
         0.45,
         "trilinear blur of the grid on both spheres; the broken sphere's seam streak is in the reference too (texgen is per vertex)",
     ),
-    // measured 0.0214, 0.230
+    // measured 0.0151, 0.254
     (
         "passes/mirror_balls",
         0.035,
         0.35,
         "the maps seen from each ball's centre where the reference reflects from the surface point (the neighbour's parallax), and 48 × 24 spheres",
     ),
-    // measured 0.0226, 0.217
+    // measured 0.0178, 0.253
     (
         "passes/mirror_balls_moving",
         0.035,
         0.35,
         "the same parallax, with the cube between the balls",
     ),
-    // measured 0.0282, 0.223
+    // measured 0.0235, 0.268
     (
         "passes/unseen_map",
         0.045,
         0.35,
         "the ground's checker minified to the horizon, and the map's parallax",
     ),
-    // measured 0.0126, 0.151
+    // measured 0.0153, 0.177
     (
         "passes/shadowed_plane",
         0.02,
         0.25,
         "the shadow map's PCF edge, a texel wide, against the shadow ray's hard one",
     ),
-    // measured 0.0201, 0.271
+    // measured 0.0237, 0.347
     (
         "passes/shadowed_gloss",
         0.03,
         0.4,
         "PCF edges, and the gloss map's bumps under the highlight",
     ),
-    // measured 0.0202, 0.164
+    // measured 0.0109, 0.180
     (
         "passes/monitor",
         0.03,
         0.25,
         "the view's 128² texture, mipmapped on the GPU, against the reference's own render of the view",
     ),
-    // measured 0.0765, 0.296
+    // measured 0.0765, 0.348
     (
         "passes/light_room",
         0.115,

@@ -229,7 +229,9 @@ impl Manifest {
         };
         self.add_files(&source, &out.files);
         // The pipeline the runtime builds, drawing into its default target (one sample).
-        match spell::pipeline(&source, &out.bundle, 1, |file| format!("{source}: {file}")) {
+        match spell::pipeline(&source, &out.bundle, 1, false, |file| {
+            format!("{source}: {file}")
+        }) {
             Ok(p) => self.pipelines.push(p),
             Err(e) => self.failures.push(format!("{source}: {e}")),
         }

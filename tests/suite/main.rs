@@ -17,6 +17,7 @@ mod effects;
 mod ewa;
 mod hostile;
 mod legalizer;
+mod oracle;
 mod packing;
 mod passes;
 mod playground;

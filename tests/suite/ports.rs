@@ -325,7 +325,11 @@ fn render_scene(dir: &Path, scene: &str) -> Frame {
     };
     let mut s = Scene::load(gpu, &dir.join(scene), &options)
         .unwrap_or_else(|e| panic!("{scene} loads: {e}"));
-    s.render(gpu).expect("renders")
+    let frame = s.render(gpu).expect("renders");
+    // Every port is drawn by OpenGL too, from its original GLSL: the frames agree but for
+    // rounding (llvmpipe and lavapipe share their rasterizer).
+    crate::oracle::agrees_with_opengl(&dir.join(scene), &frame, 0.002);
+    frame
 }
 
 #[test]
@@ -585,6 +589,7 @@ fn the_course_lab_renders_as_the_course_intends() {
     };
     let mut s = Scene::load(gpu, &scene, &options).unwrap_or_else(|e| panic!("{e}"));
     let frame = s.render(gpu).expect("renders");
+    crate::oracle::agrees_with_opengl(&scene, &frame, 0.002);
     let [r, g, b, _] = pixel(&frame, frame.width / 2, 2);
     assert!(b > g && g > r, "the sky box fills the top: ({r}, {g}, {b})");
     let (rock, grass) = rock_and_grass(&frame, frame.height / 2);

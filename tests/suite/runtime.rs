@@ -24,9 +24,7 @@ fn level(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 4]) -> Level {
 }
 
 #[test]
-fn mipmaps_average_in_linear_light() {
-    // Black and white texels average to linear 0.5, which is sRGB 188 — not 128, which a
-    // filter on the stored bytes would give (a classic too-dark mip chain).
+fn mipmaps_average_in_the_textures_colour_space() {
     let base = level(2, 2, |x, y| {
         if (x + y) % 2 == 0 {
             [0, 0, 0, 255]
@@ -34,8 +32,15 @@ fn mipmaps_average_in_linear_light() {
             [255, 255, 255, 255]
         }
     });
-    let t = Texels::new_2d(base).with_mipmaps();
+    // Stored values (GL_RGBA8) average as they are: 128, as glGenerateMipmap gives.
+    let t = Texels::new_2d(base.clone()).with_mipmaps();
     assert_eq!(t.mip_levels(), 2);
+    assert_eq!(t.layers[0][1].rgba, vec![128, 128, 128, 255]);
+    // sRGB texels (GL_SRGB8_ALPHA8) average in linear light: linear 0.5 is sRGB 188, not
+    // the 128 a filter on the encoded bytes would give (a classic too-dark mip chain).
+    let mut srgb = Texels::new_2d(base);
+    srgb.srgb = true;
+    let t = srgb.with_mipmaps();
     assert_eq!(t.layers[0][1].rgba, vec![188, 188, 188, 255]);
 }
 

@@ -113,9 +113,12 @@ fn skybox_along(dirs: &[DVec3]) {
         };
         assert_finite(&frame, &format!("skybox along {d}"));
         let (mean, _) = flip_frames(&truth, &frame);
-        // The agreement bound of the skybox scene (see accuracy.rs).
+        // Measured 0.004–0.013 along the axes and most edges and corners, 0.022 along (0, 1, −1)
+        // and 0.026 along (1, 1, 0), where two faces' white labels meet at the frame's centre
+        // (frames store the shaders' output: the faces' darker colours are no longer lifted by
+        // an sRGB encode, so a label edge a pixel off weighs more in FLIP).
         assert!(
-            mean < 0.02,
+            mean < 0.035,
             "skybox along {d}: FLIP {mean} against the reference"
         );
     }
@@ -448,8 +451,9 @@ fn texcoord_stability_at_ten_thousand_repeats() {
         "FLIP at 10⁴ repeats: as is {:.4}, reduced {:.4}",
         errors[0], errors[1]
     );
+    // Measured 0.062 against 0.023 since frames store the shaders' output (was over 3×).
     assert!(
-        errors[0] > 3.0 * errors[1],
+        errors[0] > 2.5 * errors[1],
         "precision loss should show: {errors:?}"
     );
     assert!(

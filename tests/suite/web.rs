@@ -62,8 +62,10 @@ fn bounds(scene: &str) -> (f32, f32) {
         "skybox" | "cube_envmap" | "cube_envmap_perpixel" => (0.02, 0.075),
         // (0.010 / 0.033, 0.016 / 0.059) A wall at a grazing angle: every level of the chain.
         "steep_wall" => (0.025, 0.09),
-        // (0.0097 / 0.096, 0.0095 / 0.089) The tiled detail map's fine lines, minified.
-        "multitexture" => (0.015, 0.15),
+        // (0.0116 / 0.206, 0.0100 / 0.170 since frames store the shaders' output: the dark
+        // ground's fine lines are further apart in stored values than they were encoded as
+        // sRGB) The tiled detail map's fine lines, minified.
+        "multitexture" => (0.015, 0.25),
         // (0.011–0.016 / 0.031–0.130; the shadowed scenes 0.006 / 0.031) Rendered textures: drawn
         // by the runtime (lavapipe) for the page, then sampled by SwiftShader; a dynamic map's
         // reflection and a view's minified screen carry both rasterizers' edges.
@@ -105,6 +107,7 @@ fn page_frame(path: &Path, width: u32, height: u32) -> Option<Frame> {
         width,
         height,
         pixels: Pixels::Rgba8(rgba),
+        srgb: false,
         gpu_ms: None,
     })
 }
@@ -174,8 +177,14 @@ fn every_demo_scene_renders_in_chromium_as_with_wgpu() {
             .count();
         let total = (first.width * first.height) as usize;
         let c = native.file.clear;
-        let clear = [c.0, c.1, c.2]
-            .map(|v| (effectc_runtime::texture::linear_to_srgb(v) * 255.0).round() as u8);
+        let encode = |v: f32| {
+            if native.file.output.srgb {
+                effectc_runtime::texture::linear_to_srgb(v)
+            } else {
+                v
+            }
+        };
+        let clear = [c.0, c.1, c.2].map(|v| (encode(v) * 255.0).round() as u8);
         let scene_pixels = turned
             .to_rgba8()
             .chunks_exact(4)

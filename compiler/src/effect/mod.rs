@@ -146,6 +146,13 @@ pub struct TextureDecl {
     pub mipmaps: bool,
     #[serde(default)]
     pub sampler: SamplerState,
+    /// Whether the texture holds sRGB-encoded colour, decoded to linear when sampled and
+    /// filtered in linear light (GL's `GL_SRGB8_ALPHA8`). Off by default, as in OpenGL: a
+    /// `GL_RGBA8` texture is sampled as stored, which is what classic shaders expect and what
+    /// data (normal, height, gloss and light maps) must always be. A scene may override it
+    /// per texture (`Srgb(…)`, `Stored(…)`).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub srgb: bool,
     /// Present only in variants with this feature enabled (`"!NAME"`: disabled).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub feature: Option<String>,

@@ -1,4 +1,4 @@
-//! The reference's textures: decoded to linear floats (base level only: minification is
+//! The reference's textures: as floats (sRGB texels decoded to linear) (base level only: minification is
 //! integrated by the pixel's samples, not approximated by mip levels), read by bilinear
 //! lookups with GL's wrap modes and cube-face selection.
 
@@ -8,10 +8,10 @@ use glam::{DVec2, DVec3, DVec4, Vec4};
 use crate::cube;
 use crate::texture::{self, Texels};
 
-/// A texture decoded to linear floats, base level only.
+/// A texture as floats (sRGB texels decoded), base level only.
 pub(super) struct Image {
     pub(super) size: (usize, usize),
-    /// Per layer, row-major RGBA, linear.
+    /// Per layer, row-major RGBA, as the shader samples it.
     pub(super) layers: Vec<Vec<Vec4>>,
 }
 
@@ -26,7 +26,16 @@ impl Image {
                     .rgba
                     .chunks_exact(4)
                     .map(|p| {
-                        let c = |v: u8| texture::srgb_to_linear(f32::from(v) / 255.0);
+                        // sRGB texels are decoded as the sampler decodes them; others are read
+                        // as stored, as OpenGL samples a GL_RGBA8 texture.
+                        let c = |v: u8| {
+                            let v = f32::from(v) / 255.0;
+                            if t.srgb {
+                                texture::srgb_to_linear(v)
+                            } else {
+                                v
+                            }
+                        };
                         Vec4::new(c(p[0]), c(p[1]), c(p[2]), f32::from(p[3]) / 255.0)
                     })
                     .collect()

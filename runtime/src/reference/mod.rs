@@ -344,6 +344,7 @@ fn render_within(
         width,
         height,
         pixels: Pixels::Rgba32F(rows.concat()),
+        srgb: file.output.srgb,
         gpu_ms: None,
     })
 }

@@ -195,7 +195,7 @@ impl LightBaker {
                     &fill_layout,
                     ("fill_vs", "fill_fs"),
                     &[],
-                    wgpu::TextureFormat::Rgba8UnormSrgb,
+                    wgpu::TextureFormat::Rgba8Unorm,
                 ),
                 bake_layout,
                 fill_layout,
@@ -219,7 +219,7 @@ impl LightBaker {
         })
     }
 
-    /// Bakes `draw`'s light map into `target` (an sRGB 2D view of `size`²).
+    /// Bakes `draw`'s light map into `target` (an RGBA8 2D view of `size`²).
     ///
     /// # Errors
     /// wgpu reported an error, or the device was lost.

@@ -1,9 +1,9 @@
 //! Mip chains for rendered textures, made on the GPU after each pass: each level a bilinear
-//! reduction of the one above (the mean of each 2 × 2 block, in linear light: an sRGB texture
-//! is decoded when sampled and encoded when written), as `glGenerateMipmap` does. A dynamic map
+//! reduction of the one above (the mean of each 2 × 2 block of stored values: rendered
+//! textures are `GL_RGBA8`, as a GL program's render targets), as `glGenerateMipmap` does. A dynamic map
 //! sampled far away then filters as a static one with its CPU-made chain does.
 //!
-//! Consumes an `Rgba8UnormSrgb` texture whose level 0 is drawn; produces its other levels.
+//! Consumes an `Rgba8Unorm` texture whose level 0 is drawn; produces its other levels.
 
 use crate::Gpu;
 use crate::error::Result;
@@ -93,7 +93,7 @@ impl MipGenerator {
                         module: &module,
                         entry_point: Some("fs"),
                         compilation_options: Default::default(),
-                        targets: &[Some(wgpu::TextureFormat::Rgba8UnormSrgb.into())],
+                        targets: &[Some(wgpu::TextureFormat::Rgba8Unorm.into())],
                     }),
                     multiview_mask: None,
                     cache: None,

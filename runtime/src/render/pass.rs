@@ -248,7 +248,7 @@ fn read_back(gpu: &Gpu, a: &Attachments) -> Result<Frame> {
     }
     let t = a.target;
     let row_bytes = match t.format {
-        ColorFormat::Srgb8 => t.width as usize * 4,
+        ColorFormat::Rgba8 => t.width as usize * 4,
         ColorFormat::Float32 => t.width as usize * 16,
     };
     let pixels = {
@@ -260,7 +260,7 @@ fn read_back(gpu: &Gpu, a: &Attachments) -> Result<Frame> {
             bytes.extend_from_slice(&row[..row_bytes]);
         }
         match t.format {
-            ColorFormat::Srgb8 => Pixels::Rgba8(bytes),
+            ColorFormat::Rgba8 => Pixels::Rgba8(bytes),
             ColorFormat::Float32 => Pixels::Rgba32F(
                 bytes
                     .chunks_exact(4)
@@ -274,6 +274,7 @@ fn read_back(gpu: &Gpu, a: &Attachments) -> Result<Frame> {
         width: t.width,
         height: t.height,
         pixels,
+        srgb: t.srgb,
         gpu_ms,
     })
 }

@@ -267,7 +267,7 @@ impl Pipeline {
                     entry_point: Some(fs_entry),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
-                        format: target.format.wgpu(),
+                        format: target.format.wgpu(target.srgb),
                         blend,
                         write_mask: wgpu::ColorWrites::ALL,
                     })],

@@ -16,7 +16,9 @@ use crate::texture::{Level, Texels, Texture};
 pub fn texels(gpu: &Gpu, texture: &Texture) -> Result<Texels> {
     let format = texture.texture.format();
     let (texel_bytes, aspect) = match format {
-        wgpu::TextureFormat::Rgba8UnormSrgb => (4, wgpu::TextureAspect::All),
+        wgpu::TextureFormat::Rgba8UnormSrgb | wgpu::TextureFormat::Rgba8Unorm => {
+            (4, wgpu::TextureAspect::All)
+        }
         wgpu::TextureFormat::Depth32Float => (4, wgpu::TextureAspect::DepthOnly),
         wgpu::TextureFormat::Depth16Unorm => (2, wgpu::TextureAspect::DepthOnly),
         other => {
@@ -113,5 +115,6 @@ pub fn texels(gpu: &Gpu, texture: &Texture) -> Result<Texels> {
     Ok(Texels {
         kind: texture.kind,
         layers: out,
+        srgb: format == wgpu::TextureFormat::Rgba8UnormSrgb,
     })
 }

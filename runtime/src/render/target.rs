@@ -11,17 +11,19 @@ use crate::error::{Error, Result};
 /// The colour format of a frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum ColorFormat {
-    /// 8-bit sRGB, what a PNG holds.
+    /// 8 bits a channel, what a PNG holds (`rgba8unorm`, or `rgba8unorm-srgb` for an sRGB
+    /// target).
     #[default]
-    Srgb8,
-    /// 32-bit float linear, for exact numeric checks (no blending, no MSAA).
+    Rgba8,
+    /// 32-bit float, for exact numeric checks (no blending, no MSAA).
     Float32,
 }
 
 impl ColorFormat {
-    pub(super) fn wgpu(self) -> wgpu::TextureFormat {
+    pub(super) fn wgpu(self, srgb: bool) -> wgpu::TextureFormat {
         match self {
-            ColorFormat::Srgb8 => wgpu::TextureFormat::Rgba8UnormSrgb,
+            ColorFormat::Rgba8 if srgb => wgpu::TextureFormat::Rgba8UnormSrgb,
+            ColorFormat::Rgba8 => wgpu::TextureFormat::Rgba8Unorm,
             ColorFormat::Float32 => wgpu::TextureFormat::Rgba32Float,
         }
     }
@@ -35,6 +37,9 @@ pub struct Target {
     pub format: ColorFormat,
     /// 1 or 4 samples per pixel.
     pub msaa: u32,
+    /// Whether the shaders' output is sRGB-encoded when stored (GL's `GL_FRAMEBUFFER_SRGB` on
+    /// an sRGB framebuffer); off, it is stored as written, OpenGL's default.
+    pub srgb: bool,
 }
 
 impl Target {
@@ -42,8 +47,9 @@ impl Target {
         Target {
             width,
             height,
-            format: ColorFormat::Srgb8,
+            format: ColorFormat::Rgba8,
             msaa: 1,
+            srgb: false,
         }
     }
 
@@ -121,7 +127,7 @@ impl Attachments {
             })
         };
         let bytes_per_pixel = match target.format {
-            ColorFormat::Srgb8 => 4,
+            ColorFormat::Rgba8 => 4,
             ColorFormat::Float32 => 16,
         };
         // Rows of a texture-to-buffer copy are padded to 256 bytes.
@@ -133,14 +139,14 @@ impl Attachments {
             let (color, resolve) = if target.msaa > 1 {
                 (
                     texture(
-                        target.format.wgpu(),
+                        target.format.wgpu(target.srgb),
                         target.msaa,
                         wgpu::TextureUsages::RENDER_ATTACHMENT,
                     ),
-                    Some(texture(target.format.wgpu(), 1, copy)),
+                    Some(texture(target.format.wgpu(target.srgb), 1, copy)),
                 )
             } else {
-                (texture(target.format.wgpu(), 1, copy), None)
+                (texture(target.format.wgpu(target.srgb), 1, copy), None)
             };
             let depth = texture(
                 DEPTH_FORMAT,

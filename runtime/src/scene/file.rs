@@ -58,6 +58,11 @@ pub struct Output {
     /// 1 or 4.
     #[serde(default = "one")]
     pub msaa: u32,
+    /// Whether the frame encodes the shaders' output as sRGB (an `GL_SRGB8_ALPHA8` frame with
+    /// `GL_FRAMEBUFFER_SRGB` enabled). Off by default, as in OpenGL: the frame stores what the
+    /// fragment stage writes.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub srgb: bool,
 }
 
 fn one() -> u32 {
@@ -166,6 +171,12 @@ pub enum TextureSource {
     /// A texture the runtime draws every frame that needs it, before the objects that sample
     /// it (a render target).
     Rendered(Rendered),
+    /// The source as sRGB-encoded colour (`GL_SRGB8_ALPHA8`): decoded when sampled, its mip
+    /// chain filtered in linear light. Overrides the effect's declaration for its unit.
+    Srgb(Box<TextureSource>),
+    /// The source sampled as stored (`GL_RGBA8`), whatever the effect declares for its unit:
+    /// data such as normal, height and gloss maps.
+    Stored(Box<TextureSource>),
 }
 
 /// What a [`TextureSource::Rendered`] texture holds.
@@ -294,16 +305,58 @@ impl TextureSource {
             TextureSource::CubeFaces(faces) => faces.iter().map(String::as_str).collect(),
             TextureSource::Procedural(_) => Vec::new(),
             TextureSource::Layers(layers) => layers.iter().flat_map(|l| l.files()).collect(),
-            TextureSource::Depth(source) => source.files(),
+            TextureSource::Depth(source)
+            | TextureSource::Srgb(source)
+            | TextureSource::Stored(source) => source.files(),
             TextureSource::Rendered(_) => Vec::new(),
         }
     }
 
-    /// The base level(s) it describes; file names are relative to `dir`.
+    /// The colour space the scene declares for it (`Srgb(…)`: true, `Stored(…)`: false), if
+    /// it declares one.
+    pub fn declared_srgb(&self) -> Option<bool> {
+        match self {
+            TextureSource::Srgb(_) => Some(true),
+            TextureSource::Stored(_) => Some(false),
+            _ => None,
+        }
+    }
+
+    /// The source without its colour-space declaration.
+    pub fn undeclared(&self) -> &TextureSource {
+        match self {
+            TextureSource::Srgb(s) | TextureSource::Stored(s) => s.undeclared(),
+            s => s,
+        }
+    }
+
+    /// The base level(s) it describes, sampled as stored; file names are relative to `dir`.
     ///
     /// # Errors
     /// A file cannot be read or decoded, or a procedural size is out of range.
     pub fn load(&self, dir: &Path) -> Result<Texels> {
+        self.load_in(dir, false)
+    }
+
+    /// The base level(s) it describes in the colour space its declaration gives, `srgb` where
+    /// it declares none (the effect's declaration for the unit).
+    ///
+    /// # Errors
+    /// As [`TextureSource::load`].
+    pub fn load_in(&self, dir: &Path, srgb: bool) -> Result<Texels> {
+        let mut texels = match self {
+            TextureSource::Srgb(source) => return source.load_in(dir, true),
+            TextureSource::Stored(source) => return source.load_in(dir, false),
+            // Procedural texels hold what the shader reads back, in either space.
+            TextureSource::Procedural(p) => return p.generate_in(srgb),
+            TextureSource::Depth(source) => return Ok(source.load_in(dir, false)?.into_depth()),
+            _ => self.load_stored(dir)?,
+        };
+        texels.srgb = srgb;
+        Ok(texels)
+    }
+
+    fn load_stored(&self, dir: &Path) -> Result<Texels> {
         Ok(match self {
             TextureSource::File(f) => texture::load_2d(&dir.join(f))?,
             TextureSource::CubeFaces(faces) => {
@@ -324,11 +377,13 @@ impl TextureSource {
                 }
                 let loaded = layers
                     .iter()
-                    .map(|l| l.load(dir))
+                    .map(|l| l.load_stored(dir))
                     .collect::<Result<Vec<_>>>()?;
                 Texels::new_array(loaded, dir)?
             }
-            TextureSource::Depth(source) => source.load(dir)?.into_depth(),
+            TextureSource::Depth(source)
+            | TextureSource::Srgb(source)
+            | TextureSource::Stored(source) => source.load_stored(dir)?,
             TextureSource::Rendered(_) => {
                 return Err(Error::Invalid {
                     message: "a rendered texture is drawn on the GPU, not loaded (the reference renderer traces what it shows)".into(),
@@ -497,6 +552,21 @@ impl SceneFile {
                 Err(format!("{what} must be finite, not {v:?}"))
             }
         };
+        for o in &self.objects {
+            for (unit, t) in &o.textures {
+                if t.declared_srgb().is_some()
+                    && matches!(
+                        t.undeclared(),
+                        TextureSource::Rendered(_) | TextureSource::Depth(_)
+                    )
+                {
+                    return Err(format!(
+                        "object `{}`, unit {unit}: `Srgb(…)` and `Stored(…)` declare a colour texture's space; a rendered texture is stored as drawn and a depth texture holds numbers",
+                        o.name
+                    ));
+                }
+            }
+        }
         let v3 = |v: (f32, f32, f32)| [v.0, v.1, v.2];
         let c = &self.camera;
         finite("camera.position", &v3(c.position))?;

@@ -35,6 +35,9 @@ pub struct Options {
     pub height: Option<u32>,
     pub msaa: Option<u32>,
     pub format: ColorFormat,
+    /// Whether the frame encodes the shaders' output as sRGB, replacing the scene's
+    /// `output.srgb`.
+    pub srgb: Option<bool>,
     /// Replaces every colour texture's filters (min, mag, anisotropy), keeping wrap and LOD clamp;
     /// mip chains are made for every texture. For accuracy ladders.
     pub filter: Option<(MinFilter, MagFilter, u32)>,
@@ -133,6 +136,7 @@ impl Scene {
             height: options.height.unwrap_or(file.output.height),
             format: options.format,
             msaa: options.msaa.unwrap_or(file.output.msaa),
+            srgb: options.srgb.unwrap_or(file.output.srgb),
         };
         let attachments = Attachments::new(gpu, target)?;
         let objects = objects_of(&file);
@@ -280,7 +284,7 @@ struct Loader<'a> {
     affine: bool,
     /// By (effect, features, target, mirrored view).
     pipelines: HashMap<(PathBuf, Vec<String>, Target, bool), Arc<Pipeline>>,
-    textures: HashMap<(String, bool), Arc<Texture>>,
+    textures: HashMap<(String, bool, bool), Arc<Texture>>,
     /// Each mesh, with the radius of its bounding sphere about its origin.
     meshes: HashMap<String, (Arc<GpuMesh>, f32)>,
     samplers: Samplers,
@@ -308,13 +312,12 @@ impl Loader<'_> {
 
         let mut units = Units::new();
         for (unit, source) in &o.textures {
-            let wants_mips = effect
-                .bundle
-                .textures
-                .iter()
-                .find(|t| t.unit == *unit)
-                .is_none_or(|t| t.mipmaps);
-            let texture = self.texture(source, wants_mips)?;
+            let binding = effect.bundle.textures.iter().find(|t| t.unit == *unit);
+            let wants_mips = binding.is_none_or(|t| t.mipmaps);
+            let srgb = source
+                .declared_srgb()
+                .unwrap_or(binding.is_some_and(|t| t.srgb));
+            let texture = self.texture(source, wants_mips, srgb)?;
             units.bind(*unit, texture)?;
         }
         units.check_all_used(&name, &effect.bundle.textures)?;
@@ -410,27 +413,33 @@ impl Loader<'_> {
         Ok(pipeline)
     }
 
-    fn texture(&mut self, source: &TextureSource, mipmaps: bool) -> Result<Arc<Texture>> {
-        if let TextureSource::Rendered(r) = source {
+    fn texture(
+        &mut self,
+        source: &TextureSource,
+        mipmaps: bool,
+        srgb: bool,
+    ) -> Result<Arc<Texture>> {
+        if let TextureSource::Rendered(r) = source.undeclared() {
             return self.rendered(r).map(|i| self.targets[i].texture.clone());
         }
-        let key = (format!("{source:?}"), mipmaps);
+        let key = (format!("{source:?}"), mipmaps, srgb);
         if let Some(t) = self.textures.get(&key) {
             return Ok(t.clone());
         }
-        let texels = source.load(&self.folder.dir)?;
+        let texels = source.load_in(&self.folder.dir, srgb)?;
         let texels = if mipmaps {
             texels.with_mipmaps()
         } else {
             texels
         };
-        let label = match source {
+        let label = match source.undeclared() {
             TextureSource::File(f) | TextureSource::CubeCross(f) => f.clone(),
             TextureSource::CubeFaces(f) => f[0].clone(),
             TextureSource::Procedural(p) => format!("{p:?}"),
             TextureSource::Layers(l) => format!("{} layers", l.len()),
             TextureSource::Depth(_) => "depth".into(),
             TextureSource::Rendered(_) => "rendered".into(),
+            TextureSource::Srgb(_) | TextureSource::Stored(_) => "texture".into(),
         };
         let t = Arc::new(Texture::upload(self.gpu, &texels, &label)?);
         self.report.textures += 1;

@@ -33,8 +33,7 @@ pub use file::{
 pub use load::{LeftOut, LoadReport, Options};
 #[cfg(feature = "gpu")]
 pub use loaded::Scene;
-pub(crate) use objects::implied_features;
-pub use objects::{confine_files, confine_object, objects_of};
+pub use objects::{confine_files, confine_object, implied_features, objects_of};
 
 /// The state a scene's semantics are filled from at time 0 in a `width × height` frame: its
 /// camera and lights (no shadow map's light view: identity matrices).

@@ -60,7 +60,7 @@ pub fn objects_of(file: &SceneFile) -> Vec<Object> {
 /// The features an object's bindings call for: a texture bound to a unit that the effect
 /// declares only with feature `F` enables `F` (binding a gloss map selects the `GLOSS`
 /// variant). Read from the effect file; a bundle, compiled already, implies nothing.
-pub(crate) fn implied_features(effect: &Path, o: &Object) -> Vec<String> {
+pub fn implied_features(effect: &Path, o: &Object) -> Vec<String> {
     if crate::effect::is_bundle(effect) {
         return Vec::new();
     }

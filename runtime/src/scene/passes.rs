@@ -38,7 +38,7 @@ pub struct RenderTarget {
 }
 
 impl RenderTarget {
-    /// Makes the texture of a rendered source: an sRGB cube map of `size`² faces or a 2D texture,
+    /// Makes the texture of a rendered source: an RGBA8 cube map of `size`² faces or a 2D texture,
     /// with a full mip chain (made after each pass), or a shadow map.
     ///
     /// # Errors
@@ -69,7 +69,8 @@ impl RenderTarget {
                 mip_level_count: render::mip_levels(width, height),
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
-                format: wgpu::TextureFormat::Rgba8UnormSrgb,
+                // GL_RGBA8, as a GL program's render target: what is drawn is stored.
+                format: wgpu::TextureFormat::Rgba8Unorm,
                 // COPY_SRC: `effectc web` reads rendered textures back into its draw plan.
                 usage: wgpu::TextureUsages::TEXTURE_BINDING
                     | wgpu::TextureUsages::RENDER_ATTACHMENT

@@ -5,14 +5,13 @@
 //   const player = await start(canvas);          // fetches plan.json and data.bin beside it
 //   await start(canvas, { present: '2d' });      // frames read back into a 2D canvas instead
 //   player.orbit(0.3, 0.1);                       // turns the camera about its target
-//   const rgba = await player.readPixels();       // the frame, RGBA8 sRGB, rows top first
+//   const rgba = await player.readPixels();       // the frame, RGBA8 (plan.colorFormat), rows top first
 //
 // The plan holds everything resolved: pipelines in WebGPU's spelling, textures with their mip
 // levels, samplers, and per draw its buffers, bindings and uniform bytes. When the camera moves,
 // only the uniform members each draw lists under `view.members` are filled again.
 
-const FORMAT = 'effectc-web 1';
-const COLOR_FORMAT = 'rgba8unorm-srgb';
+const FORMAT = 'effectc-web 2';
 const DEPTH_FORMAT = 'depth32float';
 
 // ---- small column-major matrix arithmetic ----
@@ -160,13 +159,15 @@ class Player {
     this.onError = (event) => errors.push(event.error.message);
     device.addEventListener('uncapturederror', this.onError);
     this.canvas = canvas;
+    // The frame stores the shaders' output, or encodes it as sRGB where the scene asks.
+    this.colorFormat = plan.colorFormat;
     canvas.width = plan.width;
     canvas.height = plan.height;
     if (present === '2d') {
       this.context2d = canvas.getContext('2d');
     } else {
       this.context = canvas.getContext('webgpu');
-      this.context.configure({ device, format: 'rgba8unorm', viewFormats: [COLOR_FORMAT], alphaMode: 'opaque' });
+      this.context.configure({ device, format: 'rgba8unorm', viewFormats: [plan.colorFormat], alphaMode: 'opaque' });
     }
     const bytes = (chunk) => new Uint8Array(data, chunk.offset, chunk.size);
 
@@ -247,7 +248,7 @@ class Player {
     const samples = plan.msaa;
     const attachment = (format, usage, sampleCount) => device.createTexture({ size: [plan.width, plan.height], format, usage, sampleCount });
     this.depth = attachment(DEPTH_FORMAT, GPUTextureUsage.RENDER_ATTACHMENT, samples).createView();
-    this.multisampled = samples > 1 ? attachment(COLOR_FORMAT, GPUTextureUsage.RENDER_ATTACHMENT, samples).createView() : null;
+    this.multisampled = samples > 1 ? attachment(this.colorFormat, GPUTextureUsage.RENDER_ATTACHMENT, samples).createView() : null;
     this.camera = { ...plan.camera };
     this.render();
     this.installOrbit();
@@ -333,7 +334,7 @@ class Player {
       }).catch((e) => this.errors.push(e.message));
       return this.shown;
     }
-    const target = this.context.getCurrentTexture().createView({ format: COLOR_FORMAT });
+    const target = this.context.getCurrentTexture().createView({ format: this.colorFormat });
     this.device.queue.submit([this.encode(target).finish()]);
     return Promise.resolve();
   }
@@ -389,7 +390,7 @@ class Player {
     const { width, height } = this.plan;
     const texture = this.device.createTexture({
       size: [width, height],
-      format: COLOR_FORMAT,
+      format: this.colorFormat,
       usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
     });
     const encoder = this.encode(texture.createView());

@@ -35,7 +35,7 @@ pub const SCRIPT: &str = include_str!("effectc-web.js");
 /// The page: a canvas, the script, and a message where WebGPU is unavailable.
 pub const PAGE: &str = include_str!("index.html");
 /// The plan's format, which the script checks before replaying it.
-pub const FORMAT: &str = "effectc-web 1";
+pub const FORMAT: &str = "effectc-web 2";
 
 /// What an export wrote and how large it is.
 #[derive(Debug)]
@@ -128,6 +128,7 @@ pub fn export_scene(file: SceneFile, path: &Path, options: &Options) -> Result<E
         shader_files: Vec::new(),
         lights: file.lights.len(),
         samples: file.output.msaa,
+        srgb: file.output.srgb,
     };
     let (width, height) = (file.output.width, file.output.height);
     let mut state = crate::scene::frame_state_of(&file, width, height);
@@ -163,6 +164,7 @@ pub fn export_scene(file: SceneFile, path: &Path, options: &Options) -> Result<E
         "width": width,
         "height": height,
         "msaa": file.output.msaa,
+        "colorFormat": spell::color_format(file.output.srgb),
         "clear": [c.0, c.1, c.2, c.3],
         "camera": {
             "position": camera.position,
@@ -214,7 +216,7 @@ struct Plan<'a> {
     pipeline_keys: HashMap<(String, Vec<String>), (usize, std::sync::Arc<Effect>)>,
     textures: Vec<Value>,
     /// (source, mipmaps) → (texture index, kind).
-    texture_keys: HashMap<(String, bool), (usize, TextureKind)>,
+    texture_keys: HashMap<(String, bool, bool), (usize, TextureKind)>,
     /// Distinct sampler descriptors.
     samplers: Vec<Value>,
     /// Mesh key → (vertex streams by semantic, index chunk, index count).
@@ -224,6 +226,8 @@ struct Plan<'a> {
     lights: usize,
     /// Samples per pixel of the scene's frame.
     samples: u32,
+    /// Whether the frame encodes as sRGB.
+    srgb: bool,
 }
 
 #[derive(Clone)]
@@ -270,7 +274,8 @@ impl Plan<'_> {
             let Some(source) = o.textures.get(&t.unit) else {
                 return Err(crate::units::unbound(&name, t));
             };
-            let (texture, kind) = self.texture(source, t.mipmaps)?;
+            let srgb = source.declared_srgb().unwrap_or(t.srgb);
+            let (texture, kind) = self.texture(source, t.mipmaps, srgb)?;
             crate::units::check_kind(&name, t, kind)?;
             let sampler = spell::sampler(&t.sampler_state);
             let sampler = match self.samplers.iter().position(|s| *s == sampler) {
@@ -380,7 +385,7 @@ impl Plan<'_> {
                 .map(|s| format!("shaders/{stem}.{}.wgsl", s.stage.short()))
                 .unwrap_or_default()
         };
-        let p = spell::pipeline(&variant, &compiled.bundle, self.samples, module)
+        let p = spell::pipeline(&variant, &compiled.bundle, self.samples, self.srgb, module)
             .map_err(|message| Error::Invalid { message })?;
         self.pipelines.push(p);
         let made = (index, std::sync::Arc::new(compiled));
@@ -388,13 +393,18 @@ impl Plan<'_> {
         Ok(made)
     }
 
-    /// A texture's levels in `data.bin`, made once per (source, mipmaps).
-    fn texture(&mut self, source: &TextureSource, mipmaps: bool) -> Result<(usize, TextureKind)> {
-        let key = (format!("{source:?}"), mipmaps);
+    /// A texture's levels in `data.bin`, made once per (source, mipmaps, colour space).
+    fn texture(
+        &mut self,
+        source: &TextureSource,
+        mipmaps: bool,
+        srgb: bool,
+    ) -> Result<(usize, TextureKind)> {
+        let key = (format!("{source:?}"), mipmaps, srgb);
         if let Some(t) = self.texture_keys.get(&key) {
             return Ok(*t);
         }
-        let texels = match source {
+        let texels = match source.undeclared() {
             TextureSource::Rendered(r) => {
                 let Some((_, texels)) = self.rendered.iter().find(|(s, _)| s == r) else {
                     return Err(Error::Invalid {
@@ -407,7 +417,7 @@ impl Plan<'_> {
                 texels.clone()
             }
             _ => {
-                let texels = source.load(&self.folder.dir)?;
+                let texels = source.load_in(&self.folder.dir, srgb)?;
                 if mipmaps {
                     texels.with_mipmaps()
                 } else {
@@ -432,7 +442,7 @@ impl Plan<'_> {
         let (format, texel_bytes) = if texels.kind.is_depth() {
             ("depth16unorm", 2)
         } else {
-            ("rgba8unorm-srgb", 4)
+            (spell::color_format(texels.srgb), 4)
         };
         let mut levels = Vec::new();
         for (layer, chain) in texels.layers.iter().enumerate() {

@@ -16,8 +16,9 @@ use serde_json::{Value, json};
 pub const ATTRIBUTE_STRIDE: u64 = crate::mesh::ATTRIBUTE_STRIDE;
 
 /// The render pipeline the runtime builds for `bundle` ([`Pipeline::new`](crate::render::Pipeline)),
-/// drawing into an RGBA8 sRGB target with `samples` samples per pixel, in WebGPU's JavaScript
-/// spelling. `module` names the module for one of the bundle's WGSL files.
+/// drawing into an RGBA8 target (`rgba8unorm-srgb` where `srgb`) with `samples` samples per
+/// pixel, in WebGPU's JavaScript spelling. `module` names the module for one of the bundle's
+/// WGSL files.
 ///
 /// # Errors
 /// The bundle lacks a vertex or a fragment shader.
@@ -25,6 +26,7 @@ pub fn pipeline(
     name: &str,
     bundle: &Bundle,
     samples: u32,
+    srgb: bool,
     module: impl Fn(&str) -> String,
 ) -> Result<Value, String> {
     let shader = |stage: Stage| {
@@ -120,7 +122,7 @@ pub fn pipeline(
         CullMode::Front => "front",
         CullMode::Back => "back",
     };
-    let mut target = json!({ "format": "rgba8unorm-srgb", "writeMask": 0xF });
+    let mut target = json!({ "format": color_format(srgb), "writeMask": 0xF });
     if let Some(blend) = blend(render.blend) {
         target["blend"] = blend;
     }
@@ -163,6 +165,15 @@ fn blend(mode: BlendMode) -> Option<Value> {
         })),
         BlendMode::Premultiplied => Some(json!({ "color": over, "alpha": over })),
         BlendMode::Additive => Some(json!({ "color": component("one", "one"), "alpha": over })),
+    }
+}
+
+/// A frame's colour format in WebGPU's spelling.
+pub fn color_format(srgb: bool) -> &'static str {
+    if srgb {
+        "rgba8unorm-srgb"
+    } else {
+        "rgba8unorm"
     }
 }
 

@@ -1,0 +1,246 @@
+//! The OpenGL oracle: every demo scene drawn by effectc (wgpu on lavapipe, the compiled WGSL)
+//! and by OpenGL itself (Mesa's llvmpipe, the effects' original GLSL through a 4.5
+//! compatibility context), and the frames held to each other. Neither side is effectc's model
+//! of the other: OpenGL compiles the shaders the effect author wrote, with every default GL
+//! has.
+//!
+//! The bounds, measured on lavapipe and llvmpipe of Mesa 22.3.6 (LLVM 15), which share their
+//! rasterizer and texture sampler: the frames differ where the two APIs' rules differ by less
+//! than a quantisation step (GL's and WebGPU's clip-depth transforms, the mip chains made by
+//! `glGenerateMipmap` against the runtime's CPU box filter, edge coverage of MSAA resolves).
+//! Reasons for each bound are next to it.
+
+use effectc_runtime::{Frame, Gpu, Scene, scene};
+
+use crate::common::{adapter_required, at_root};
+
+/// A GL context, or the reason a local run skips (CI fails instead).
+fn gl_available() -> bool {
+    match effectc_gl::context::Context::new() {
+        Ok(_) => true,
+        Err(e) if !adapter_required() => {
+            eprintln!("skipped: {e}");
+            false
+        }
+        Err(e) => panic!("no OpenGL context in CI: {e}"),
+    }
+}
+
+fn gpu() -> Option<Gpu> {
+    match Gpu::new(effectc_runtime::Backend::Vulkan) {
+        Ok(g) => Some(g),
+        Err(e) if !adapter_required() => {
+            eprintln!(
+                "skipped: {e} (install Mesa's lavapipe: apt-get install mesa-vulkan-drivers)"
+            );
+            None
+        }
+        Err(e) => panic!("no adapter in CI: {e}"),
+    }
+}
+
+/// How two frames differ: the largest channel difference (of 255), the share of channels that
+/// differ by more than two levels, and the FLIP mean.
+struct Difference {
+    max: u8,
+    over_two: f64,
+    flip: f64,
+}
+
+fn difference(a: &Frame, b: &Frame) -> Difference {
+    let (pa, pb) = (a.to_rgba8(), b.to_rgba8());
+    assert_eq!(pa.len(), pb.len(), "frames of different sizes");
+    let mut max = 0u8;
+    let mut over = 0usize;
+    let mut channels = 0usize;
+    for (p, q) in pa.chunks_exact(4).zip(pb.chunks_exact(4)) {
+        for c in 0..3 {
+            let d = p[c].abs_diff(q[c]);
+            max = max.max(d);
+            over += usize::from(d > 2);
+            channels += 1;
+        }
+    }
+    let (flip, _, _) = effectc_runtime::accuracy::compare(a, b);
+    Difference {
+        max,
+        over_two: over as f64 / channels.max(1) as f64,
+        flip,
+    }
+}
+
+/// Scenes the oracle does not draw yet, and why. Every other demo scene is compared.
+const RENDERED_TEXTURES: &str = "its rendered textures (cube maps, views, shadow and light maps) are not drawn through OpenGL yet";
+const NOT_DRAWN: &[(&str, &str)] = &[
+    ("passes/light_room", RENDERED_TEXTURES),
+    ("passes/mirror_balls", RENDERED_TEXTURES),
+    ("passes/mirror_balls_moving", RENDERED_TEXTURES),
+    ("passes/monitor", RENDERED_TEXTURES),
+    ("passes/shadowed_gloss", RENDERED_TEXTURES),
+    ("passes/shadowed_plane", RENDERED_TEXTURES),
+    ("passes/unseen_map", RENDERED_TEXTURES),
+];
+
+/// (share of channels more than two levels apart, FLIP mean) a scene may reach.
+///
+/// Measured (Mesa 22.3.6): 11 of the 16 scenes have no channel more than two levels from
+/// OpenGL's, and every FLIP mean is at most 0.0074 (steep_wall, whose grazing floor is all
+/// minification). The default bound is 0.2 % of channels, twice texgen_spherical's 0.11 % (its
+/// pole, where the generated coordinates turn fastest), and FLIP 0.01.
+fn bound(scene: &str) -> (f64, f64) {
+    match scene {
+        // Mirrors reflecting the sky's hard-edged sun disc: a difference in the last bit of an
+        // interpolated reflection vector moves the disc's edge by a pixel. Measured 0.31 %
+        // (sphere_envmap, the sun's highlights on the torus) and 0.34 % (showcase, the same on
+        // the ball, with MSAA).
+        "sphere_envmap" | "showcase" => (0.005, 0.01),
+        _ => (0.002, 0.01),
+    }
+}
+
+fn demo_scenes() -> Vec<String> {
+    let root = at_root();
+    let mut names = Vec::new();
+    for (dir, prefix) in [("effects/scenes", ""), ("effects/scenes/passes", "passes/")] {
+        let Ok(entries) = std::fs::read_dir(root.join(dir)) else {
+            continue;
+        };
+        for e in entries.flatten() {
+            let n = e.file_name().to_string_lossy().into_owned();
+            if let Some(stem) = n.strip_suffix(".ron") {
+                names.push(format!("{prefix}{stem}"));
+            }
+        }
+    }
+    names.sort();
+    names
+}
+
+#[test]
+fn every_demo_scene_draws_as_opengl_draws_it() {
+    let Some(gpu) = gpu() else { return };
+    if !gl_available() {
+        return;
+    }
+    let scenes = demo_scenes();
+    assert!(
+        scenes.len() >= 20,
+        "only {} demo scenes found",
+        scenes.len()
+    );
+    let mut report = Vec::new();
+    let mut failures = Vec::new();
+    let mut skipped = Vec::new();
+    for name in &scenes {
+        let path = at_root().join(format!("effects/scenes/{name}.ron"));
+        let gl = match effectc_gl::render(&path, &effectc_gl::Options::default()) {
+            Ok(d) => d.frame,
+            Err(e @ effectc_gl::Error::Unsupported { .. }) => {
+                skipped.push((name.clone(), e.to_string()));
+                continue;
+            }
+            Err(e) => {
+                failures.push(format!("{name}: OpenGL: {e}"));
+                continue;
+            }
+        };
+        let mut s = Scene::load(&gpu, &path, &scene::Options::default())
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let ours = s.render(&gpu).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let d = difference(&ours, &gl);
+        let (over, flip) = bound(name);
+        report.push(format!(
+            "{name:28} max {:3}  >2 levels {:7.4}%  FLIP {:.5}",
+            d.max,
+            d.over_two * 100.0,
+            d.flip
+        ));
+        if d.over_two > over || d.flip > flip {
+            failures.push(format!(
+                "{name}: {:.4}% of channels more than two levels from OpenGL's (bound {:.4}%), FLIP {:.5} (bound {flip}), largest {}",
+                d.over_two * 100.0,
+                over * 100.0,
+                d.flip,
+                d.max
+            ));
+        }
+    }
+    eprintln!("against OpenGL:\n{}", report.join("\n"));
+    let skipped_names: Vec<&str> = skipped.iter().map(|(n, _)| n.as_str()).collect();
+    let expected: Vec<&str> = NOT_DRAWN.iter().map(|(n, _)| *n).collect();
+    assert_eq!(
+        skipped_names, expected,
+        "the scenes the oracle cannot draw changed: {skipped:#?}"
+    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The centre pixel of a scene from `tests/oracle`, drawn by effectc and by OpenGL.
+fn centre_pixels(scene: &str) -> Option<([u8; 4], [u8; 4])> {
+    let gpu = gpu()?;
+    if !gl_available() {
+        return None;
+    }
+    let path = at_root().join("tests/oracle").join(scene);
+    let gl = effectc_gl::render(&path, &effectc_gl::Options::default())
+        .unwrap_or_else(|e| panic!("{scene}: OpenGL: {e}"))
+        .frame;
+    let ours = Scene::load(&gpu, &path, &scene::Options::default())
+        .and_then(|mut s| s.render(&gpu))
+        .unwrap_or_else(|e| panic!("{scene}: {e}"));
+    let at = |f: &Frame| {
+        let p = f.to_rgba8();
+        let i = ((f.height / 2 * f.width + f.width / 2) * 4) as usize;
+        [p[i], p[i + 1], p[i + 2], p[i + 3]]
+    };
+    Some((at(&ours), at(&gl)))
+}
+
+#[test]
+fn a_texel_is_sampled_as_stored_and_a_normal_map_read_as_data() {
+    // Half of a stored 128 is stored as 64, and (128, 128, 255) read as a tangent-space normal
+    // is (0, 0, 1): OpenGL's rules, measured on Mesa's OpenGL itself.
+    let Some((ours, gl)) = centre_pixels("half_texel_scene.ron") else {
+        return;
+    };
+    assert_eq!(gl, [64, 0, 0, 255], "OpenGL's own frame");
+    assert_eq!(ours, gl, "effectc's frame against OpenGL's");
+}
+
+#[test]
+fn a_texture_declared_srgb_is_decoded_as_opengl_decodes_it() {
+    // 128 decodes to 0.2158: half is 0.108, stored as 28; the normal (0.2158, 0.2158, 1) * 2 - 1
+    // normalised has z = 0.78, stored as 199.
+    let Some((ours, gl)) = centre_pixels("half_texel_srgb_scene.ron") else {
+        return;
+    };
+    assert_eq!(gl, [28, 0, 0, 199], "OpenGL's own frame");
+    assert_eq!(ours, gl, "effectc's frame against OpenGL's");
+}
+
+/// Draws the scene at `path` through OpenGL and holds `ours` (effectc's frame of it, RGBA8 or
+/// RGBA32F) to it: at most `over_two` of the channels more than two levels apart. Used by the
+/// ports, whose own checks read effectc's frame; this one asks OpenGL what the shaders mean.
+pub fn agrees_with_opengl(path: &std::path::Path, ours: &Frame, over_two: f64) {
+    if !gl_available() {
+        return;
+    }
+    let options = effectc_gl::Options {
+        width: Some(ours.width),
+        height: Some(ours.height),
+        ..Default::default()
+    };
+    let gl = effectc_gl::render(path, &options)
+        .unwrap_or_else(|e| panic!("{}: OpenGL: {e}", path.display()))
+        .frame;
+    let d = difference(ours, &gl);
+    assert!(
+        d.over_two <= over_two,
+        "{}: {:.4}% of channels more than two levels from OpenGL's frame (bound {:.4}%), largest {}, FLIP {:.5}",
+        path.display(),
+        d.over_two * 100.0,
+        over_two * 100.0,
+        d.max,
+        d.flip
+    );
+}
