@@ -1,30 +1,24 @@
-//! A scene drawn through OpenGL the way a classic GL program draws it.
+//! One object drawn into the bound framebuffer the way a classic GL program draws it.
 //!
-//! Consumes a scene file; produces its frame read back with `glReadPixels`. Each object's
-//! effect is compiled by effectc only for its reflection (which uniform has which semantic,
-//! which attribute which stream, which sampler which unit); what OpenGL runs is the effect's
-//! original GLSL ([`crate::program`]). Per object it does what a GL program does:
-//! `glUniform1i` for each sampler's unit, `glTexParameter` from the effect's sampler state,
-//! `glGenerateMipmap` for mipmapped units, attributes by name (the compatibility built-ins
-//! through the client arrays), loose uniforms by `glGetUniformLocation` with the values the
-//! runtime computes for their semantics, the matrix stacks, lights and material for
-//! `gl_ModelViewMatrix`, `gl_LightSource` and `gl_FrontMaterial`, and the render state.
-
-use std::collections::BTreeMap;
-use std::path::Path;
+//! Consumes an [`Object`] (its effect compiled by effectc only for its reflection, its
+//! original GLSL, its mesh streams and uniform values) and the textures bound to its units;
+//! issues what a GL program issues: `glUniform1i` for each sampler's unit, `glTexParameter`
+//! from the effect's sampler state, attributes by name (the compatibility built-ins through the
+//! client arrays), loose uniforms by `glGetUniformLocation` with the values the runtime computes
+//! for their semantics, the matrix stacks, lights and material for `gl_ModelViewMatrix`,
+//! `gl_LightSource` and `gl_FrontMaterial`, the render state, `glDrawElements`. Also the
+//! texture upload (`glGenerateMipmap` for mipmapped units).
 
 use effectc_compiler::Bundle;
 use effectc_compiler::bundle::UniformMember;
-use effectc_compiler::confine::Folder;
 use effectc_compiler::effect::{
     AttributeSemantic, BlendMode, ClipDepth, CompareFunction, CullMode, MagFilter, MinFilter,
     SamplerState, TextureKind, WrapMode,
 };
-use effectc_runtime::mesh::{input_semantic, vertex_streams};
-use effectc_runtime::scene::{self, Object, SceneFile, TextureSource};
+use effectc_runtime::Effect;
+use effectc_runtime::mesh::input_semantic;
 use effectc_runtime::texture::Texels;
 use effectc_runtime::uniforms::{self, Uniforms};
-use effectc_runtime::{Effect, Frame, Pixels};
 use glam::{Mat4, Vec4};
 use glow::HasContext;
 
@@ -32,166 +26,30 @@ use crate::context::Context;
 use crate::error::{Error, Result};
 use crate::legacy;
 
-/// How a scene is drawn; `None` fields take the scene file's values.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct Options {
-    pub width: Option<u32>,
-    pub height: Option<u32>,
-    pub msaa: Option<u32>,
-    /// Lets the scene and its effects read files outside their root folders.
-    pub allow_outside: bool,
-}
-
-/// A frame OpenGL drew, and which OpenGL drew it.
-#[derive(Clone, Debug)]
-pub struct Drawn {
-    /// RGBA8, top row first (as the runtime's frames).
-    pub frame: Frame,
-    /// `GL_RENDERER`, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
-    pub renderer: String,
-    /// `GL_VERSION`, e.g. "4.5 (Compatibility Profile) Mesa 22.3.6".
-    pub version: String,
-}
-
-/// Draws the scene file at `path` through OpenGL.
-///
-/// # Errors
-/// No GL context ([`Error::NoContext`]); the scene, an effect, a mesh or a texture fails to
-/// load as it would in the runtime; an effect has a stage that is not GLSL; OpenGL refuses a
-/// stage; or the scene needs something the oracle does not draw yet (rendered textures).
-pub fn render(path: &Path, options: &Options) -> Result<Drawn> {
-    let file = SceneFile::read(path)?;
-    render_file(&file, path, options)
-}
-
-/// As [`render`], for a scene already parsed; `path` locates its relative files.
-///
-/// # Errors
-/// As [`render`].
-pub fn render_file(file: &SceneFile, path: &Path, options: &Options) -> Result<Drawn> {
-    let access = effectc_compiler::confine::Access::allowing_outside(options.allow_outside);
-    let folder = Folder::of_file(path, &access);
-    let width = options.width.unwrap_or(file.output.width);
-    let height = options.height.unwrap_or(file.output.height);
-    let msaa = options.msaa.unwrap_or(file.output.msaa);
-    let frame_state = scene::frame_state_of(file, width, height);
-
-    // Everything that can fail on input is read before GL is touched.
-    let mut objects = Vec::new();
-    for o in scene::objects_of(file) {
-        objects.push(prepare(&o, &folder, &access).map_err(|e| in_object(e, &o.name))?);
-    }
-
-    let ctx = Context::new()?;
-    let gl = &ctx.gl;
-    let target = Framebuffer::new(gl, width, height, msaa, file.output.srgb)?;
-    // SAFETY: GL calls on the context current on this thread, with objects made here.
-    unsafe {
-        // WebGPU filters across cube faces; GL does only when asked.
-        gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);
-        gl.viewport(0, 0, width as i32, height as i32);
-        let c = file.clear;
-        gl.clear_color(c.0, c.1, c.2, c.3);
-        gl.clear_depth(1.0);
-        gl.depth_mask(true);
-        gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
-    }
-    for o in &objects {
-        draw(&ctx, o, &frame_state).map_err(|e| in_object(e, &o.name))?;
-    }
-    check(gl, "after the draws")?;
-    let frame = target.read(gl)?;
-    Ok(Drawn {
-        frame,
-        renderer: ctx.renderer.clone(),
-        version: ctx.version.clone(),
-    })
-}
-
-fn in_object(e: Error, object: &str) -> Error {
-    match e {
-        Error::Runtime(e) => Error::Runtime(e.in_object(object)),
-        e => e,
-    }
-}
-
 /// One object, read and compiled, before anything is made in GL.
-struct Prepared {
-    name: String,
-    effect: Effect,
-    sources: crate::program::Sources,
-    streams: Vec<(AttributeSemantic, Vec<Vec4>)>,
-    indices: Vec<u32>,
-    /// Unit → texels, and whether the effect's binding there has a mip chain.
-    textures: BTreeMap<u32, (Texels, bool)>,
-    uniforms: Uniforms,
-    model: Mat4,
-    material: uniforms::Material,
+pub struct Object {
+    pub name: String,
+    pub effect: Effect,
+    pub sources: crate::program::Sources,
+    pub streams: Vec<(AttributeSemantic, Vec<Vec4>)>,
+    pub indices: Vec<u32>,
+    pub uniforms: Uniforms,
+    pub model: Mat4,
+    pub material: uniforms::Material,
 }
 
-fn prepare(
-    o: &Object,
-    folder: &Folder,
-    access: &effectc_compiler::confine::Access,
-) -> Result<Prepared> {
-    scene::confine_object(folder, o)?;
-    let effect_path = folder.dir.join(&o.effect);
-    if effectc_runtime::effect::is_bundle(&effect_path) {
-        return Err(Error::Unsupported {
-            object: o.name.clone(),
-            what: "a compiled bundle (its GLSL is not in it)".into(),
-        });
-    }
-    let mut features = o.features.clone();
-    features.extend(scene::implied_features(&effect_path, o));
-    features.sort();
-    features.dedup();
-    let options = effectc_compiler::Options {
-        features: features.clone(),
-        access: access.clone(),
-        ..Default::default()
-    };
-    let effect = Effect::open_with_options(&effect_path, &options)?;
-    let sources = crate::program::sources(&effect_path, &effect.bundle.features, &o.name)?;
-
-    let mut textures = BTreeMap::new();
-    for (unit, source) in &o.textures {
-        if matches!(source, TextureSource::Rendered(_)) {
-            return Err(Error::Unsupported {
-                object: o.name.clone(),
-                what: format!("the rendered texture on unit {unit}"),
-            });
-        }
-        let mips = effect
-            .bundle
-            .textures
-            .iter()
-            .find(|t| t.unit == *unit)
-            .is_none_or(|t| t.mipmaps);
-        textures.insert(*unit, (source.load(&folder.dir)?, mips));
-    }
-    let name = effect.name().to_string();
-    let mut uniforms = Uniforms::new(&name, effect.bundle.uniform_block.as_ref());
-    for (uniform, value) in &o.uniforms {
-        uniforms.set(uniform, value)?;
-    }
-    let mesh = o.build_mesh(&folder.dir)?;
-    let (streams, indices) = vertex_streams(&mesh)?;
-    Ok(Prepared {
-        name: o.name.clone(),
-        effect,
-        sources,
-        streams,
-        indices,
-        textures,
-        uniforms,
-        model: o.model_at(0.0),
-        material: o.material,
-    })
+/// A texture bound to a unit for a draw.
+#[derive(Clone, Copy)]
+pub struct Bound {
+    pub unit: u32,
+    pub texture: glow::Texture,
+    /// `GL_TEXTURE_2D`, `GL_TEXTURE_CUBE_MAP` or `GL_TEXTURE_2D_ARRAY`.
+    pub target: u32,
+    /// Whether the texture has a mip chain (a one-level texture keeps `GL_TEXTURE_MAX_LEVEL` 0).
+    pub mips: bool,
 }
 
-/// Checks `glGetError`.
-fn check(gl: &glow::Context, during: &str) -> Result<()> {
+pub fn check(gl: &glow::Context, during: &str) -> Result<()> {
     // SAFETY: a query on the current context.
     let code = unsafe { gl.get_error() };
     if code == glow::NO_ERROR {
@@ -204,10 +62,21 @@ fn check(gl: &glow::Context, during: &str) -> Result<()> {
     }
 }
 
-fn draw(ctx: &Context, o: &Prepared, frame_state: &uniforms::Frame) -> Result<()> {
+/// Draws `o` with `program` (its stages, linked) into the bound framebuffer, its semantics
+/// filled from `frame_state` (the view of the frame, a cube face or a view), its units bound
+/// to `bound`.
+///
+/// # Errors
+/// A GL call failed.
+pub fn draw(
+    ctx: &Context,
+    o: &Object,
+    program: glow::Program,
+    frame_state: &uniforms::Frame,
+    bound: &[Bound],
+) -> Result<()> {
     let gl = &ctx.gl;
     let bundle = &o.effect.bundle;
-    let program = crate::program::link(gl, &bundle.name, &o.sources)?;
     let state = uniforms::draw_state(frame_state, bundle, o.model, o.material);
     let mut values = o.uniforms.clone();
     values.fill_semantics(&state);
@@ -216,19 +85,17 @@ fn draw(ctx: &Context, o: &Prepared, frame_state: &uniforms::Frame) -> Result<()
         gl.use_program(Some(program));
         fixed_function(ctx, bundle, &state, frame_state);
         set_uniforms(gl, program, bundle.uniform_block.as_ref(), values.bytes());
-
-        let mut made_textures = Vec::new();
         for b in &bundle.textures {
             if let Some(loc) = gl.get_uniform_location(program, &b.uniform) {
                 gl.uniform_1_i32(Some(&loc), b.unit as i32);
             }
-            if let Some((texels, mips)) = o.textures.get(&b.unit) {
+            if let Some(t) = bound.iter().find(|t| t.unit == b.unit) {
                 gl.active_texture(glow::TEXTURE0 + b.unit);
-                let t = upload(gl, texels, *mips && b.sampler_state.min.uses_mipmaps())?;
-                sampler(gl, target_of(texels.kind), &b.sampler_state, b.kind, texels);
-                made_textures.push(t);
+                gl.bind_texture(t.target, Some(t.texture));
+                sampler(gl, t.target, &b.sampler_state, b.kind, t.mips);
             }
         }
+        gl.active_texture(glow::TEXTURE0);
         check(gl, "binding the textures")?;
 
         let vao = gl.create_vertex_array().map_err(gl_failed)?;
@@ -257,16 +124,17 @@ fn draw(ctx: &Context, o: &Prepared, frame_state: &uniforms::Frame) -> Result<()
         for b in buffers {
             gl.delete_buffer(b);
         }
-        for t in made_textures {
-            gl.delete_texture(t);
+        for t in bound {
+            gl.active_texture(glow::TEXTURE0 + t.unit);
+            gl.bind_texture(t.target, None);
         }
+        gl.active_texture(glow::TEXTURE0);
         gl.use_program(None);
-        gl.delete_program(program);
     }
     Ok(())
 }
 
-fn gl_failed(message: String) -> Error {
+pub fn gl_failed(message: String) -> Error {
     Error::Gl {
         code: 0,
         during: message,
@@ -534,7 +402,7 @@ fn builtin_attribute(name: &str) -> Option<AttributeSemantic> {
     })
 }
 
-fn target_of(kind: TextureKind) -> u32 {
+pub fn target_of(kind: TextureKind) -> u32 {
     match kind {
         TextureKind::Tex2D | TextureKind::Depth2D => glow::TEXTURE_2D,
         TextureKind::Cube | TextureKind::DepthCube => glow::TEXTURE_CUBE_MAP,
@@ -548,7 +416,7 @@ fn target_of(kind: TextureKind) -> u32 {
 ///
 /// # Safety
 /// The unit is active on the current context.
-unsafe fn upload(gl: &glow::Context, texels: &Texels, mips: bool) -> Result<glow::Texture> {
+pub unsafe fn upload(gl: &glow::Context, texels: &Texels, mips: bool) -> Result<glow::Texture> {
     let target = target_of(texels.kind);
     let depth = texels.kind.is_depth();
     let (internal, format, ty) = if depth {
@@ -631,7 +499,9 @@ unsafe fn upload(gl: &glow::Context, texels: &Texels, mips: bool) -> Result<glow
     }
 }
 
-/// The effect's sampler state as `glTexParameter` sets it on the bound texture.
+/// The effect's sampler state as `glTexParameter` sets it on the bound texture; a texture
+/// without a mip chain keeps to its one level (`GL_TEXTURE_MAX_LEVEL` 0), complete whatever the
+/// min filter, as WebGPU samples it.
 ///
 /// # Safety
 /// The texture is bound to `target` on the current context.
@@ -640,7 +510,7 @@ unsafe fn sampler(
     target: u32,
     s: &SamplerState,
     kind: TextureKind,
-    _t: &Texels,
+    mips: bool,
 ) {
     let wrap = |w: WrapMode| match w {
         WrapMode::Repeat => glow::REPEAT,
@@ -669,6 +539,7 @@ unsafe fn sampler(
         gl.tex_parameter_i32(target, glow::TEXTURE_MIN_FILTER, min as i32);
         gl.tex_parameter_f32(target, glow::TEXTURE_MIN_LOD, s.lod.min);
         gl.tex_parameter_f32(target, glow::TEXTURE_MAX_LOD, s.lod.max);
+        gl.tex_parameter_i32(target, glow::TEXTURE_MAX_LEVEL, if mips { 1000 } else { 0 });
         if s.anisotropy > 1 {
             gl.tex_parameter_f32(target, glow::TEXTURE_MAX_ANISOTROPY, s.anisotropy as f32);
         }
@@ -687,7 +558,7 @@ unsafe fn sampler(
     }
 }
 
-fn compare_func(c: CompareFunction) -> u32 {
+pub fn compare_func(c: CompareFunction) -> u32 {
     match c {
         CompareFunction::Never => glow::NEVER,
         CompareFunction::Less => glow::LESS,
@@ -740,143 +611,5 @@ unsafe fn render_state(gl: &glow::Context, bundle: &Bundle) {
         gl.blend_equation(glow::FUNC_ADD);
         // Alpha composites "over" in every mode, as the runtime's blend states do.
         gl.blend_func_separate(src, dst, glow::ONE, glow::ONE_MINUS_SRC_ALPHA);
-    }
-}
-
-/// The frame's framebuffer: RGBA8 (or sRGB-encoding SRGB8_ALPHA8) colour and 32-bit float
-/// depth, multisampled where the scene asks, resolved into a single-sample one to be read.
-struct Framebuffer {
-    width: u32,
-    height: u32,
-    srgb: bool,
-    draw: glow::Framebuffer,
-    resolve: Option<glow::Framebuffer>,
-}
-
-impl Framebuffer {
-    fn new(
-        gl: &glow::Context,
-        width: u32,
-        height: u32,
-        msaa: u32,
-        srgb: bool,
-    ) -> Result<Framebuffer> {
-        let colour = if srgb {
-            glow::SRGB8_ALPHA8
-        } else {
-            glow::RGBA8
-        };
-        let (w, h) = (width as i32, height as i32);
-        // SAFETY: GL calls on the current context with objects made here.
-        unsafe {
-            let make = |samples: u32, with_depth: bool| -> Result<glow::Framebuffer> {
-                let fb = gl.create_framebuffer().map_err(gl_failed)?;
-                gl.bind_framebuffer(glow::FRAMEBUFFER, Some(fb));
-                let attach = |format: u32, attachment: u32| -> Result<()> {
-                    let rb = gl.create_renderbuffer().map_err(gl_failed)?;
-                    gl.bind_renderbuffer(glow::RENDERBUFFER, Some(rb));
-                    if samples > 1 {
-                        gl.renderbuffer_storage_multisample(
-                            glow::RENDERBUFFER,
-                            samples as i32,
-                            format,
-                            w,
-                            h,
-                        );
-                    } else {
-                        gl.renderbuffer_storage(glow::RENDERBUFFER, format, w, h);
-                    }
-                    gl.framebuffer_renderbuffer(
-                        glow::FRAMEBUFFER,
-                        attachment,
-                        glow::RENDERBUFFER,
-                        Some(rb),
-                    );
-                    Ok(())
-                };
-                attach(colour, glow::COLOR_ATTACHMENT0)?;
-                if with_depth {
-                    attach(glow::DEPTH_COMPONENT32F, glow::DEPTH_ATTACHMENT)?;
-                }
-                let status = gl.check_framebuffer_status(glow::FRAMEBUFFER);
-                if status != glow::FRAMEBUFFER_COMPLETE {
-                    return Err(Error::Gl {
-                        code: status,
-                        during: "making the frame's framebuffer (incomplete)".into(),
-                    });
-                }
-                Ok(fb)
-            };
-            let resolve = if msaa > 1 {
-                Some(make(1, false)?)
-            } else {
-                None
-            };
-            let draw = make(msaa, true)?;
-            if srgb {
-                gl.enable(glow::FRAMEBUFFER_SRGB);
-            } else {
-                gl.disable(glow::FRAMEBUFFER_SRGB);
-            }
-            check(gl, "making the framebuffer")?;
-            Ok(Framebuffer {
-                width,
-                height,
-                srgb,
-                draw,
-                resolve,
-            })
-        }
-    }
-
-    /// Resolves (if multisampled) and reads the frame back, top row first.
-    fn read(&self, gl: &glow::Context) -> Result<Frame> {
-        let (w, h) = (self.width as i32, self.height as i32);
-        let mut rgba = vec![0u8; (self.width * self.height * 4) as usize];
-        // SAFETY: GL calls on the current context; `rgba` holds the whole frame.
-        unsafe {
-            let read_from = match self.resolve {
-                Some(resolve) => {
-                    gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(self.draw));
-                    gl.bind_framebuffer(glow::DRAW_FRAMEBUFFER, Some(resolve));
-                    gl.blit_framebuffer(
-                        0,
-                        0,
-                        w,
-                        h,
-                        0,
-                        0,
-                        w,
-                        h,
-                        glow::COLOR_BUFFER_BIT,
-                        glow::NEAREST,
-                    );
-                    resolve
-                }
-                None => self.draw,
-            };
-            gl.bind_framebuffer(glow::READ_FRAMEBUFFER, Some(read_from));
-            gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
-            gl.read_pixels(
-                0,
-                0,
-                w,
-                h,
-                glow::RGBA,
-                glow::UNSIGNED_BYTE,
-                glow::PixelPackData::Slice(Some(&mut rgba)),
-            );
-        }
-        check(gl, "reading the frame back")?;
-        // GL's rows run bottom to top.
-        let row = (self.width * 4) as usize;
-        let flipped: Vec<u8> = rgba.chunks_exact(row).rev().flatten().copied().collect();
-        Ok(Frame {
-            width: self.width,
-            height: self.height,
-            pixels: Pixels::Rgba8(flipped),
-            srgb: self.srgb,
-            gpu_ms: None,
-        })
     }
 }

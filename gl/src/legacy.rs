@@ -9,7 +9,6 @@ use std::ffi::c_void;
 
 pub const MODELVIEW: u32 = 0x1700;
 pub const PROJECTION: u32 = 0x1701;
-pub const TEXTURE: u32 = 0x1702;
 pub const LIGHT0: u32 = 0x4000;
 pub const AMBIENT: u32 = 0x1200;
 pub const DIFFUSE: u32 = 0x1201;

@@ -6,17 +6,21 @@
 //! what the effect file declares (units, sampler state, semantics, render state), and the
 //! driver compiles the shaders as a GL program would hand them over.
 //!
-//! One step per file: [`context`] (EGL and the GL entry points, [`legacy`] the compatibility
-//! profile's fixed-function ones glow lacks) → [`program`] (the stages' GLSL, compiled and
-//! linked by the driver) → [`draw`] (a scene's objects drawn and read back). The entry point is
-//! [`render`].
+//! One step per file: [`context`] (EGL and the GL entry points; `legacy` the compatibility
+//! profile's fixed-function ones glow lacks) → `program` (the stages' GLSL, compiled and linked
+//! by the driver) → `scene` (the scene read, its rendered textures drawn, then the frame) with
+//! `draw` (one object as a GL program draws it), `bake` (shadow and light maps, by programs of
+//! the oracle's own) and `target` (the framebuffers). The entry point is [`render`].
 #![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod bake;
 pub mod context;
-pub mod draw;
+mod draw;
 pub mod error;
-pub mod legacy;
-pub mod program;
+mod legacy;
+mod program;
+mod scene;
+mod target;
 
-pub use draw::{Drawn, Options, render, render_file};
 pub use error::{Error, Result};
+pub use scene::{Drawn, Options, render, render_file};

@@ -439,3 +439,48 @@ fn watch_survives_a_broken_edit_and_recompiles_on_the_fix() {
     let errors = errors.join().unwrap_or_default();
     assert!(errors.contains("Unknown function 'textur'"), "{errors}");
 }
+
+#[test]
+fn render_via_gl_draws_the_frame_opengl_draws_and_compare_writes_the_difference() {
+    if crate::render::gpu().is_none() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("temp dir");
+    let scene = at_root()
+        .join("effects/scenes/bump_map.ron")
+        .display()
+        .to_string();
+    let png = dir.path().join("frame.png");
+    let p = png.display().to_string();
+    let (code, out, err) = effectc(&["render", &scene, "-o", &p, "--via", "gl"]);
+    if err.contains("OpenGL through EGL needs") && !crate::common::adapter_required() {
+        eprintln!("skipped: {err}");
+        return;
+    }
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("OpenGL 4.5 (Compatibility Profile)"), "{out}");
+    let frame = image::open(&png).expect("the frame is a PNG").to_rgba8();
+    assert_eq!(frame.dimensions(), (256, 256));
+
+    let (code, out, err) = effectc(&[
+        "render",
+        &scene,
+        "-o",
+        &p,
+        "--compare",
+        "--message-format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v = only_json(&out);
+    let c = &v["compare"];
+    assert!(c["flip_mean"].as_f64().is_some_and(|f| f < 0.01), "{v}");
+    assert!(
+        c["max_difference"].as_f64().is_some_and(|m| m <= 8.0),
+        "{v}"
+    );
+    for name in ["frame.png", "frame.gl.png", "frame.diff.png"] {
+        let f = image::open(dir.path().join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!((f.width(), f.height()), (256, 256), "{name}");
+    }
+}

@@ -69,17 +69,8 @@ fn difference(a: &Frame, b: &Frame) -> Difference {
     }
 }
 
-/// Scenes the oracle does not draw yet, and why. Every other demo scene is compared.
-const RENDERED_TEXTURES: &str = "its rendered textures (cube maps, views, shadow and light maps) are not drawn through OpenGL yet";
-const NOT_DRAWN: &[(&str, &str)] = &[
-    ("passes/light_room", RENDERED_TEXTURES),
-    ("passes/mirror_balls", RENDERED_TEXTURES),
-    ("passes/mirror_balls_moving", RENDERED_TEXTURES),
-    ("passes/monitor", RENDERED_TEXTURES),
-    ("passes/shadowed_gloss", RENDERED_TEXTURES),
-    ("passes/shadowed_plane", RENDERED_TEXTURES),
-    ("passes/unseen_map", RENDERED_TEXTURES),
-];
+/// Scenes the oracle does not draw, and why. Every other demo scene is compared.
+const NOT_DRAWN: &[(&str, &str)] = &[];
 
 /// (share of channels more than two levels apart, FLIP mean) a scene may reach.
 ///
@@ -242,5 +233,212 @@ pub fn agrees_with_opengl(path: &std::path::Path, ours: &Frame, over_two: f64) {
         over_two * 100.0,
         d.max,
         d.flip
+    );
+}
+
+/// A LearnOpenGL-style normal-mapping port: `#version 330 core` stages with `layout(location)`
+/// inputs, a TBN basis built in the vertex stage (the bitangent as cross(N, T)), Blinn-Phong in
+/// tangent space, a diffuse and a tangent-space normal map from JPEG files, units set as
+/// `glUniform1i(…, 0)` and `(…, 1)` would.
+const NORMAL_MAPPING_VS: &str = "#version 330 core
+layout (location = 0) in vec3 aPos;
+layout (location = 1) in vec3 aNormal;
+layout (location = 2) in vec2 aTexCoords;
+layout (location = 3) in vec3 aTangent;
+
+out VS_OUT {
+    vec3 FragPos;
+    vec2 TexCoords;
+    vec3 TangentLightPos;
+    vec3 TangentViewPos;
+    vec3 TangentFragPos;
+} vs_out;
+
+uniform mat4 projection;
+uniform mat4 view;
+uniform mat4 model;
+uniform vec3 lightPos;
+uniform vec3 viewPos;
+
+void main()
+{
+    vs_out.FragPos = vec3(model * vec4(aPos, 1.0));
+    vs_out.TexCoords = aTexCoords;
+    mat3 normalMatrix = transpose(inverse(mat3(model)));
+    vec3 T = normalize(normalMatrix * aTangent);
+    vec3 N = normalize(normalMatrix * aNormal);
+    T = normalize(T - dot(T, N) * N);
+    vec3 B = cross(N, T);
+    mat3 TBN = transpose(mat3(T, B, N));
+    vs_out.TangentLightPos = TBN * lightPos;
+    vs_out.TangentViewPos  = TBN * viewPos;
+    vs_out.TangentFragPos  = TBN * vs_out.FragPos;
+    gl_Position = projection * view * model * vec4(aPos, 1.0);
+}
+";
+
+const NORMAL_MAPPING_FS: &str = "#version 330 core
+out vec4 FragColor;
+
+in VS_OUT {
+    vec3 FragPos;
+    vec2 TexCoords;
+    vec3 TangentLightPos;
+    vec3 TangentViewPos;
+    vec3 TangentFragPos;
+} fs_in;
+
+uniform sampler2D diffuseMap;
+uniform sampler2D normalMap;
+
+void main()
+{
+    vec3 normal = texture(normalMap, fs_in.TexCoords).rgb;
+    normal = normalize(normal * 2.0 - 1.0);
+    vec3 color = texture(diffuseMap, fs_in.TexCoords).rgb;
+    vec3 ambient = 0.1 * color;
+    vec3 lightDir = normalize(fs_in.TangentLightPos - fs_in.TangentFragPos);
+    float diff = max(dot(lightDir, normal), 0.0);
+    vec3 diffuse = diff * color;
+    vec3 viewDir = normalize(fs_in.TangentViewPos - fs_in.TangentFragPos);
+    vec3 halfwayDir = normalize(lightDir + viewDir);
+    float spec = pow(max(dot(normal, halfwayDir), 0.0), 32.0);
+    vec3 specular = vec3(0.2) * spec;
+    FragColor = vec4(ambient + diffuse + specular, 1.0);
+}
+";
+
+const NORMAL_MAPPING_EFFECT: &str = r#"Effect(
+    name: "normal_mapping",
+    vertex: File("4.normal_mapping.vs"),
+    fragment: File("4.normal_mapping.fs"),
+    textures: {
+        "diffuseMap": (unit: 0),
+        "normalMap": (unit: 1),
+    },
+    uniforms: {
+        "projection": (semantic: ViewToClip),
+        "view": (semantic: WorldToView),
+        "model": (semantic: ModelToWorld),
+        "lightPos": (semantic: LightPosition(0)),
+        "viewPos": (semantic: CameraPosition),
+    },
+    attributes: {
+        "aPos": Position,
+        "aNormal": Normal,
+        "aTexCoords": TexCoord,
+        "aTangent": Tangent,
+    },
+)"#;
+
+/// A brick-like wall and its tangent-space normal map (mortar grooves), as JPEG files.
+fn write_brickwall(dir: &std::path::Path) {
+    let size = 128u32;
+    let groove = |x: u32, y: u32| -> (f32, f32) {
+        // Height falls off into the mortar lines every 32 texels; its slope along x and y.
+        let d = |v: u32| {
+            let m = (v % 32) as f32;
+            if m < 3.0 {
+                -1.0
+            } else if m > 28.0 {
+                1.0
+            } else {
+                0.0
+            }
+        };
+        (d(x), d(y))
+    };
+    let diffuse = image::RgbImage::from_fn(size, size, |x, y| {
+        let (gx, gy) = groove(x, y);
+        if gx != 0.0 || gy != 0.0 {
+            image::Rgb([150, 150, 140])
+        } else {
+            image::Rgb([170, 80 + (x % 7) as u8 * 3, 60])
+        }
+    });
+    let normal = image::RgbImage::from_fn(size, size, |x, y| {
+        let (gx, gy) = groove(x, y);
+        let n = glam::Vec3::new(0.6 * gx, 0.6 * gy, 1.0).normalize();
+        let e = |v: f32| ((v * 0.5 + 0.5) * 255.0).round() as u8;
+        image::Rgb([e(n.x), e(n.y), e(n.z)])
+    });
+    for (name, img) in [("brickwall.jpg", diffuse), ("brickwall_normal.jpg", normal)] {
+        let mut bytes = Vec::new();
+        image::codecs::jpeg::JpegEncoder::new_with_quality(&mut bytes, 95)
+            .encode_image(&img)
+            .expect("encode a JPEG");
+        std::fs::write(dir.join(name), bytes).expect("write a JPEG");
+    }
+}
+
+#[test]
+fn a_learnopengl_style_normal_map_port_draws_as_opengl_draws_it() {
+    let Some(gpu) = gpu() else { return };
+    if !gl_available() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("temp dir");
+    write_brickwall(dir.path());
+    for (name, text) in [
+        ("4.normal_mapping.vs", NORMAL_MAPPING_VS),
+        ("4.normal_mapping.fs", NORMAL_MAPPING_FS),
+        ("normal_mapping.ron", NORMAL_MAPPING_EFFECT),
+    ] {
+        std::fs::write(dir.path().join(name), text).expect("write");
+    }
+    let scene = |normal_map: &str| {
+        format!(
+            r#"Scene(
+    output: (width: 128, height: 128),
+    camera: (position: (0.0, 0.0, 3.0), target: (0.0, 0.0, 0.0), fov_y: 45.0),
+    lights: [(position: (0.5, 1.0, 0.3), color: (1.0, 1.0, 1.0))],
+    objects: [(
+        name: "wall",
+        mesh: Plane(size: 2.0, repeat: 1.0),
+        effect: "normal_mapping.ron",
+        textures: {{ 0: File("brickwall.jpg"), 1: {normal_map} }},
+    )],
+)"#
+        )
+    };
+    let mean = |f: &Frame| {
+        let p = f.to_rgba8();
+        p.chunks_exact(4)
+            .map(|c| f64::from(c[0]) + f64::from(c[1]) + f64::from(c[2]))
+            .sum::<f64>()
+            / (p.len() / 4 * 3) as f64
+    };
+    let draw = |file: &str, text: String| {
+        let path = dir.path().join(file);
+        std::fs::write(&path, text).expect("write the scene");
+        let gl = effectc_gl::render(&path, &effectc_gl::Options::default())
+            .unwrap_or_else(|e| panic!("OpenGL: {e}"))
+            .frame;
+        let ours = Scene::load(&gpu, &path, &scene::Options::default())
+            .and_then(|mut s| s.render(&gpu))
+            .unwrap_or_else(|e| panic!("{e}"));
+        (ours, gl)
+    };
+    // The normal map read as data, as OpenGL reads a GL_RGB8 texture.
+    let (ours, gl) = draw("wall.ron", scene(r#"File("brickwall_normal.jpg")"#));
+    let d = difference(&ours, &gl);
+    assert!(
+        d.over_two <= 0.002,
+        "the port against OpenGL: {:.4}% of channels more than two levels apart, largest {}",
+        d.over_two * 100.0,
+        d.max
+    );
+    // Decoded as sRGB, the tangent-space normals lean away from the light: the wall darkens
+    // (OpenGL agrees about that too).
+    let (ours_decoded, gl_decoded) = draw(
+        "wall_srgb.ron",
+        scene(r#"Srgb(File("brickwall_normal.jpg"))"#),
+    );
+    assert!(difference(&ours_decoded, &gl_decoded).over_two <= 0.002);
+    assert!(
+        mean(&gl) > 1.3 * mean(&gl_decoded),
+        "the wall lit by its normals ({:.1}) is brighter than by decoded ones ({:.1})",
+        mean(&gl),
+        mean(&gl_decoded)
     );
 }
