@@ -85,6 +85,7 @@ pub fn draw(
         gl.use_program(Some(program));
         fixed_function(ctx, bundle, &state, frame_state);
         set_uniforms(gl, program, bundle.uniform_block.as_ref(), values.bytes());
+        let blocks = uniform_blocks(gl, program, bundle.uniform_block.as_ref(), values.bytes())?;
         for b in &bundle.textures {
             if let Some(loc) = gl.get_uniform_location(program, &b.uniform) {
                 gl.uniform_1_i32(Some(&loc), b.unit as i32);
@@ -121,7 +122,7 @@ pub fn draw(
         gl.bind_vertex_array(None);
         gl.delete_vertex_array(vao);
         gl.delete_buffer(ibo);
-        for b in buffers {
+        for b in buffers.into_iter().chain(blocks) {
             gl.delete_buffer(b);
         }
         for t in bound {
@@ -243,6 +244,126 @@ unsafe fn set_uniforms(
                 set_uniform(gl, &loc, m, bytes, (m.offset + i * stride) as usize);
             }
         }
+    }
+}
+
+/// The program's uniform blocks, each a buffer filled as a GL program fills it: every active
+/// member at the offset (and array and matrix strides) GL reports, with the value the runtime
+/// stored for the member of that name; bound to binding points 0, 1, ….
+///
+/// # Safety
+/// `program` is current on the current context.
+unsafe fn uniform_blocks(
+    gl: &glow::Context,
+    program: glow::Program,
+    block: Option<&effectc_compiler::bundle::UniformBlock>,
+    bytes: &[u8],
+) -> Result<Vec<glow::Buffer>> {
+    // SAFETY: the caller's.
+    unsafe {
+        let count = gl
+            .get_program_parameter_i32(program, glow::ACTIVE_UNIFORM_BLOCKS)
+            .max(0) as u32;
+        if count == 0 {
+            return Ok(Vec::new());
+        }
+        let mut data: Vec<Vec<u8>> = (0..count)
+            .map(|b| {
+                let size = gl.get_active_uniform_block_parameter_i32(
+                    program,
+                    b,
+                    glow::UNIFORM_BLOCK_DATA_SIZE,
+                );
+                vec![0u8; size.max(0) as usize]
+            })
+            .collect();
+        let n = gl.get_active_uniforms(program);
+        let indices: Vec<u32> = (0..n).collect();
+        let query = |pname| gl.get_active_uniforms_parameter(program, &indices, pname);
+        let (blocks, offsets) = (
+            query(glow::UNIFORM_BLOCK_INDEX),
+            query(glow::UNIFORM_OFFSET),
+        );
+        let (array_strides, matrix_strides) = (
+            query(glow::UNIFORM_ARRAY_STRIDE),
+            query(glow::UNIFORM_MATRIX_STRIDE),
+        );
+        let row_major = query(glow::UNIFORM_IS_ROW_MAJOR);
+        let members = block.map_or(&[][..], |b| b.members.as_slice());
+        for i in 0..n as usize {
+            let (Some(&b), Some(u)) = (blocks.get(i), gl.get_active_uniform(program, i as u32))
+            else {
+                continue;
+            };
+            let Some(dst) = usize::try_from(b).ok().and_then(|b| data.get_mut(b)) else {
+                continue;
+            };
+            let name = u.name.strip_suffix("[0]").unwrap_or(&u.name);
+            // A member of a block with an instance name is reported as `Block.member`.
+            let short = name.split_once('.').map_or(name, |(_, m)| m);
+            let Some(m) = members.iter().find(|m| m.name == name || m.name == short) else {
+                continue;
+            };
+            let (cols, rows) = shape(&m.ty);
+            let (stride, count) = m
+                .array
+                .map_or((0, 1), |a| (a.stride as usize, a.count as usize));
+            let at = |v: &[i32]| v.get(i).copied().unwrap_or(0).max(0) as usize;
+            let (offset, astride, mstride) =
+                (at(&offsets), at(&array_strides), at(&matrix_strides));
+            for j in 0..count.min(u.size.max(1) as usize) {
+                for c in 0..cols {
+                    for r in 0..rows {
+                        let from = m.offset as usize + j * stride + c * 16 + r * 4;
+                        let to = offset
+                            + j * astride
+                            + if cols == 1 {
+                                r * 4
+                            } else if row_major.get(i).copied().unwrap_or(0) != 0 {
+                                r * mstride + c * 4
+                            } else {
+                                c * mstride + r * 4
+                            };
+                        if let (Some(src), Some(d)) =
+                            (bytes.get(from..from + 4), dst.get_mut(to..to + 4))
+                        {
+                            d.copy_from_slice(src);
+                        }
+                    }
+                }
+            }
+        }
+        let mut buffers = Vec::new();
+        for (b, bytes) in data.iter().enumerate() {
+            let buffer = gl.create_buffer().map_err(gl_failed)?;
+            gl.bind_buffer(glow::UNIFORM_BUFFER, Some(buffer));
+            gl.buffer_data_u8_slice(glow::UNIFORM_BUFFER, bytes, glow::STATIC_DRAW);
+            gl.bind_buffer_base(glow::UNIFORM_BUFFER, b as u32, Some(buffer));
+            gl.uniform_block_binding(program, b as u32, b as u32);
+            buffers.push(buffer);
+        }
+        gl.bind_buffer(glow::UNIFORM_BUFFER, None);
+        check(gl, "filling the uniform blocks")?;
+        Ok(buffers)
+    }
+}
+
+/// (columns, rows) of a GLSL type: a scalar or vector is one column.
+fn shape(ty: &str) -> (usize, usize) {
+    let digit = |c: Option<char>| c.and_then(|c| c.to_digit(10)).map_or(1, |d| d as usize);
+    if let Some(rest) = ty.strip_prefix("mat") {
+        let mut it = rest.chars();
+        let c = digit(it.next());
+        let r = if it.next() == Some('x') {
+            digit(it.next())
+        } else {
+            c
+        };
+        (c, r)
+    } else if ty.contains("vec") {
+        (1, digit(ty.chars().last()))
+    } else {
+        (1, 1)
     }
 }
 

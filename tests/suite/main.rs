@@ -18,6 +18,7 @@ mod ewa;
 mod hostile;
 mod legalizer;
 mod oracle;
+mod oracle_corpus;
 mod packing;
 mod passes;
 mod playground;

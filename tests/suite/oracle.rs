@@ -15,7 +15,7 @@ use effectc_runtime::{Frame, Gpu, Scene, scene};
 use crate::common::{adapter_required, at_root};
 
 /// A GL context, or the reason a local run skips (CI fails instead).
-fn gl_available() -> bool {
+pub(crate) fn gl_available() -> bool {
     match effectc_gl::context::Context::new() {
         Ok(_) => true,
         Err(e) if !adapter_required() => {
@@ -26,7 +26,7 @@ fn gl_available() -> bool {
     }
 }
 
-fn gpu() -> Option<Gpu> {
+pub(crate) fn gpu() -> Option<Gpu> {
     match Gpu::new(effectc_runtime::Backend::Vulkan) {
         Ok(g) => Some(g),
         Err(e) if !adapter_required() => {
@@ -41,13 +41,13 @@ fn gpu() -> Option<Gpu> {
 
 /// How two frames differ: the largest channel difference (of 255), the share of channels that
 /// differ by more than two levels, and the FLIP mean.
-struct Difference {
-    max: u8,
-    over_two: f64,
-    flip: f64,
+pub(crate) struct Difference {
+    pub(crate) max: u8,
+    pub(crate) over_two: f64,
+    pub(crate) flip: f64,
 }
 
-fn difference(a: &Frame, b: &Frame) -> Difference {
+pub(crate) fn difference(a: &Frame, b: &Frame) -> Difference {
     let (pa, pb) = (a.to_rgba8(), b.to_rgba8());
     assert_eq!(pa.len(), pb.len(), "frames of different sizes");
     let mut max = 0u8;
