@@ -352,3 +352,28 @@ fn structs_in_uniforms_take_std140_offsets() {
             .all(|m| !m.name.contains("effectc_pad"))
     );
 }
+
+#[test]
+fn dfdy_turns_over_and_gl_frag_coord_counts_from_the_bottom() {
+    let f = legalize(
+        "a.frag",
+        "#version 120\nvarying vec2 uv;\nvoid main() { gl_FragColor = vec4(dFdx(uv.x), dFdy(uv.y), gl_FragCoord.y, 1.0); }\n",
+        &[],
+    );
+    has(
+        &f,
+        &[
+            "dFdx(uv.x)",
+            "-dFdy(uv.y)",
+            "effectc_fragCoord().y",
+            "effectc_Viewport.y - gl_FragCoord.y",
+        ],
+    );
+    // Vulkan GLSL's window origin is the top left already.
+    let v = legalize(
+        "b.frag",
+        "#version 450\nlayout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(gl_FragCoord.y); }\n",
+        &[],
+    );
+    assert!(!v.contains("effectc_fragCoord"), "{v}");
+}

@@ -41,6 +41,10 @@ enum NotDriven {
     InterfaceBlock,
     /// Several fragment outputs (a G-buffer): a scene's frame is one colour target.
     SeveralOutputs,
+    /// Positions from a constant array indexed by `gl_VertexID` (an attribute-less full-screen
+    /// triangle): it needs a draw of its own three vertices, and the generated mesh has more,
+    /// whose indices would read past the array (undefined in GLSL).
+    VertexIdArray,
     /// A derivative (or an implicit-LOD lookup) in non-uniform control flow (W0030): GLSL
     /// leaves its value undefined there, so two drivers may differ and both be right.
     DivergentDerivatives,
@@ -205,8 +209,8 @@ fn has_interface_block(code: &str) -> bool {
         .filter(|w| !w.is_empty())
         .collect();
     words.windows(3).any(|w| {
-        (w[0] == "in" || w[0] == "out") && (w[2] == "{" || w[2].starts_with('{'))
-            || (w[0] == "in" || w[0] == "out") && w[1].ends_with('{')
+        let direction = w[0] == "in" || w[0] == "out";
+        direction && (w[1].ends_with('{') || w[2].starts_with('{'))
     })
 }
 
@@ -281,6 +285,9 @@ fn drive(shader: &Path, dir: &Path) -> Result<std::path::PathBuf, NotDriven> {
     let code = without_comments(&text);
     if has_interface_block(&code) {
         return Err(NotDriven::InterfaceBlock);
+    }
+    if code.replace(' ', "").contains("[gl_VertexID]") {
+        return Err(NotDriven::VertexIdArray);
     }
     if stage == Stage::Fragment && several_outputs(&code) {
         return Err(NotDriven::SeveralOutputs);
@@ -406,6 +413,21 @@ fn drive(shader: &Path, dir: &Path) -> Result<std::path::PathBuf, NotDriven> {
     Ok(path)
 }
 
+/// The share of channels more than two levels from OpenGL's a driven shader may reach: 1 %,
+/// where the measured worst of the agreeing shaders is well below (most agree exactly).
+fn bound(shader: &str) -> f64 {
+    match shader {
+        // Its atlas coordinates wrap with fract(): where a last-bit difference puts a pixel on
+        // the other side of the wrap it reads a texel of the far edge. Measured 1.27 %.
+        "es100_smooth_layout_identifiers.frag" => 0.02,
+        // Film grain from `fract(sin(x) * 43758.5453)`: a last-bit difference in x gives another
+        // grain value, so every pixel may differ by up to the grain's amplitude (0.05, 13
+        // levels), which it reaches; measured 24.9 % of channels, largest 13.
+        "gl330_uniform_initialisers.frag" => 0.3,
+        _ => 0.01,
+    }
+}
+
 /// Shaders not driven, by reason, as measured: a change in these counts fails the test.
 const NOT_DRIVEN: &[(NotDriven, usize)] = &[
     (NotDriven::VulkanGlsl, 13),
@@ -413,6 +435,7 @@ const NOT_DRIVEN: &[(NotDriven, usize)] = &[
     (NotDriven::BlockOrIntegerVarying, 7),
     (NotDriven::InterfaceBlock, 18),
     (NotDriven::SeveralOutputs, 3),
+    (NotDriven::VertexIdArray, 1),
     (NotDriven::DivergentDerivatives, 13),
 ];
 
@@ -421,30 +444,6 @@ const NOT_DRIVEN: &[(NotDriven, usize)] = &[
 /// here. The test fails when a shader differs that is not listed, and when a listed one stops
 /// differing (so the list only shrinks).
 const FINDINGS: &[(&str, &str)] = &[
-    (
-        "es100_smooth_layout_identifiers.frag",
-        "a later keyword used as a name (`layout`) is renamed `layout_` by the preprocessor and the bundle reflects the renamed uniform, so the scene's value never reaches OpenGL's `layout`",
-    ),
-    (
-        "gl120_reserved_identifiers.frag",
-        "as above: `precise` reflected as `precise_`",
-    ),
-    (
-        "gl130_layout_identifier.frag",
-        "as above: `layout` reflected as `layout_`",
-    ),
-    (
-        "gl150_sample_identifier.frag",
-        "as above: `sample` reflected as `sample_`",
-    ),
-    (
-        "gl330_reserved_identifiers.frag",
-        "as above: reserved words reflected with `_`",
-    ),
-    (
-        "es100_standard_derivatives.frag",
-        "dFdy's sign: GL's window y runs up, WebGPU's framebuffer y down, and effectc writes `dpdy` for `dFdy` unchanged (flat normals from cross(dFdx, dFdy) point the other way)",
-    ),
     (
         "es300_uniform_loop_ssao.frag",
         "a `float` fragment output: OpenGL writes it to the red channel of an RGBA8 frame; WebGPU refuses a pipeline whose output has fewer components than the target",
@@ -455,16 +454,8 @@ const FINDINGS: &[(&str, &str)] = &[
     ),
     ("gl140_uniform_block_instance.vert", "as above"),
     (
-        "es300_fullscreen_triangle.vert",
-        "32 % of channels differ: not yet explained",
-    ),
-    (
         "es300_preprocessor_quality.frag",
         "8 % of channels differ: not yet explained",
-    ),
-    (
-        "gl330_uniform_initialisers.frag",
-        "25 % of channels differ by up to 13 levels: not yet explained",
     ),
 ];
 
@@ -508,7 +499,7 @@ fn every_corpus_shader_that_opengl_runs_draws_as_opengl_draws_it() {
             }
         };
         let d: Difference = difference(&ours, &gl);
-        if d.over_two > 0.01 {
+        if d.over_two > bound(&name) {
             failures.push(format!(
                 "{name}: {:.3}% of channels more than two levels from OpenGL's, largest {}",
                 d.over_two * 100.0,
@@ -521,6 +512,9 @@ fn every_corpus_shader_that_opengl_runs_draws_as_opengl_draws_it() {
         .iter()
         .map(|(_, d)| d.over_two)
         .fold(0.0f64, f64::max);
+    for f in &failures {
+        eprintln!("finding: {f}");
+    }
     eprintln!(
         "corpus against OpenGL: {} of {} driven, worst {:.3}% of channels more than two levels apart; not driven: {:?}",
         driven.len(),

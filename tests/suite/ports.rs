@@ -669,3 +669,41 @@ void main() {
     );
     assert_eq!(pixel(&render(dir.path()), 32, 32), [1.0, 1.0, 1.0, 1.0]);
 }
+
+#[test]
+fn window_y_runs_up_for_gl_fragcoord_and_dfdy() {
+    // GL's window origin is the bottom left: gl_FragCoord.y counts rows from the bottom, and
+    // dFdy is the change from a pixel to the one above it. WebGPU counts from the top; effectc
+    // gives the shader GL's reading (found by the OpenGL oracle: both were upside down).
+    let Some(_) = gpu() else { return };
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    plane_effect(
+        dir.path(),
+        "window_y",
+        "#version 150
+in vec2 uv;
+out vec4 color;
+void main() {
+    color = vec4(gl_FragCoord.y / 64.0, gl_FragCoord.x / 64.0, 0.5 + 20.0 * dFdy(uv.y), 1.0);
+}
+",
+        "{}",
+        "",
+        "",
+    );
+    // render() holds the frame to OpenGL's too.
+    let frame = render(dir.path());
+    let centre = frame.height / 2;
+    let [low_r, _, low_b, _] = pixel(&frame, frame.width / 2, centre + 8);
+    let [high_r, _, high_b, _] = pixel(&frame, frame.width / 2, centre - 8);
+    assert!(
+        high_r > low_r,
+        "gl_FragCoord.y grows upwards: {high_r} above, {low_r} below"
+    );
+    // v grows upwards on the plane, so dFdy(v) > 0 in GL.
+    assert!(
+        high_b > 0.5 && low_b > 0.5,
+        "dFdy(v) is positive: {high_b}, {low_b}"
+    );
+}

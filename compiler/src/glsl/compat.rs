@@ -41,6 +41,9 @@ pub fn lower(
 ) -> Result<BTreeMap<String, Implicit>, Vec<Diagnostic>> {
     let mut l = Lowering {
         stage,
+        // GLSL 4.40 and later is also what Vulkan GLSL is written in, whose window origin is
+        // the top-left corner already.
+        window_origin_bottom_left: parsed.version.es || parsed.version.number < 440,
         declarations: BTreeMap::new(),
         implicit: BTreeMap::new(),
         texcoord_indices: Vec::new(),
@@ -90,6 +93,8 @@ pub fn lower(
 
 struct Lowering {
     stage: Stage,
+    /// Whether `gl_FragCoord` counts from the bottom-left corner (OpenGL's GLSL).
+    window_origin_bottom_left: bool,
     /// Name → its declaration, in name order (stable output).
     declarations: BTreeMap<String, String>,
     implicit: BTreeMap<String, Implicit>,
@@ -292,6 +297,15 @@ impl Lowering {
         } else if let Some((ty, global)) = fragment_input(name) {
             self.varying(global, ty, false);
             return Some(var(global, span));
+        } else if name == "gl_FragCoord" && self.window_origin_bottom_left {
+            // GL's window origin is its bottom-left corner, WebGPU's framebuffer origin the
+            // top-left one (the picture is the same): y counts rows from the bottom again.
+            self.uniform("effectc_Viewport", "vec2", None, UniformSemantic::Viewport);
+            self.declarations.insert(
+                "effectc_fragCoord".into(),
+                "vec4 effectc_fragCoord() { return vec4(gl_FragCoord.x, effectc_Viewport.y - gl_FragCoord.y, gl_FragCoord.zw); }".into(),
+            );
+            return Some(call("effectc_fragCoord", Vec::new(), span));
         }
         None
     }

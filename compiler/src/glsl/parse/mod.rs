@@ -319,14 +319,20 @@ fn preprocess_and_parse(
     }
 
     match outcome {
-        Ok((unit, version)) => Ok(Parsed {
-            int_constants: int_constants(&unit),
-            struct_pads: Default::default(),
-            unit,
-            version,
-            files,
-            inputs,
-        }),
+        Ok((mut unit, version)) => {
+            // The later keywords were lexed as `word_` (a macro each); the user's names are
+            // put back, so effect files, diagnostics and reflection speak of `layout`, not
+            // `layout_`. The legalizer renames them again for naga, and records it.
+            restore_keyword_names(&mut unit, &keywords);
+            Ok(Parsed {
+                int_constants: int_constants(&unit),
+                struct_pads: Default::default(),
+                unit,
+                version,
+                files,
+                inputs,
+            })
+        }
         Err(early) => {
             let mut diag = Diagnostic::error(early.code, early.message);
             if let Some(note) = early.note {
@@ -439,6 +445,33 @@ pub fn const_int(e: &ast::Expr, constants: &HashMap<String, i64>, depth: usize) 
             _ => None,
         },
         _ => None,
+    }
+}
+
+/// Renames every identifier `word_` back to `word` for the later keywords lexed so.
+fn restore_keyword_names(unit: &mut ast::TranslationUnit, keywords: &[&str]) {
+    struct Restore<'a>(&'a [&'a str]);
+    impl glsl_lang::visitor::VisitorMut for Restore<'_> {
+        fn visit_identifier(&mut self, id: &mut ast::Identifier) -> glsl_lang::visitor::Visit {
+            if let Some(word) = id.0.strip_suffix('_')
+                && let Some(k) = self.0.iter().find(|k| **k == word)
+            {
+                id.0 = (*k).into();
+            }
+            glsl_lang::visitor::Visit::Children
+        }
+        fn visit_type_name(&mut self, t: &mut ast::TypeName) -> glsl_lang::visitor::Visit {
+            if let Some(word) = t.0.strip_suffix('_')
+                && let Some(k) = self.0.iter().find(|k| **k == word)
+            {
+                t.0 = (*k).into();
+            }
+            glsl_lang::visitor::Visit::Children
+        }
+    }
+    if !keywords.is_empty() {
+        use glsl_lang::visitor::HostMut;
+        unit.visit_mut(&mut Restore(keywords));
     }
 }
 

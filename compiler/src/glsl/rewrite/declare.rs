@@ -304,6 +304,7 @@ pub(super) fn global_list(
     private_finals: &mut Vec<String>,
     global_inits: &mut Vec<ast::Statement>,
     parsed: &Parsed,
+    original: &dyn Fn(&str) -> String,
 ) -> Result<Option<String>, Diagnostic> {
     let q = &list.head.ty.qualifier;
     let st = analyze::storage(q);
@@ -347,7 +348,8 @@ pub(super) fn global_list(
             for (name, array) in declarators {
                 let array_len =
                     analyze::array_len(&array.or(list.head.ty.ty.array_specifier.clone()), parsed)?;
-                let location = location_for(stage, is_input, &name, plan);
+                // The plan knows the user's name; a reserved one was renamed since.
+                let location = location_for(stage, is_input, &original(&name), plan);
                 let Some(location) = location else {
                     // A fragment input no vertex output feeds was reported by validation; a
                     // standalone shader numbers its own.

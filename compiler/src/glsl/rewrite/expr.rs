@@ -391,6 +391,23 @@ impl<'a> Rewriter<'a> {
                     *e = call("vec4", vec![lookup], span, false);
                     return;
                 }
+                // GL's window y runs up and WebGPU's framebuffer y down, so the rate of change
+                // along y turns over: GLSL's dFdy is WGSL's -dpdy (the picture is the same).
+                if let Some(name) = &name
+                    && !self.user_functions.contains(name)
+                    && matches!(name.as_str(), "dFdy" | "dFdyFine" | "dFdyCoarse")
+                {
+                    let mut args = std::mem::take(args);
+                    for a in &mut args {
+                        self.expr(a);
+                    }
+                    let derivative = call(name, args, span, false);
+                    *e = ast::Expr::new(
+                        ast::ExprData::Unary(ast::UnaryOpData::Minus.into(), Box::new(derivative)),
+                        span,
+                    );
+                    return;
+                }
                 if let Some(name) = &name {
                     if !self.user_functions.contains(name)
                         && let Some(modern) = modern_builtin(name)

@@ -56,6 +56,13 @@ const RESERVED: &[&str] = &[
     "texture2DMS",
     "textureCubeArray",
     "subpassInput",
+    // Later keywords a classic shader may use as names (see glsl::parse's LATER_KEYWORDS).
+    "centroid",
+    "smooth",
+    "flat",
+    "noperspective",
+    "layout",
+    "uint",
     "sample",
     "patch",
     "buffer",
@@ -241,12 +248,19 @@ pub fn rewrite(
     // Reserved identifiers.
     let mut reserved = HashMap::new();
     for name in RESERVED {
-        if namer.taken.contains(*name) {
+        // The shared block is written into every stage, also one that never names a member.
+        if namer.taken.contains(*name) || plan.block.iter().any(|u| u.name == *name) {
             let fresh = namer.fresh(&format!("{name}_"));
             reserved.insert(name.to_string(), fresh);
         }
     }
     let glsl_name = |n: &str| reserved.get(n).cloned().unwrap_or_else(|| n.to_string());
+    let original = |n: &str| {
+        reserved
+            .iter()
+            .find(|(_, fresh)| fresh.as_str() == n)
+            .map_or_else(|| n.to_string(), |(name, _)| name.clone())
+    };
     // Calls to built-ins named like a reserved identifier are kept only when no user function
     // of that name exists.
     let user_functions = info.functions.clone();
@@ -495,6 +509,7 @@ pub fn rewrite(
                             &mut private_finals,
                             &mut global_inits,
                             &parsed,
+                            &original,
                         ) {
                             Ok(Some(text)) => items.push(Item::Text(text, span)),
                             Ok(None) => {}
