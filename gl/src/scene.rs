@@ -379,8 +379,9 @@ impl Drawing<'_> {
         frame_state: &uniforms::Frame,
         lights: &[scene::Light],
     ) -> Result<()> {
-        let reads: Vec<&BTreeSet<usize>> = passes.iter().map(|p| &p.reads).collect();
-        let (order, cyclic) = order(&reads);
+        // The scene format's order: each pass after those it reads, cycles last.
+        let reads: Vec<BTreeSet<usize>> = passes.iter().map(|p| p.reads.clone()).collect();
+        let (order, cyclic) = scene::pass_order(&reads, &(0..passes.len()).collect());
         for &p in order.iter().filter(|p| !cyclic.contains(p)) {
             self.pass(&passes[p], &targets[p], frame_state, lights)?;
         }
@@ -491,26 +492,4 @@ fn faces(t: &RenderTexture) -> u32 {
     } else {
         1
     }
-}
-
-/// The order to draw the passes in: each after the passes it reads where it can be; the
-/// passes on a cycle last (and which they are), as the runtime orders them.
-fn order(reads: &[&BTreeSet<usize>]) -> (Vec<usize>, BTreeSet<usize>) {
-    let mut done: Vec<usize> = Vec::new();
-    let mut left: Vec<usize> = (0..reads.len()).collect();
-    loop {
-        let ready: Vec<usize> = left
-            .iter()
-            .copied()
-            .filter(|p| reads[*p].iter().all(|r| done.contains(r) || r == p))
-            .collect();
-        if ready.is_empty() {
-            break;
-        }
-        left.retain(|p| !ready.contains(p));
-        done.extend(ready);
-    }
-    let cyclic: BTreeSet<usize> = left.iter().copied().collect();
-    done.extend(left);
-    (done, cyclic)
 }

@@ -35,7 +35,7 @@ pub use load::{LeftOut, LoadReport, Options};
 pub use loaded::Scene;
 pub use objects::{confine_files, confine_object, implied_features, objects_of};
 #[cfg(feature = "gpu")]
-pub use passes::face_view;
+pub use passes::{face_view, order as pass_order};
 
 /// The state a scene's semantics are filled from at time 0 in a `width × height` frame: its
 /// camera and lights (no shadow map's light view: identity matrices).
