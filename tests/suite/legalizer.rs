@@ -377,3 +377,22 @@ fn dfdy_turns_over_and_gl_frag_coord_counts_from_the_bottom() {
     );
     assert!(!v.contains("effectc_fragCoord"), "{v}");
 }
+
+#[test]
+fn a_narrow_fragment_output_is_written_as_a_vec4() {
+    // GL stores a `float` output into an RGBA8 buffer's red channel; WebGPU refuses a pipeline
+    // whose output has fewer components than its target.
+    let f = legalize(
+        "a.frag",
+        "#version 330\nout float occlusion;\nvoid main() { occlusion = 0.25; }\n",
+        &[],
+    );
+    has(
+        &f,
+        &[
+            "layout(location = 0) out vec4 occlusion_rgba;",
+            "float occlusion;",
+            "occlusion_rgba = vec4(occlusion, 0., 0., 1.);",
+        ],
+    );
+}

@@ -446,7 +446,7 @@ const NOT_DRIVEN: &[(NotDriven, usize)] = &[
 const FINDINGS: &[(&str, &str)] = &[
     (
         "es300_uniform_loop_ssao.frag",
-        "a `float` fragment output: OpenGL writes it to the red channel of an RGBA8 frame; WebGPU refuses a pipeline whose output has fewer components than the target",
+        "a `float` fragment output, drawn since the legalizer writes narrow outputs as vec4 (the rest 0, alpha 1); 8.8 % of channels still differ, largest 255: GL leaves an RGBA8 buffer's green and blue undefined for it, and its occlusion counts threshold comparisons, which a last-bit difference flips; not yet told apart",
     ),
     (
         "gl140_std140_nested.frag",

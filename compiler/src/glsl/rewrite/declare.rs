@@ -355,6 +355,28 @@ pub(super) fn global_list(
                     // standalone shader numbers its own.
                     continue;
                 };
+                // A fragment output of fewer than four components: OpenGL stores what it has
+                // into the colour buffer (the rest as 0, alpha 1, as drivers do); WebGPU refuses
+                // a pipeline whose output is narrower than its target, so it is written as a
+                // vec4 at every return of main.
+                let pad = match ty.as_str() {
+                    "float" => Some(", 0.0, 0.0, 1.0"),
+                    "vec2" => Some(", 0.0, 1.0"),
+                    "vec3" => Some(", 1.0"),
+                    _ => None,
+                };
+                if stage == Stage::Fragment
+                    && !is_input
+                    && array_len.is_none()
+                    && let Some(pad) = pad
+                {
+                    let wide = namer.fresh(&format!("{name}_rgba"));
+                    out.push_str(&format!(
+                        "layout(location = {location}) out vec4 {wide};\n{ty} {name};\n"
+                    ));
+                    private_finals.push(format!("{wide} = vec4({name}{pad});"));
+                    continue;
+                }
                 declare_io(
                     &mut out,
                     &interp,
