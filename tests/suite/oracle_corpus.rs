@@ -362,8 +362,18 @@ fn drive(shader: &Path, dir: &Path) -> Result<std::path::PathBuf, NotDriven> {
             if m.semantic.is_some() || m.name.starts_with("effectc_") || m.name.contains('.') {
                 continue;
             }
-            let Some(v) = uniform_value(&m.ty, k) else {
-                continue;
+            // A frame-size uniform gets the frame's size, as a program passes it: with a
+            // made-up small one, `1.0 / resolution` sends a blur's taps several texture widths
+            // away, where the two drivers' sampling differs (measured: 23 levels on 8 % of the
+            // channels of es300_preprocessor_quality.frag; within 1 level at 48 × 48).
+            let lower = m.name.to_lowercase();
+            let frame_size = ["resolution", "screensize", "viewport", "framesize"]
+                .iter()
+                .any(|w| lower.contains(w));
+            let v = match uniform_value(&m.ty, k) {
+                Some(_) if frame_size && m.ty == "vec2" => "Vec2((48.0, 48.0))".to_string(),
+                Some(v) => v,
+                None => continue,
             };
             match m.array {
                 Some(a) => {
@@ -453,10 +463,6 @@ const FINDINGS: &[(&str, &str)] = &[
         "OpenGL (Mesa) refuses a uniform block with an instance name in GLSL 1.40 (1.50 or ES 3.00 needed); glslang and effectc accept it",
     ),
     ("gl140_uniform_block_instance.vert", "as above"),
-    (
-        "es300_preprocessor_quality.frag",
-        "8 % of channels differ: not yet explained",
-    ),
 ];
 
 #[test]
