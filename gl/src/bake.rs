@@ -109,13 +109,7 @@ unsafe fn stream(
     };
     // SAFETY: the caller's.
     unsafe {
-        let buffer = gl.create_buffer().map_err(gl_failed)?;
-        gl.bind_buffer(glow::ARRAY_BUFFER, Some(buffer));
-        gl.buffer_data_u8_slice(
-            glow::ARRAY_BUFFER,
-            bytemuck::cast_slice(values),
-            glow::STATIC_DRAW,
-        );
+        let buffer = crate::draw::array_buffer(gl, values)?;
         gl.enable_vertex_attrib_array(location);
         gl.vertex_attrib_pointer_f32(location, 4, glow::FLOAT, false, 16, 0);
         Ok(Some(buffer))

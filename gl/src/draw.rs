@@ -462,14 +462,7 @@ unsafe fn attributes(
             let Some((_, values)) = streams.iter().find(|(s, _)| *s == semantic) else {
                 continue;
             };
-            let buffer = gl.create_buffer().map_err(gl_failed)?;
-            gl.bind_buffer(glow::ARRAY_BUFFER, Some(buffer));
-            gl.buffer_data_u8_slice(
-                glow::ARRAY_BUFFER,
-                bytemuck::cast_slice(values),
-                glow::STATIC_DRAW,
-            );
-            buffers.push(buffer);
+            buffers.push(array_buffer(gl, values)?);
             let none = std::ptr::null();
             match active.name.as_str() {
                 "gl_Vertex" => {
@@ -509,6 +502,24 @@ unsafe fn attributes(
         }
     }
     Ok(buffers)
+}
+
+/// A vertex stream (four floats a vertex) in a new buffer, left bound to `GL_ARRAY_BUFFER`.
+///
+/// # Safety
+/// On the current context.
+pub unsafe fn array_buffer(gl: &glow::Context, values: &[Vec4]) -> Result<glow::Buffer> {
+    // SAFETY: the caller's; `values` outlives the upload.
+    unsafe {
+        let buffer = gl.create_buffer().map_err(gl_failed)?;
+        gl.bind_buffer(glow::ARRAY_BUFFER, Some(buffer));
+        gl.buffer_data_u8_slice(
+            glow::ARRAY_BUFFER,
+            bytemuck::cast_slice(values),
+            glow::STATIC_DRAW,
+        );
+        Ok(buffer)
+    }
 }
 
 /// The semantic of a compatibility-profile attribute.
