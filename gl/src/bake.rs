@@ -133,22 +133,9 @@ unsafe fn triangles(
         for (semantic, location) in streams {
             buffers.extend(stream(gl, o, *semantic, *location)?);
         }
-        let ibo = gl.create_buffer().map_err(gl_failed)?;
-        gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(ibo));
-        gl.buffer_data_u8_slice(
-            glow::ELEMENT_ARRAY_BUFFER,
-            bytemuck::cast_slice(&o.indices),
-            glow::STATIC_DRAW,
-        );
-        gl.draw_elements(
-            glow::TRIANGLES,
-            o.indices.len() as i32,
-            glow::UNSIGNED_INT,
-            0,
-        );
+        crate::draw::draw_indexed(gl, &o.indices)?;
         gl.bind_vertex_array(None);
         gl.delete_vertex_array(vao);
-        gl.delete_buffer(ibo);
         for b in buffers {
             gl.delete_buffer(b);
         }

@@ -102,26 +102,12 @@ pub fn draw(
         let vao = gl.create_vertex_array().map_err(gl_failed)?;
         gl.bind_vertex_array(Some(vao));
         let buffers = attributes(ctx, program, bundle, &o.streams)?;
-        let ibo = gl.create_buffer().map_err(gl_failed)?;
-        gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(ibo));
-        gl.buffer_data_u8_slice(
-            glow::ELEMENT_ARRAY_BUFFER,
-            bytemuck::cast_slice(&o.indices),
-            glow::STATIC_DRAW,
-        );
         render_state(gl, bundle);
         check(gl, "setting up the draw")?;
-        gl.draw_elements(
-            glow::TRIANGLES,
-            o.indices.len() as i32,
-            glow::UNSIGNED_INT,
-            0,
-        );
-        check(gl, "drawing")?;
+        draw_indexed(gl, &o.indices)?;
 
         gl.bind_vertex_array(None);
         gl.delete_vertex_array(vao);
-        gl.delete_buffer(ibo);
         for b in buffers.into_iter().chain(blocks) {
             gl.delete_buffer(b);
         }
@@ -188,26 +174,14 @@ unsafe fn fixed_function(
         (l.load_matrix)(cols(state.world_to_view * state.model_to_world).as_ptr());
         let m = &state.material;
         let v4 = |t: (f32, f32, f32, f32)| [t.0, t.1, t.2, t.3];
-        (l.material)(
-            legacy::FRONT_AND_BACK,
-            legacy::AMBIENT,
-            v4(m.ambient).as_ptr(),
-        );
-        (l.material)(
-            legacy::FRONT_AND_BACK,
-            legacy::DIFFUSE,
-            v4(m.diffuse).as_ptr(),
-        );
-        (l.material)(
-            legacy::FRONT_AND_BACK,
-            legacy::SPECULAR,
-            v4(m.specular).as_ptr(),
-        );
-        (l.material)(
-            legacy::FRONT_AND_BACK,
-            legacy::EMISSION,
-            v4(m.emission).as_ptr(),
-        );
+        for (pname, colour) in [
+            (legacy::AMBIENT, m.ambient),
+            (legacy::DIFFUSE, m.diffuse),
+            (legacy::SPECULAR, m.specular),
+            (legacy::EMISSION, m.emission),
+        ] {
+            (l.material)(legacy::FRONT_AND_BACK, pname, v4(colour).as_ptr());
+        }
         (l.material)(
             legacy::FRONT_AND_BACK,
             legacy::SHININESS,
@@ -502,6 +476,26 @@ unsafe fn attributes(
         }
     }
     Ok(buffers)
+}
+
+/// Draws `indices` as triangles with the bound vertex array, from an index buffer of their own.
+///
+/// # Safety
+/// A program and a vertex array are bound on the current context.
+pub unsafe fn draw_indexed(gl: &glow::Context, indices: &[u32]) -> Result<()> {
+    // SAFETY: the caller's; `indices` outlives the upload.
+    unsafe {
+        let ibo = gl.create_buffer().map_err(gl_failed)?;
+        gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(ibo));
+        gl.buffer_data_u8_slice(
+            glow::ELEMENT_ARRAY_BUFFER,
+            bytemuck::cast_slice(indices),
+            glow::STATIC_DRAW,
+        );
+        gl.draw_elements(glow::TRIANGLES, indices.len() as i32, glow::UNSIGNED_INT, 0);
+        gl.delete_buffer(ibo);
+    }
+    check(gl, "drawing")
 }
 
 /// A vertex stream (four floats a vertex) in a new buffer, left bound to `GL_ARRAY_BUFFER`.

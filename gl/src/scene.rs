@@ -203,12 +203,8 @@ fn prepare(
             what: "a compiled bundle (its GLSL is not in it)".into(),
         });
     }
-    let mut features = o.features.clone();
-    features.extend(scene::implied_features(&effect_path, o));
-    features.sort();
-    features.dedup();
     let options = effectc_compiler::Options {
-        features,
+        features: o.variant_features(&folder.dir),
         access: access.clone(),
         ..Default::default()
     };
@@ -230,9 +226,8 @@ fn prepare(
             continue;
         }
         let mips = binding.is_none_or(|t| t.mipmaps);
-        let srgb = source
-            .declared_srgb()
-            .unwrap_or(binding.is_some_and(|t| t.srgb));
+        // The effect's space for the unit; the scene's `Srgb`/`Stored` overrides it.
+        let srgb = binding.is_some_and(|t| t.srgb);
         units.insert(
             *unit,
             Source::Loaded(source.load_in(&folder.dir, srgb)?, mips),

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use crate::error::{Error, Result};
-use crate::texture::linear_to_srgb;
+use crate::texture::{decode, encode};
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Pixels {
@@ -33,22 +33,15 @@ impl Frame {
     /// The frame as RGBA8 (float frames clamped to [0, 1], and sRGB-encoded where the frame
     /// is sRGB).
     pub fn to_rgba8(&self) -> Vec<u8> {
-        let encode = |v: f32| {
-            if self.srgb {
-                linear_to_srgb(v)
-            } else {
-                v.clamp(0.0, 1.0)
-            }
-        };
         match &self.pixels {
             Pixels::Rgba8(p) => p.clone(),
             Pixels::Rgba32F(p) => p
                 .chunks_exact(4)
                 .flat_map(|c| {
                     [
-                        encode(c[0]),
-                        encode(c[1]),
-                        encode(c[2]),
+                        encode(c[0], self.srgb),
+                        encode(c[1], self.srgb),
+                        encode(c[2], self.srgb),
                         c[3].clamp(0.0, 1.0),
                     ]
                 })
@@ -90,12 +83,12 @@ impl Frame {
             Pixels::Rgba8(_) => Pixels::Rgba8(
                 mean.enumerate()
                     .map(|(i, v)| {
-                        let v = if i % 4 == 3 || !self.srgb {
-                            v
+                        let v = if i % 4 == 3 {
+                            v.clamp(0.0, 1.0)
                         } else {
-                            linear_to_srgb(v)
+                            encode(v, self.srgb)
                         };
-                        (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+                        (v * 255.0 + 0.5) as u8
                     })
                     .collect(),
             ),
@@ -118,14 +111,7 @@ impl Frame {
         let i = ((y * self.width + x) * 4) as usize;
         Some(match &self.pixels {
             Pixels::Rgba8(p) => {
-                let c = |v: u8| {
-                    let v = f32::from(v) / 255.0;
-                    if self.srgb {
-                        crate::texture::srgb_to_linear(v)
-                    } else {
-                        v
-                    }
-                };
+                let c = |v: u8| decode(f32::from(v) / 255.0, self.srgb);
                 [
                     c(p[i]),
                     c(p[i + 1]),

@@ -223,6 +223,21 @@ impl Texels {
     }
 }
 
+/// A stored channel value (0 to 1) as it is read: decoded to linear light for sRGB data, as
+/// stored otherwise.
+pub fn decode(v: f32, srgb: bool) -> f32 {
+    if srgb { srgb_to_linear(v) } else { v }
+}
+
+/// A value as it is stored (0 to 1): sRGB-encoded for sRGB data, clamped otherwise.
+pub fn encode(v: f32, srgb: bool) -> f32 {
+    if srgb {
+        linear_to_srgb(v)
+    } else {
+        v.clamp(0.0, 1.0)
+    }
+}
+
 /// sRGB → linear, exact to the specification's piecewise curve.
 pub fn srgb_to_linear(c: f32) -> f32 {
     if c <= 0.04045 {
@@ -248,17 +263,9 @@ pub fn linear_to_srgb(c: f32) -> f32 {
 fn downsample(src: &Level, srgb: bool) -> Level {
     let (sw, sh) = (src.width as usize, src.height as usize);
     let (dw, dh) = ((sw / 2).max(1), (sh / 2).max(1));
-    let decode = |v: f32| if srgb { srgb_to_linear(v) } else { v };
-    let encode = |v: f32| {
-        if srgb {
-            linear_to_srgb(v)
-        } else {
-            v.clamp(0.0, 1.0)
-        }
-    };
     let mut lut = [0f32; 256];
     for (i, v) in lut.iter_mut().enumerate() {
-        *v = decode(i as f32 / 255.0);
+        *v = decode(i as f32 / 255.0, srgb);
     }
     // Weights of the source texels each destination texel covers, along one axis.
     let footprints = |s: usize, d: usize| -> Vec<Vec<(usize, f32)>> {
@@ -297,7 +304,7 @@ fn downsample(src: &Level, srgb: bool) -> Level {
             }
             let q = (y * dw + x) * 4;
             for c in 0..3 {
-                rgba[q + c] = (encode(acc[c]) * 255.0 + 0.5) as u8;
+                rgba[q + c] = (encode(acc[c], srgb) * 255.0 + 0.5) as u8;
             }
             rgba[q + 3] = (acc[3].clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
         }
@@ -537,14 +544,7 @@ impl Procedural {
                         (x as f32 + 0.5) / size as f32,
                         (y as f32 + 0.5) / size as f32,
                     );
-                    rgba.extend(c.to_array().map(|v| {
-                        let v = if srgb {
-                            linear_to_srgb(v)
-                        } else {
-                            v.clamp(0.0, 1.0)
-                        };
-                        (v * 255.0 + 0.5) as u8
-                    }));
+                    rgba.extend(c.to_array().map(|v| (encode(v, srgb) * 255.0 + 0.5) as u8));
                     rgba.push(255);
                 }
             }

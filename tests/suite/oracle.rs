@@ -10,9 +10,10 @@
 //! `glGenerateMipmap` against the runtime's CPU box filter, edge coverage of MSAA resolves).
 //! Reasons for each bound are next to it.
 
-use effectc_runtime::{Frame, Gpu, Scene, scene};
+use effectc_runtime::{Frame, Scene, scene};
 
 use crate::common::{adapter_required, at_root};
+use crate::render::gpu;
 
 /// A GL context, or the reason a local run skips (CI fails instead).
 pub(crate) fn gl_available() -> bool {
@@ -23,19 +24,6 @@ pub(crate) fn gl_available() -> bool {
             false
         }
         Err(e) => panic!("no OpenGL context in CI: {e}"),
-    }
-}
-
-pub(crate) fn gpu() -> Option<Gpu> {
-    match Gpu::new(effectc_runtime::Backend::Vulkan) {
-        Ok(g) => Some(g),
-        Err(e) if !adapter_required() => {
-            eprintln!(
-                "skipped: {e} (install Mesa's lavapipe: apt-get install mesa-vulkan-drivers)"
-            );
-            None
-        }
-        Err(e) => panic!("no adapter in CI: {e}"),
     }
 }
 
@@ -89,31 +77,13 @@ fn bound(scene: &str) -> (f64, f64) {
     }
 }
 
-fn demo_scenes() -> Vec<String> {
-    let root = at_root();
-    let mut names = Vec::new();
-    for (dir, prefix) in [("effects/scenes", ""), ("effects/scenes/passes", "passes/")] {
-        let Ok(entries) = std::fs::read_dir(root.join(dir)) else {
-            continue;
-        };
-        for e in entries.flatten() {
-            let n = e.file_name().to_string_lossy().into_owned();
-            if let Some(stem) = n.strip_suffix(".ron") {
-                names.push(format!("{prefix}{stem}"));
-            }
-        }
-    }
-    names.sort();
-    names
-}
-
 #[test]
 fn every_demo_scene_draws_as_opengl_draws_it() {
     let Some(gpu) = gpu() else { return };
     if !gl_available() {
         return;
     }
-    let scenes = demo_scenes();
+    let scenes = crate::render::scenes();
     assert!(
         scenes.len() >= 20,
         "only {} demo scenes found",
@@ -135,9 +105,9 @@ fn every_demo_scene_draws_as_opengl_draws_it() {
                 continue;
             }
         };
-        let mut s = Scene::load(&gpu, &path, &scene::Options::default())
+        let mut s = Scene::load(gpu, &path, &scene::Options::default())
             .unwrap_or_else(|e| panic!("{name}: {e}"));
-        let ours = s.render(&gpu).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let ours = s.render(gpu).unwrap_or_else(|e| panic!("{name}: {e}"));
         let d = difference(&ours, &gl);
         let (over, flip) = bound(name);
         report.push(format!(
@@ -176,8 +146,8 @@ fn centre_pixels(scene: &str) -> Option<([u8; 4], [u8; 4])> {
     let gl = effectc_gl::render(&path, &effectc_gl::Options::default())
         .unwrap_or_else(|e| panic!("{scene}: OpenGL: {e}"))
         .frame;
-    let ours = Scene::load(&gpu, &path, &scene::Options::default())
-        .and_then(|mut s| s.render(&gpu))
+    let ours = Scene::load(gpu, &path, &scene::Options::default())
+        .and_then(|mut s| s.render(gpu))
         .unwrap_or_else(|e| panic!("{scene}: {e}"));
     let at = |f: &Frame| {
         let p = f.to_rgba8();
@@ -414,8 +384,8 @@ fn a_learnopengl_style_normal_map_port_draws_as_opengl_draws_it() {
         let gl = effectc_gl::render(&path, &effectc_gl::Options::default())
             .unwrap_or_else(|e| panic!("OpenGL: {e}"))
             .frame;
-        let ours = Scene::load(&gpu, &path, &scene::Options::default())
-            .and_then(|mut s| s.render(&gpu))
+        let ours = Scene::load(gpu, &path, &scene::Options::default())
+            .and_then(|mut s| s.render(gpu))
             .unwrap_or_else(|e| panic!("{e}"));
         (ours, gl)
     };

@@ -21,7 +21,8 @@ use effectc_compiler::bundle::Bundle;
 use effectc_compiler::effect::TextureKind;
 use effectc_runtime::{Frame, Scene, scene};
 
-use crate::oracle::{Difference, difference, gl_available, gpu};
+use crate::oracle::{Difference, difference, gl_available};
+use crate::render::gpu;
 
 /// Why a corpus shader is not driven.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -495,8 +496,8 @@ fn every_corpus_shader_that_opengl_runs_draws_as_opengl_draws_it() {
                 continue;
             }
         };
-        let ours: Frame = match Scene::load(&gpu, &path, &scene::Options::default())
-            .and_then(|mut s| s.render(&gpu))
+        let ours: Frame = match Scene::load(gpu, &path, &scene::Options::default())
+            .and_then(|mut s| s.render(gpu))
         {
             Ok(f) => f,
             Err(e) => {

@@ -50,7 +50,7 @@ pub fn gpu() -> Option<&'static Gpu> {
 
 /// Every demo scene, by name: those of effects/scenes, and those with rendered textures in
 /// effects/scenes/passes (named `passes/NAME`).
-fn scenes() -> Vec<String> {
+pub(crate) fn scenes() -> Vec<String> {
     let in_dir = |dir: &str, prefix: &str| -> Vec<String> {
         std::fs::read_dir(at_root().join(dir))
             .expect("a scenes folder")

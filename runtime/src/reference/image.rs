@@ -28,14 +28,7 @@ impl Image {
                     .map(|p| {
                         // sRGB texels are decoded as the sampler decodes them; others are read
                         // as stored, as OpenGL samples a GL_RGBA8 texture.
-                        let c = |v: u8| {
-                            let v = f32::from(v) / 255.0;
-                            if t.srgb {
-                                texture::srgb_to_linear(v)
-                            } else {
-                                v
-                            }
-                        };
+                        let c = |v: u8| texture::decode(f32::from(v) / 255.0, t.srgb);
                         Vec4::new(c(p[0]), c(p[1]), c(p[2]), f32::from(p[3]) / 255.0)
                     })
                     .collect()

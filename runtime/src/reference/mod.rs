@@ -423,10 +423,7 @@ fn prepare(
 ) -> Result<Prepared> {
     let effect_path = dir.join(&o.effect);
     // The variant the loader draws: the object's features and those its bound units imply.
-    let mut features = o.features.clone();
-    features.extend(crate::scene::implied_features(&effect_path, o));
-    features.sort();
-    features.dedup();
+    let features = o.variant_features(dir);
     let effect = crate::Effect::open_with(&effect_path, &features, access)?;
     let name = effect.name().to_string();
     let uniform = |n: &str| -> Option<Value> {

@@ -312,16 +312,6 @@ impl TextureSource {
         }
     }
 
-    /// The colour space the scene declares for it (`Srgb(…)`: true, `Stored(…)`: false), if
-    /// it declares one.
-    pub fn declared_srgb(&self) -> Option<bool> {
-        match self {
-            TextureSource::Srgb(_) => Some(true),
-            TextureSource::Stored(_) => Some(false),
-            _ => None,
-        }
-    }
-
     /// The source without its colour-space declaration.
     pub fn undeclared(&self) -> &TextureSource {
         match self {
@@ -554,7 +544,7 @@ impl SceneFile {
         };
         for o in &self.objects {
             for (unit, t) in &o.textures {
-                if t.declared_srgb().is_some()
+                if matches!(t, TextureSource::Srgb(_) | TextureSource::Stored(_))
                     && matches!(
                         t.undeclared(),
                         TextureSource::Rendered(_) | TextureSource::Depth(_)

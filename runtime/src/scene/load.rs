@@ -14,7 +14,7 @@ use effectc_compiler::effect::{LodClamp, MagFilter, MinFilter};
 
 use super::Scene;
 use super::file::{Object, Rendered, SceneFile, TextureSource};
-use super::objects::{confine_object, implied_features, objects_of};
+use super::objects::{confine_object, objects_of};
 use super::passes::{Pass, RenderTarget, Sphere};
 use crate::Gpu;
 use crate::effect::Effect;
@@ -304,8 +304,7 @@ impl Loader<'_> {
     /// An object's draw into `target` (`mirrored`: a cube-map face).
     fn object(&mut self, o: &Object, target: Target, mirrored: bool) -> Result<Draw> {
         confine_object(self.folder, o)?;
-        let mut features = o.features.clone();
-        features.extend(implied_features(&self.folder.dir.join(&o.effect), o));
+        let features = o.variant_features(&self.folder.dir);
         let pipeline = self.pipeline(&o.effect, &features, target, mirrored)?;
         let effect = pipeline.effect.clone();
         let name = effect.name().to_string();
@@ -314,9 +313,8 @@ impl Loader<'_> {
         for (unit, source) in &o.textures {
             let binding = effect.bundle.textures.iter().find(|t| t.unit == *unit);
             let wants_mips = binding.is_none_or(|t| t.mipmaps);
-            let srgb = source
-                .declared_srgb()
-                .unwrap_or(binding.is_some_and(|t| t.srgb));
+            // The effect's space for the unit; the scene's `Srgb`/`Stored` overrides it.
+            let srgb = binding.is_some_and(|t| t.srgb);
             let texture = self.texture(source, wants_mips, srgb)?;
             units.bind(*unit, texture)?;
         }

@@ -33,7 +33,7 @@ pub use file::{
 pub use load::{LeftOut, LoadReport, Options};
 #[cfg(feature = "gpu")]
 pub use loaded::Scene;
-pub use objects::{confine_files, confine_object, implied_features, objects_of};
+pub use objects::{confine_files, confine_object, objects_of};
 #[cfg(feature = "gpu")]
 pub use passes::{face_view, order as pass_order};
 

@@ -60,7 +60,7 @@ pub fn objects_of(file: &SceneFile) -> Vec<Object> {
 /// The features an object's bindings call for: a texture bound to a unit that the effect
 /// declares only with feature `F` enables `F` (binding a gloss map selects the `GLOSS`
 /// variant). Read from the effect file; a bundle, compiled already, implies nothing.
-pub fn implied_features(effect: &Path, o: &Object) -> Vec<String> {
+pub(crate) fn implied_features(effect: &Path, o: &Object) -> Vec<String> {
     if crate::effect::is_bundle(effect) {
         return Vec::new();
     }
@@ -85,6 +85,16 @@ pub fn implied_features(effect: &Path, o: &Object) -> Vec<String> {
 }
 
 impl Object {
+    /// The variant the runtime draws: the object's features and those its bound units imply
+    /// ([`implied_features`]), sorted, each once; `dir` is the scene's folder.
+    pub fn variant_features(&self, dir: &Path) -> Vec<String> {
+        let mut features = self.features.clone();
+        features.extend(implied_features(&dir.join(&self.effect), self));
+        features.sort();
+        features.dedup();
+        features
+    }
+
     /// The mesh this object draws, as the runtime and the web export build it: its shape, its
     /// generated texture coordinates (with the seam fix) and their reduction.
     ///

@@ -251,13 +251,7 @@ impl Plan<'_> {
     /// One object's draw, as `Loader::object` makes it.
     fn draw(&mut self, o: &Object, state: &crate::uniforms::Frame) -> Result<Value> {
         crate::scene::confine_object(self.folder, o)?;
-        let mut features = o.features.clone();
-        features.extend(crate::scene::implied_features(
-            &self.folder.dir.join(&o.effect),
-            o,
-        ));
-        features.sort();
-        features.dedup();
+        let features = o.variant_features(&self.folder.dir);
         let (pipeline, effect) = self.pipeline(&o.effect, &features)?;
         let b = &effect.bundle;
         let name = effect.name().to_string();
@@ -274,8 +268,7 @@ impl Plan<'_> {
             let Some(source) = o.textures.get(&t.unit) else {
                 return Err(crate::units::unbound(&name, t));
             };
-            let srgb = source.declared_srgb().unwrap_or(t.srgb);
-            let (texture, kind) = self.texture(source, t.mipmaps, srgb)?;
+            let (texture, kind) = self.texture(source, t.mipmaps, t.srgb)?;
             crate::units::check_kind(&name, t, kind)?;
             let sampler = spell::sampler(&t.sampler_state);
             let sampler = match self.samplers.iter().position(|s| *s == sampler) {
