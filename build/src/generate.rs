@@ -25,7 +25,8 @@ use std::path::PathBuf;
 use effectc_compiler::Stage;
 use effectc_compiler::bundle::{Bundle, TextureBinding, UniformBlock, VertexFormat};
 use effectc_compiler::effect::{
-    BlendMode, ClipDepth, CompareFunction, CullMode, TextureKind, Value, ViewMode, WrapMode,
+    BlendMode, ClipDepth, CompareFunction, CullMode, FramebufferSrgb, TextureKind, Value, ViewMode,
+    WrapMode,
 };
 
 use crate::layout::{self, Field, Shape};
@@ -778,4 +779,16 @@ fn render_state(m: &mut String, b: &Bundle) {
         m,
         "    /// Which faces are culled (front faces wind counter-clockwise).\n    pub const CULL_MODE: Option<::wgpu::Face> = {cull};\n    pub const DEPTH_WRITE: bool = {depth_write};\n    pub const DEPTH_COMPARE: ::wgpu::CompareFunction = {depth_compare};\n    pub const BLEND: Option<::wgpu::BlendState> = {blend};"
     );
+    // Only an effect that switches it says so: the others draw as the program's frame is set.
+    let switched = match r.framebuffer_srgb {
+        FramebufferSrgb::Scene => None,
+        FramebufferSrgb::Enabled => Some(true),
+        FramebufferSrgb::Disabled => Some(false),
+    };
+    if let Some(on) = switched {
+        let _ = writeln!(
+            m,
+            "    /// `GL_FRAMEBUFFER_SRGB` while this effect draws: draw it through an `…UnormSrgb` view\n    /// of the frame when `true`, a plain `…Unorm` view when `false` (view formats).\n    pub const FRAMEBUFFER_SRGB: bool = {on};"
+        );
+    }
 }

@@ -263,6 +263,17 @@ impl Cx<'_> {
             }
             // A parameter is whatever the callers pass: not known here, so not flagged.
             Expression::FunctionArgument(_) => true,
+            // A constant of unit length (`vec3(0.0, 0.0, 1.0)`).
+            Expression::Compose { ref components, .. } => {
+                let mut sum = 0.0f64;
+                for &c in components {
+                    match self.f.expressions[c] {
+                        Expression::Literal(naga::Literal::F32(v)) => sum += f64::from(v).powi(2),
+                        _ => return false,
+                    }
+                }
+                (sum - 1.0).abs() < 1e-6
+            }
             _ => false,
         }
     }

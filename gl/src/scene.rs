@@ -168,9 +168,19 @@ pub fn render_file(file: &SceneFile, path: &Path, options: &Options) -> Result<D
     frame.bind(gl);
     drawing.clear();
     for (i, o) in objects.iter().enumerate() {
+        // GL_FRAMEBUFFER_SRGB as the effect switches it (else the scene's).
+        frame.encode(
+            gl,
+            o.effect
+                .bundle
+                .render
+                .framebuffer_srgb
+                .encodes(file.output.srgb),
+        );
         draw::draw(&ctx, o, programs[i], &frame_state, &bound[i])
             .map_err(|e| in_object(e, &o.name))?;
     }
+    frame.encode(gl, file.output.srgb);
     check(gl, "after the draws")?;
     let frame = frame.read(gl)?;
     Ok(Drawn {

@@ -10,8 +10,10 @@ use glow::HasContext;
 use crate::draw::{check, gl_failed};
 use crate::error::{Error, Result};
 
-/// The frame's framebuffer: RGBA8 (or sRGB-encoding SRGB8_ALPHA8) colour and 32-bit float
-/// depth, multisampled where the scene asks, resolved into a single-sample one to be read.
+/// The frame's framebuffer: SRGB8_ALPHA8 colour (sRGB-capable, as a default framebuffer
+/// usually is: it encodes only while `GL_FRAMEBUFFER_SRGB` is on, which the scene sets and an
+/// effect may switch for its draws) and 32-bit float depth, multisampled where the scene asks,
+/// resolved into a single-sample one to be read.
 pub struct Framebuffer {
     width: u32,
     height: u32,
@@ -28,11 +30,7 @@ impl Framebuffer {
         msaa: u32,
         srgb: bool,
     ) -> Result<Framebuffer> {
-        let colour = if srgb {
-            glow::SRGB8_ALPHA8
-        } else {
-            glow::RGBA8
-        };
+        let colour = glow::SRGB8_ALPHA8;
         let (w, h) = (width as i32, height as i32);
         // SAFETY: GL calls on the current context with objects made here.
         unsafe {
@@ -80,19 +78,28 @@ impl Framebuffer {
                 None
             };
             let draw = make(msaa, true)?;
-            if srgb {
-                gl.enable(glow::FRAMEBUFFER_SRGB);
-            } else {
-                gl.disable(glow::FRAMEBUFFER_SRGB);
-            }
-            check(gl, "making the framebuffer")?;
-            Ok(Framebuffer {
+            let frame = Framebuffer {
                 width,
                 height,
                 srgb,
                 draw,
                 resolve,
-            })
+            };
+            frame.encode(gl, srgb);
+            check(gl, "making the framebuffer")?;
+            Ok(frame)
+        }
+    }
+
+    /// Switches `GL_FRAMEBUFFER_SRGB`: whether the draws that follow encode their output.
+    pub fn encode(&self, gl: &glow::Context, on: bool) {
+        // SAFETY: a GL call on the current context.
+        unsafe {
+            if on {
+                gl.enable(glow::FRAMEBUFFER_SRGB);
+            } else {
+                gl.disable(glow::FRAMEBUFFER_SRGB);
+            }
         }
     }
 

@@ -70,6 +70,15 @@ pub struct Gpu {
 }
 
 impl Gpu {
+    /// Whether a texture can be viewed with and without sRGB encoding (view formats): what an
+    /// effect that switches `GL_FRAMEBUFFER_SRGB` for its draws needs of the frame.
+    pub fn switches_srgb_views(&self) -> bool {
+        self.adapter
+            .get_downlevel_capabilities()
+            .flags
+            .contains(wgpu::DownlevelFlags::VIEW_FORMATS)
+    }
+
     /// Opens the first adapter of `backend`.
     ///
     /// # Errors

@@ -369,13 +369,104 @@ fn dfdy_turns_over_and_gl_frag_coord_counts_from_the_bottom() {
             "effectc_Viewport.y - gl_FragCoord.y",
         ],
     );
-    // Vulkan GLSL's window origin is the top left already.
+    // OpenGL's GLSL 4.50 counts from the bottom too (measured on Mesa: gl450_bayer_dither.frag).
+    let gl = legalize(
+        "c.frag",
+        "#version 450 core\nlayout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(gl_FragCoord.y, dFdy(uv.y), 0.0, 1.0); }\n",
+        &[],
+    );
+    has(&gl, &["effectc_fragCoord().y", "-dFdy(uv.y)"]);
+    // Vulkan GLSL's window origin is the top left already, and its y runs down.
     let v = legalize(
         "b.frag",
-        "#version 450\nlayout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(gl_FragCoord.y); }\n",
+        "#version 450\nlayout(set = 0, binding = 0) uniform U { float k; };\nlayout(location = 0) in vec2 uv;\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(gl_FragCoord.y, dFdy(uv.y), k, 1.0); }\n",
         &[],
     );
     assert!(!v.contains("effectc_fragCoord"), "{v}");
+    assert!(!v.contains("-dFdy"), "{v}");
+}
+
+#[test]
+fn a_redeclared_gl_frag_coord_takes_its_origin_and_pixel_centres() {
+    let f = legalize(
+        "a.frag",
+        "#version 150\nlayout(origin_upper_left, pixel_center_integer) in vec4 gl_FragCoord;\nout vec4 c;\nvoid main() { c = gl_FragCoord; }\n",
+        &[],
+    );
+    has(
+        &f,
+        &["gl_FragCoord.x - 0.5, gl_FragCoord.y - 0.5, gl_FragCoord.zw"],
+    );
+    assert!(!f.contains("in vec4 gl_FragCoord"), "{f}");
+    let g = legalize(
+        "b.frag",
+        "#version 150\nlayout(pixel_center_integer) in vec4 gl_FragCoord;\nout vec4 c;\nvoid main() { c = gl_FragCoord; }\n",
+        &[],
+    );
+    has(&g, &["effectc_Viewport.y - gl_FragCoord.y - 0.5"]);
+}
+
+#[test]
+fn layout_qualifiers_take_constant_expressions_and_the_last_value() {
+    let f = legalize(
+        "a.frag",
+        "#version 440 core\nconst int BASE = 1;\nlayout(location = BASE + 1) in vec3 tint;\nlayout(location = 0, location = BASE - 1) out vec4 c;\nvoid main() { c = vec4(tint, 1.0); }\n",
+        &[],
+    );
+    has(
+        &f,
+        &[
+            "layout(location = 2) in vec3 tint",
+            "layout(location = 0) out vec4 c",
+        ],
+    );
+}
+
+#[test]
+fn texel_fetch_offset_moves_the_coordinates() {
+    let f = legalize(
+        "a.frag",
+        "#version 130\nuniform sampler2D t;\nout vec4 c;\nvoid main() { c = texelFetchOffset(t, ivec2(3, 4), 0, ivec2(7, 0)); }\n",
+        &[],
+    );
+    has(&f, &["ivec2(3, 4) + ivec2(7, 0)"]);
+    assert!(!f.contains("texelFetchOffset"), "{f}");
+}
+
+#[test]
+fn a_right_operand_with_side_effects_is_evaluated_only_when_needed() {
+    let f = legalize(
+        "a.frag",
+        "#version 120\nfloat n = 0.0;\nbool bump() { n += 1.0; return true; }\nuniform float k;\nvoid main() { bool a = k > 2.0 && bump(); bool b = k < 2.0 || bump(); bool c = k > 0.0 && k < 1.0; gl_FragColor = vec4(n, float(a), float(b), float(c)); }\n",
+        &[],
+    );
+    has(&f, &["? bump() : false", "? true : bump()", "&& k < 1."]);
+}
+
+#[test]
+fn es_stages_see_gl_es_and_gl_fragment_precision_high() {
+    let f = legalize(
+        "a.frag",
+        "#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() {\n#if defined(GL_ES) && GL_FRAGMENT_PRECISION_HIGH == 1\n c = vec4(1.0);\n#else\n c = vec4(0.5);\n#endif\n}\n",
+        &[],
+    );
+    has(&f, &["c = vec4(1.)"]);
+    let desktop = legalize(
+        "b.frag",
+        "#version 330\nout vec4 c;\nvoid main() {\n#ifdef GL_ES\n c = vec4(1.0);\n#else\n c = vec4(0.5);\n#endif\n}\n",
+        &[],
+    );
+    assert!(!desktop.contains("c = vec4(1.)"), "{desktop}");
+}
+
+#[test]
+fn line_counts_from_one_and_from_a_line_directive() {
+    let f = legalize(
+        "a.frag",
+        "#version 330\nout vec4 c;\nvoid main() {\n c = vec4(float(__LINE__));\n#line 200\n c.y = float(__LINE__);\n}\n",
+        &[],
+    );
+    has(&f, &["float(4)", "float(200)"]);
 }
 
 #[test]

@@ -138,6 +138,13 @@ fn every_demo_scene_draws_as_opengl_draws_it() {
 
 /// The centre pixel of a scene from `tests/oracle`, drawn by effectc and by OpenGL.
 fn centre_pixels(scene: &str) -> Option<([u8; 4], [u8; 4])> {
+    let (ours, gl) = frames(scene)?;
+    let at = |f: &Frame| pixel(f, f.width / 2, f.height / 2);
+    Some((at(&ours), at(&gl)))
+}
+
+/// effectc's frame and OpenGL's of the scene `tests/oracle/NAME`.
+fn frames(scene: &str) -> Option<(Frame, Frame)> {
     let gpu = gpu()?;
     if !gl_available() {
         return None;
@@ -149,12 +156,36 @@ fn centre_pixels(scene: &str) -> Option<([u8; 4], [u8; 4])> {
     let ours = Scene::load(gpu, &path, &scene::Options::default())
         .and_then(|mut s| s.render(gpu))
         .unwrap_or_else(|e| panic!("{scene}: {e}"));
-    let at = |f: &Frame| {
-        let p = f.to_rgba8();
-        let i = ((f.height / 2 * f.width + f.width / 2) * 4) as usize;
-        [p[i], p[i + 1], p[i + 2], p[i + 3]]
-    };
-    Some((at(&ours), at(&gl)))
+    Some((ours, gl))
+}
+
+fn pixel(f: &Frame, x: u32, y: u32) -> [u8; 4] {
+    let p = f.to_rgba8();
+    let i = ((y * f.width + x) * 4) as usize;
+    [p[i], p[i + 1], p[i + 2], p[i + 3]]
+}
+
+#[test]
+fn an_effect_switches_the_frames_srgb_encoding_as_gl_framebuffer_srgb_does() {
+    // Thirds of 0.5 drawn with the scene's setting, switched on and switched off by their
+    // effects: 0.5 is stored as 128, and sRGB-encoded (0.7354) as 187. The second frame is
+    // encoded by default and multisampled (the last pass resolves through the frame's view).
+    for (scene, thirds) in [
+        ("framebuffer_srgb_scene.ron", [128, 187, 128]),
+        ("framebuffer_srgb_on_scene.ron", [187, 187, 128]),
+    ] {
+        let Some((ours, gl)) = frames(scene) else {
+            return;
+        };
+        let red = |f: &Frame| [1, 6, 10].map(|x| pixel(f, x, 2)[0]);
+        assert_eq!(red(&gl), thirds, "{scene}: OpenGL's own frame");
+        assert_eq!(red(&ours), thirds, "{scene}: effectc's frame");
+        assert_eq!(
+            difference(&ours, &gl).max,
+            0,
+            "{scene}: effectc's frame against OpenGL's"
+        );
+    }
 }
 
 #[test]

@@ -49,6 +49,11 @@ enum NotDriven {
     /// A derivative (or an implicit-LOD lookup) in non-uniform control flow (W0030): GLSL
     /// leaves its value undefined there, so two drivers may differ and both be right.
     DivergentDerivatives,
+    /// `invariant` or `sample` varyings (or `#pragma STDGL invariant(all)`), which the other
+    /// stage must declare alike to link (ESSL); the generated partner declares plain ones.
+    QualifiedVaryings,
+    /// `#version 460`: Mesa 22.3's OpenGL reads GLSL up to 4.50.
+    Glsl460,
 }
 
 /// The dialect of a shader, read from its `#version` line.
@@ -232,19 +237,26 @@ fn several_outputs(code: &str) -> bool {
     squashed.contains("gl_FragData[1]") || squashed.contains("location=1)out")
 }
 
-/// A procedural source with distinct texels for a texture of `kind`.
-fn texture_source(kind: TextureKind) -> &'static str {
+/// A procedural source with distinct texels for a texture of `kind` on `unit`. Each unit gets
+/// another picture: with one picture on every unit, a shader that combines two textures (an
+/// SSAO kernel's noise with its normals) may compute `normalize(a - a)`, which GLSL leaves
+/// undefined.
+fn texture_source(kind: TextureKind, unit: u32) -> String {
+    let pictures = [
+        "Procedural(UvTest(size: 64, cells: 4))",
+        "Procedural(Checker(size: 64, squares: 8, a: (0.8, 0.55, 0.25), b: (0.15, 0.35, 0.6)))",
+        "Procedural(Bumps(size: 64, count: 5))",
+        "Procedural(Grid(size: 64, cells: 4))",
+    ];
+    let picture = pictures[unit as usize % pictures.len()];
+    let other = pictures[(unit as usize + 1) % pictures.len()];
     match kind {
-        TextureKind::Tex2D => "Procedural(UvTest(size: 64, cells: 4))",
-        TextureKind::Cube => "Procedural(CubeTest(size: 32))",
-        TextureKind::Tex2DArray => {
-            "Layers([Procedural(UvTest(size: 32, cells: 4)), Procedural(Grid(size: 32, cells: 4))])"
-        }
-        TextureKind::Depth2D => "Depth(Procedural(UvTest(size: 32, cells: 4)))",
-        TextureKind::DepthCube => "Depth(Procedural(CubeTest(size: 32)))",
-        TextureKind::Depth2DArray => {
-            "Depth(Layers([Procedural(UvTest(size: 32, cells: 4)), Procedural(Grid(size: 32, cells: 4))]))"
-        }
+        TextureKind::Tex2D => picture.to_string(),
+        TextureKind::Cube => "Procedural(CubeTest(size: 32))".into(),
+        TextureKind::Tex2DArray => format!("Layers([{picture}, {other}])"),
+        TextureKind::Depth2D => format!("Depth({picture})"),
+        TextureKind::DepthCube => "Depth(Procedural(CubeTest(size: 32)))".into(),
+        TextureKind::Depth2DArray => format!("Depth(Layers([{picture}, {other}]))"),
     }
 }
 
@@ -268,97 +280,199 @@ fn uniform_value(ty: &str, k: usize) -> Option<String> {
     })
 }
 
-/// Writes the effect and scene that drive `shader` into `dir`; the scene's path, or why the
-/// shader cannot be driven.
-fn drive(shader: &Path, dir: &Path) -> Result<std::path::PathBuf, NotDriven> {
+/// A corpus shader, read and compiled on its own.
+struct Shader {
+    name: String,
+    text: String,
+    /// The text without comments.
+    code: String,
+    stage: Stage,
+    bundle: Bundle,
+    /// W0030: a derivative in non-uniform control flow.
+    divergent: bool,
+}
+
+fn load(shader: &Path) -> Shader {
     let name = shader
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    if name.starts_with("vk") {
-        return Err(NotDriven::VulkanGlsl);
-    }
     let text = std::fs::read_to_string(shader).expect("corpus shader");
     let out = effectc_compiler::compile_shader(shader, None, &Default::default())
         .unwrap_or_else(|f| panic!("{name}: {}", f.sources.render(&f.diagnostics, false)));
-    let bundle = &out.bundle;
-    let stage = effectc_compiler::stage_from_path(shader).expect("a stage");
-    let code = without_comments(&text);
-    if has_interface_block(&code) {
+    Shader {
+        stage: effectc_compiler::stage_from_path(shader).expect("a stage"),
+        code: without_comments(&text),
+        divergent: out.warnings.iter().any(|w| w.code == "W0030"),
+        bundle: out.bundle,
+        name,
+        text,
+    }
+}
+
+/// What keeps a shader from being drawn, alone or with its own partner.
+fn obstacle(s: &Shader) -> Option<NotDriven> {
+    if s.name.starts_with("vk") {
+        return Some(NotDriven::VulkanGlsl);
+    }
+    if s.code.replace(' ', "").contains("[gl_VertexID]") {
+        return Some(NotDriven::VertexIdArray);
+    }
+    if s.stage == Stage::Fragment && several_outputs(&s.code) {
+        return Some(NotDriven::SeveralOutputs);
+    }
+    if s.divergent {
+        return Some(NotDriven::DivergentDerivatives);
+    }
+    if dialect(&s.text).version.split_whitespace().nth(1) == Some("460") {
+        return Some(NotDriven::Glsl460);
+    }
+    None
+}
+
+/// Whether a stage declares varyings the generated partner cannot match: `invariant` or
+/// `sample` ones, or all of them invariant by `#pragma STDGL invariant(all)`.
+fn qualified_varyings(code: &str) -> bool {
+    code.contains("invariant(all)")
+        || code.lines().any(|l| {
+            let words: Vec<&str> = l.split_whitespace().collect();
+            let qualified = words.iter().any(|w| *w == "invariant" || *w == "sample");
+            let varying = words
+                .iter()
+                .any(|w| ["in", "out", "varying", "centroid"].contains(w));
+            qualified && varying && !l.contains("gl_Position")
+        })
+}
+
+/// The corpus's own partner of a shader: the other stage of the same name (`phong.vert` and
+/// `phong.frag`), a program as its tutorial wrote it.
+fn own_partner(shader: &Path) -> Option<std::path::PathBuf> {
+    let other = match shader.extension()?.to_str()? {
+        "vert" => "frag",
+        "vs" => "fs",
+        _ => return None,
+    };
+    let p = shader.with_extension(other);
+    p.exists().then_some(p)
+}
+
+/// Writes the effect and scene that drive `shader` on its own, with a generated partner stage,
+/// into `dir`; the scene's path, or why the shader cannot be driven.
+fn drive(shader: &Shader, dir: &Path) -> Result<std::path::PathBuf, NotDriven> {
+    if let Some(why) = obstacle(shader) {
+        return Err(why);
+    }
+    if has_interface_block(&shader.code) {
         return Err(NotDriven::InterfaceBlock);
     }
-    if code.replace(' ', "").contains("[gl_VertexID]") {
-        return Err(NotDriven::VertexIdArray);
+    if qualified_varyings(&shader.code) {
+        return Err(NotDriven::QualifiedVaryings);
     }
-    if stage == Stage::Fragment && several_outputs(&code) {
-        return Err(NotDriven::SeveralOutputs);
-    }
-    if out.warnings.iter().any(|w| w.code == "W0030") {
-        return Err(NotDriven::DivergentDerivatives);
-    }
-    let d = dialect(&text);
+    let d = dialect(&shader.text);
     let number: u32 = d
         .version
         .split_whitespace()
         .nth(1)
         .and_then(|n| n.parse().ok())
         .unwrap_or(110);
+    let stage = shader.stage;
     let partner = partner(
         stage,
         &d,
-        bundle,
-        number >= 410 && places_varyings(&code, stage),
+        &shader.bundle,
+        // Varyings take locations from GLSL 4.10 and ESSL 3.10.
+        (number >= 410 || (d.es && number >= 310)) && places_varyings(&shader.code, stage),
     )?;
     let (vertex, fragment) = match stage {
-        Stage::Vertex => (name.as_str(), "partner.frag"),
-        Stage::Fragment => ("partner.vert", name.as_str()),
+        Stage::Vertex => (shader.name.as_str(), "partner.frag"),
+        Stage::Fragment => ("partner.vert", shader.name.as_str()),
     };
-    std::fs::write(dir.join(&name), &text).expect("write the shader");
+    std::fs::write(dir.join(&shader.name), &shader.text).expect("write the shader");
     std::fs::write(
         dir.join(if stage == Stage::Vertex {
-            "partner.frag"
+            fragment
         } else {
-            "partner.vert"
+            vertex
         }),
         partner,
     )
     .expect("write the partner");
+    let corpus_vertex = (stage == Stage::Vertex).then_some(&shader.bundle);
+    write_scene(dir, (vertex, corpus_vertex), fragment, &[&shader.bundle])
+}
 
+/// Writes the effect and scene that draw a corpus vertex shader with its own fragment shader.
+fn drive_pair(
+    vertex: &Shader,
+    fragment: &Shader,
+    dir: &Path,
+) -> Result<std::path::PathBuf, NotDriven> {
+    if let Some(why) = obstacle(vertex).or(obstacle(fragment)) {
+        return Err(why);
+    }
+    for s in [vertex, fragment] {
+        std::fs::write(dir.join(&s.name), &s.text).expect("write the shader");
+    }
+    write_scene(
+        dir,
+        (&vertex.name, Some(&vertex.bundle)),
+        &fragment.name,
+        &[&vertex.bundle, &fragment.bundle],
+    )
+}
+
+/// Writes `effect.ron` and `scene.ron` for the stages `vertex` and `fragment` in `dir`: the
+/// attributes of a corpus vertex stage (else the generated one's), and the textures and
+/// uniforms of every stage's `bundles` (a texture both stages name is one unit; units the
+/// stages share for different textures are moved apart).
+fn write_scene(
+    dir: &Path,
+    (vertex, corpus_vertex): (&str, Option<&Bundle>),
+    fragment: &str,
+    bundles: &[&Bundle],
+) -> Result<std::path::PathBuf, NotDriven> {
     // Attributes: the partner's by name; a corpus vertex stage's by its standard names, else
     // by type in turn (any mapping will do: both renderers read the same streams).
     let mut attributes = String::new();
-    if stage == Stage::Fragment {
-        attributes.push_str(r#""effectc_position": Position, "effectc_uv": TexCoord,"#);
-    } else {
-        let mut vectors = ["Position", "Normal", "Tangent", "Color"].into_iter();
-        for v in &bundle.vertex_inputs {
-            let semantic = match (v.semantic, v.format.name()) {
-                (Some(s), _) => format!("{s:?}"),
-                (None, f) if f.starts_with("Sint") || f.starts_with("Uint") => {
-                    return Err(NotDriven::IntegerAttribute);
+    match corpus_vertex {
+        None => attributes.push_str(r#""effectc_position": Position, "effectc_uv": TexCoord,"#),
+        Some(bundle) => {
+            let mut vectors = ["Position", "Normal", "Tangent", "Color"].into_iter();
+            for v in &bundle.vertex_inputs {
+                let semantic = match (v.semantic, v.format.name()) {
+                    (Some(s), _) => format!("{s:?}"),
+                    (None, f) if f.starts_with("Sint") || f.starts_with("Uint") => {
+                        return Err(NotDriven::IntegerAttribute);
+                    }
+                    (None, "Float32x2") => "TexCoord".into(),
+                    (None, "Float32") => "FogCoord".into(),
+                    (None, _) => vectors.next().unwrap_or("Color").into(),
+                };
+                if !v.name.starts_with("gl_") && !v.name.starts_with("effectc_") {
+                    let _ = write!(attributes, r#""{}": {semantic}, "#, v.name);
                 }
-                (None, "Float32x2") => "TexCoord".into(),
-                (None, "Float32") => "FogCoord".into(),
-                (None, _) => vectors.next().unwrap_or("Color").into(),
-            };
-            if !v.name.starts_with("gl_") && !v.name.starts_with("effectc_") {
-                let _ = write!(attributes, r#""{}": {semantic}, "#, v.name);
             }
         }
     }
-    let mut textures = String::new();
-    let mut units = String::new();
-    for t in &bundle.textures {
-        let _ = write!(
-            textures,
-            r#""{}": (unit: {}, kind: {:?}), "#,
-            t.uniform, t.unit, t.kind
-        );
-        let _ = write!(units, "{}: {}, ", t.unit, texture_source(t.kind));
+    let mut units: BTreeMap<&str, (u32, TextureKind)> = BTreeMap::new();
+    for t in bundles.iter().flat_map(|b| &b.textures) {
+        if units.contains_key(t.uniform.as_str()) {
+            continue;
+        }
+        let mut unit = t.unit;
+        while units.values().any(|(u, _)| *u == unit) {
+            unit += 1;
+        }
+        units.insert(&t.uniform, (unit, t.kind));
     }
-    let mut uniforms = String::new();
+    let mut textures = String::new();
+    let mut sources = String::new();
+    for (uniform, (unit, kind)) in &units {
+        let _ = write!(textures, r#""{uniform}": (unit: {unit}, kind: {kind:?}), "#);
+        let _ = write!(sources, "{unit}: {}, ", texture_source(*kind, *unit));
+    }
     let mut values = BTreeMap::new();
-    if let Some(block) = &bundle.uniform_block {
+    for block in bundles.iter().filter_map(|b| b.uniform_block.as_ref()) {
         for (k, m) in block.members.iter().enumerate() {
             if m.semantic.is_some() || m.name.starts_with("effectc_") || m.name.contains('.') {
                 continue;
@@ -379,18 +493,18 @@ fn drive(shader: &Path, dir: &Path) -> Result<std::path::PathBuf, NotDriven> {
             match m.array {
                 Some(a) => {
                     for i in 0..a.count.min(16) {
-                        values.insert(
-                            format!("{}[{i}]", m.name),
-                            uniform_value(&m.ty, k + i as usize).unwrap_or(v.clone()),
-                        );
+                        values.entry(format!("{}[{i}]", m.name)).or_insert_with(|| {
+                            uniform_value(&m.ty, k + i as usize).unwrap_or(v.clone())
+                        });
                     }
                 }
                 None => {
-                    values.insert(m.name.clone(), v);
+                    values.entry(m.name.clone()).or_insert(v);
                 }
             }
         }
     }
+    let mut uniforms = String::new();
     for (n, v) in &values {
         let _ = write!(uniforms, r#""{n}": {v}, "#);
     }
@@ -414,7 +528,7 @@ fn drive(shader: &Path, dir: &Path) -> Result<std::path::PathBuf, NotDriven> {
         name: "plane",
         mesh: Plane(size: 1.6, repeat: 1.0, segments: 4),
         effect: "effect.ron",
-        textures: {{ {units} }},
+        textures: {{ {sources} }},
         uniforms: {{ {uniforms} }},
     )],
 )"#
@@ -435,6 +549,12 @@ fn bound(shader: &str) -> f64 {
         // grain value, so every pixel may differ by up to the grain's amplitude (0.05, 13
         // levels), which it reaches; measured 24.9 % of channels, largest 13.
         "gl330_uniform_initialisers.frag" => 0.3,
+        // SSAO: it counts 16 threshold comparisons of depths sampled at computed positions, so a
+        // last-bit difference flips a step of 16 levels; and its TBN normalises `randomVec -
+        // normal * dot(randomVec, normal)`, zero (undefined) where the noise and normal texels
+        // are parallel. Measured 2.45 % (7 % of the pixels' red; OpenGL and effectc both
+        // write 0 to the green and blue a `float` output leaves undefined).
+        "es300_uniform_loop_ssao.frag" => 0.03,
         _ => 0.01,
     }
 }
@@ -442,28 +562,88 @@ fn bound(shader: &str) -> f64 {
 /// Shaders not driven, by reason, as measured: a change in these counts fails the test.
 const NOT_DRIVEN: &[(NotDriven, usize)] = &[
     (NotDriven::VulkanGlsl, 13),
-    (NotDriven::CompatibilityVaryings, 15),
-    (NotDriven::BlockOrIntegerVarying, 7),
-    (NotDriven::InterfaceBlock, 18),
+    (NotDriven::CompatibilityVaryings, 5),
+    (NotDriven::BlockOrIntegerVarying, 3),
+    (NotDriven::IntegerAttribute, 4),
+    (NotDriven::InterfaceBlock, 7),
     (NotDriven::SeveralOutputs, 3),
     (NotDriven::VertexIdArray, 1),
-    (NotDriven::DivergentDerivatives, 13),
+    (NotDriven::DivergentDerivatives, 14),
+    (NotDriven::Glsl460, 1),
 ];
 
-/// What the oracle found that effectc does not yet do as OpenGL does, shader by shader: each is
-/// an open finding of issue 26, to be fixed in the compiler or the runtime and then removed
-/// here. The test fails when a shader differs that is not listed, and when a listed one stops
+/// What the oracle found that effectc does not yet do as OpenGL does, program by program: each
+/// is an open finding of issue 26, to be fixed in the compiler or the runtime and then removed
+/// here. The test fails when a program differs that is not listed, and when a listed one stops
 /// differing (so the list only shrinks).
 const FINDINGS: &[(&str, &str)] = &[
-    (
-        "es300_uniform_loop_ssao.frag",
-        "a `float` fragment output, drawn since the legalizer writes narrow outputs as vec4 (the rest 0, alpha 1); 8.8 % of channels still differ, largest 255: GL leaves an RGBA8 buffer's green and blue undefined for it, and its occlusion counts threshold comparisons, which a last-bit difference flips; not yet told apart",
-    ),
+    // Accepted by glslang and effectc, refused by Mesa: portability warnings (issue 27).
     (
         "gl140_std140_nested.frag",
-        "OpenGL (Mesa) refuses a uniform block with an instance name in GLSL 1.40 (1.50 or ES 3.00 needed); glslang and effectc accept it",
+        "Mesa refuses a uniform block with an instance name in GLSL 1.40 (1.50 or ESSL 3.00 needed)",
     ),
     ("gl140_uniform_block_instance.vert", "as above"),
+    (
+        "es100_shader_texture_lod.frag",
+        "Mesa refuses GL_EXT_shader_texture_lod in an ESSL 1.00 fragment shader",
+    ),
+    (
+        "gl440_block_member_location.vert+gl440_block_member_location.frag",
+        "Mesa refuses a location on a member of an interface block (`in VS_OUT { layout(location = 2) vec3 n; }`)",
+    ),
+    // effectc draws another picture than OpenGL.
+    (
+        "es300_side_effect_order.frag",
+        "a compound assignment evaluates its left side twice: `a[f()] += x` calls `f` twice and `a[j++] += x` steps `j` twice, reading one element and writing another (naga's GLSL frontend evaluates the index for the load and again for the store)",
+    ),
+    ("gl130_conf_compound_index_once.frag", "as above"),
+    ("gl410_compound_index_side_effect.frag", "as above"),
+    (
+        "gl130_clip_distance.vert+gl130_clip_distance.frag",
+        "`gl_ClipDistance` (and `gl_CullDistance`) are written as plain varyings, so nothing is clipped (WebGPU's clip-distances feature: issue 27)",
+    ),
+    (
+        "gl130_conf_clip_distance.vert+gl130_conf_clip_distance.frag",
+        "as above",
+    ),
+    (
+        "gl450_clip_cull_distance.vert+gl450_clip_cull_distance.frag",
+        "as above",
+    ),
+    // effectc cannot draw what OpenGL draws.
+    (
+        "gl120_skinned_tbn_attributes.vert",
+        "9 vertex inputs: the runtime gives each attribute a vertex buffer, and WebGPU's default limit is 8 buffers (OpenGL guarantees 16 attributes); the streams would have to share buffers",
+    ),
+    (
+        "gl110_multitexcoord_sets.vert+gl110_multitexcoord_sets.frag",
+        "as above (gl_Vertex and 8 gl_MultiTexCoordN)",
+    ),
+    (
+        "es310_binding_uniforms.vert",
+        "a uniform block with `layout(binding = N)` next to loose uniforms keeps binding N of group 0, which the runtime's binding model does not bind: wgpu refuses the pipeline",
+    ),
+    ("gl420_block_binding_with_loose.frag", "as above"),
+    (
+        "es310_binding_uniforms.vert+es310_binding_uniforms.frag",
+        "as above, and the bundle reflects the block's members as loose uniforms, which OpenGL does not have (`gloss`)",
+    ),
+    (
+        "gl420_block_instance_array.frag",
+        "an array of uniform block instances (`uniform Light { … } lights[2];`) compiles but is not reflected, so wgpu refuses the pipeline (E0210 should refuse it)",
+    ),
+    (
+        "gl330_instance_matrix_attribute.vert",
+        "a `mat4` attribute is reflected as four columns `aInstanceMatrix[0]`…`[3]`, which an effect file cannot name (E0130)",
+    ),
+    (
+        "es310_binding_blocks.vert+es310_binding_blocks.frag",
+        "two different uniform blocks in the two stages are put into one buffer and refused as overlapping (E0141)",
+    ),
+    (
+        "es310_binding_locations.vert+es310_binding_locations.frag",
+        "varyings are matched by name, not by `layout(location)` (E0120)",
+    ),
 ];
 
 #[test]
@@ -472,23 +652,85 @@ fn every_corpus_shader_that_opengl_runs_draws_as_opengl_draws_it() {
     if !gl_available() {
         return;
     }
-    let corpus = crate::acceptance::corpus();
-    let mut not_driven: BTreeMap<NotDriven, Vec<String>> = BTreeMap::new();
+    // `EFFECTC_CORPUS_ONLY=a,b` draws only the shaders whose file names contain `a` or `b` (for
+    // writing new corpus shaders) and then checks no counts: the full run is CI's.
+    let only: Option<Vec<String>> = std::env::var("EFFECTC_CORPUS_ONLY")
+        .ok()
+        .map(|v| v.split(',').map(str::to_string).collect());
+    let corpus: Vec<_> = crate::acceptance::corpus()
+        .into_iter()
+        .filter(|p| {
+            only.as_ref().is_none_or(|only| {
+                let name = p.file_name().map(|n| n.to_string_lossy().into_owned());
+                only.iter()
+                    .any(|o| name.as_ref().is_some_and(|n| n.contains(o.as_str())))
+            })
+        })
+        .collect();
+    let shaders: BTreeMap<String, Shader> = corpus
+        .iter()
+        .map(|p| {
+            let s = load(p);
+            (s.name.clone(), s)
+        })
+        .collect();
+    // Each shader alone, then each vertex shader with its own fragment shader: a shader is
+    // driven when either draws it.
+    // `EFFECTC_CORPUS_KEEP=DIR` keeps each program's effect and scene in DIR/NAME, to draw again
+    // with `effectc render DIR/NAME/scene.ron --via gl --compare`.
+    let keep = std::env::var_os("EFFECTC_CORPUS_KEEP").map(std::path::PathBuf::from);
+    let mut temporary = Vec::new();
+    let mut folder = |name: &str| match &keep {
+        Some(keep) => {
+            let dir = keep.join(name);
+            std::fs::create_dir_all(&dir).expect("the kept folder");
+            dir
+        }
+        None => {
+            let dir = tempfile::tempdir().expect("temp dir");
+            let path = dir.path().to_path_buf();
+            temporary.push(dir);
+            path
+        }
+    };
+    let mut programs: Vec<(String, Vec<&str>, Result<std::path::PathBuf, NotDriven>)> = Vec::new();
+    for s in shaders.values() {
+        let dir = folder(&s.name);
+        let drawn = drive(s, &dir).map(|_| dir);
+        programs.push((s.name.clone(), vec![s.name.as_str()], drawn));
+    }
+    for path in &corpus {
+        let Some(other) = own_partner(path) else {
+            continue;
+        };
+        let name = |p: &Path| p.file_name().map(|n| n.to_string_lossy().into_owned());
+        let (Some(v), Some(f)) = (
+            name(path).and_then(|n| shaders.get(&n)),
+            name(&other).and_then(|n| shaders.get(&n)),
+        ) else {
+            continue;
+        };
+        let name = format!("{}+{}", v.name, f.name);
+        let dir = folder(&name);
+        let drawn = drive_pair(v, f, &dir).map(|_| dir);
+        programs.push((name, vec![v.name.as_str(), f.name.as_str()], drawn));
+    }
     let mut failures = Vec::new();
     let mut driven = Vec::new();
-    for shader in &corpus {
-        let name = shader
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let dir = tempfile::tempdir().expect("temp dir");
-        let path = match drive(shader, dir.path()) {
-            Ok(p) => p,
+    let mut reasons: BTreeMap<&str, NotDriven> = BTreeMap::new();
+    let mut drawn_shaders = std::collections::BTreeSet::new();
+    for (name, members, drawn) in &programs {
+        let dir = match drawn {
+            Ok(dir) => dir,
             Err(why) => {
-                not_driven.entry(why).or_default().push(name);
+                // A pair's reason is the more telling one: even its own partner cannot draw it.
+                for m in members {
+                    reasons.insert(m, *why);
+                }
                 continue;
             }
         };
+        let path = dir.join("scene.ron");
         let gl = match effectc_gl::render(&path, &effectc_gl::Options::default()) {
             Ok(d) => d.frame,
             Err(e) => {
@@ -506,14 +748,21 @@ fn every_corpus_shader_that_opengl_runs_draws_as_opengl_draws_it() {
             }
         };
         let d: Difference = difference(&ours, &gl);
-        if d.over_two > bound(&name) {
+        if d.over_two > bound(name) {
             failures.push(format!(
                 "{name}: {:.3}% of channels more than two levels from OpenGL's, largest {}",
                 d.over_two * 100.0,
                 d.max
             ));
         }
-        driven.push((name, d));
+        drawn_shaders.extend(members.iter().copied());
+        driven.push((name.clone(), d));
+    }
+    let mut not_driven: BTreeMap<NotDriven, Vec<String>> = BTreeMap::new();
+    for (shader, why) in reasons {
+        if !drawn_shaders.contains(shader) {
+            not_driven.entry(why).or_default().push(shader.to_string());
+        }
     }
     let worst = driven
         .iter()
@@ -523,15 +772,31 @@ fn every_corpus_shader_that_opengl_runs_draws_as_opengl_draws_it() {
         eprintln!("finding: {f}");
     }
     eprintln!(
-        "corpus against OpenGL: {} of {} driven, worst {:.3}% of channels more than two levels apart; not driven: {:?}",
-        driven.len(),
+        "corpus against OpenGL: {} of {} shaders driven ({} programs, {} of them the corpus's own pairs), worst {:.3}% of channels more than two levels apart; not driven: {:?}",
+        drawn_shaders.len(),
         corpus.len(),
+        driven.len(),
+        driven.iter().filter(|(n, _)| n.contains('+')).count(),
         worst * 100.0,
         not_driven
             .iter()
             .map(|(k, v)| (k, v.len()))
             .collect::<Vec<_>>()
     );
+    if only.is_some() {
+        for (why, names) in &not_driven {
+            eprintln!("not driven ({why:?}): {names:?}");
+        }
+        for (name, d) in &driven {
+            eprintln!(
+                "driven: {name}: {:.3}% over two levels, largest {}",
+                d.over_two * 100.0,
+                d.max
+            );
+        }
+        assert!(failures.is_empty(), "{} differ from OpenGL", failures.len());
+        return;
+    }
     let known = |f: &String| {
         FINDINGS
             .iter()

@@ -226,8 +226,8 @@ fn vertex_stage_texture_reads_take_the_base_level() {
 }
 
 /// The acceptance corpus and the library: W0030 fires on exactly the shaders whose control flow
-/// diverges before a derivative (each checked by hand, and by Chrome in `browser.rs`), and no
-/// other warning fires at all.
+/// diverges before a derivative (each checked by hand, and by Chrome in `browser.rs`), and the
+/// other lints only on the shaders that break their rule on purpose.
 #[test]
 fn w0030_fires_exactly_on_the_divergent_shaders() {
     at_root();
@@ -252,14 +252,27 @@ fn w0030_fires_exactly_on_the_divergent_shaders() {
     for path in &files {
         let out = compile_shader(path, None, &Options::default())
             .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
-        // The numeric and domain lints have no false positive on the corpus either.
+        // The numeric and domain lints fire only where their rule holds: the built-in tests
+        // that call asin/acos of an unclamped product and atan of a quotient, on purpose.
         let others: Vec<&str> = out
             .warnings
             .iter()
             .filter(|d| d.code != "W0030")
             .map(|d| d.code.as_str())
             .collect();
-        assert!(others.is_empty(), "{}: {others:?}", path.display());
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let expected_lints: &[&str] = match name.as_str() {
+            "es100_atan_quadrants.frag" => &["W0021"],
+            "es100_trig_builtins.frag" | "gl110_conf_builtin_trig.frag" => &["W0020"],
+            "gl330_trig_hyperbolic.frag" => &["W0020", "W0021"],
+            _ => &[],
+        };
+        let mut distinct = others.clone();
+        distinct.dedup();
+        assert_eq!(distinct, expected_lints, "{}", path.display());
         if !w0030(&out).is_empty() {
             fired.push(
                 path.file_name()

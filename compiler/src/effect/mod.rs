@@ -633,6 +633,39 @@ pub struct RenderState {
     pub depth_write: bool,
     pub cull: CullMode,
     pub blend: BlendMode,
+    /// `GL_FRAMEBUFFER_SRGB` while this effect draws into the frame: whether its output is
+    /// sRGB-encoded when stored. Unset, it is the scene's (`output: (srgb: …)`, off unless
+    /// declared). The frame is sRGB-capable, as a GL default framebuffer usually is; rendered
+    /// textures are RGBA8, where GL's switch does nothing, and ignore it.
+    #[serde(skip_serializing_if = "FramebufferSrgb::is_scene")]
+    pub framebuffer_srgb: FramebufferSrgb,
+}
+
+/// An effect's `GL_FRAMEBUFFER_SRGB`: the scene's, or switched on or off for its draws.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq, Hash)]
+pub enum FramebufferSrgb {
+    /// As the scene's frame is set (`output: (srgb: …)`).
+    #[default]
+    Scene,
+    /// `glEnable(GL_FRAMEBUFFER_SRGB)`: the output is sRGB-encoded when stored.
+    Enabled,
+    /// `glDisable(GL_FRAMEBUFFER_SRGB)`: the output is stored as written.
+    Disabled,
+}
+
+impl FramebufferSrgb {
+    fn is_scene(&self) -> bool {
+        *self == FramebufferSrgb::Scene
+    }
+
+    /// Whether a draw into the frame encodes, where the scene's frame encodes when `scene`.
+    pub fn encodes(self, scene: bool) -> bool {
+        match self {
+            FramebufferSrgb::Scene => scene,
+            FramebufferSrgb::Enabled => true,
+            FramebufferSrgb::Disabled => false,
+        }
+    }
 }
 
 impl Default for RenderState {
@@ -643,6 +676,7 @@ impl Default for RenderState {
             depth_write: true,
             cull: CullMode::Back,
             blend: BlendMode::Opaque,
+            framebuffer_srgb: FramebufferSrgb::Scene,
         }
     }
 }

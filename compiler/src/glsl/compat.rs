@@ -39,11 +39,14 @@ pub fn lower(
     parsed: &mut Parsed,
     stage: Stage,
 ) -> Result<BTreeMap<String, Implicit>, Vec<Diagnostic>> {
+    let window = redeclared_window(parsed);
     let mut l = Lowering {
         stage,
-        // GLSL 4.40 and later is also what Vulkan GLSL is written in, whose window origin is
-        // the top-left corner already.
-        window_origin_bottom_left: parsed.version.es || parsed.version.number < 440,
+        // Vulkan GLSL's window origin is the top-left corner already; OpenGL's (every version,
+        // ES too) the bottom-left, unless the stage redeclares `gl_FragCoord` with
+        // `origin_upper_left`.
+        window_origin_bottom_left: !parsed.vulkan_flavoured() && !window.origin_upper_left,
+        pixel_center_integer: window.pixel_center_integer,
         declarations: BTreeMap::new(),
         implicit: BTreeMap::new(),
         texcoord_indices: Vec::new(),
@@ -91,10 +94,65 @@ pub fn lower(
     Ok(l.implicit)
 }
 
+/// What a fragment stage's redeclaration of `gl_FragCoord` asks of its window coordinates.
+#[derive(Default)]
+struct Window {
+    origin_upper_left: bool,
+    pixel_center_integer: bool,
+}
+
+/// Removes the stage's redeclarations of built-ins that only qualify them —
+/// `layout(origin_upper_left, pixel_center_integer) in vec4 gl_FragCoord;` and
+/// `layout(depth_greater) out float gl_FragDepth;` (a hint that changes no value) — which naga
+/// would read as declarations of user varyings; returns what the `gl_FragCoord` one asks.
+fn redeclared_window(parsed: &mut Parsed) -> Window {
+    let mut window = Window::default();
+    parsed.unit.0.retain(|d| {
+        let ast::ExternalDeclarationData::Declaration(decl) = &**d else {
+            return true;
+        };
+        let ast::DeclarationData::InitDeclaratorList(list) = &**decl else {
+            return true;
+        };
+        let Some(name) = list.head.name.as_ref().map(|n| n.0.as_str()) else {
+            return true;
+        };
+        if !list.tail.is_empty() || !matches!(name, "gl_FragCoord" | "gl_FragDepth") {
+            return true;
+        }
+        if name == "gl_FragCoord" {
+            let layout_ids = list
+                .head
+                .ty
+                .qualifier
+                .iter()
+                .flat_map(|q| &q.qualifiers)
+                .filter_map(|q| match &**q {
+                    ast::TypeQualifierSpecData::Layout(l) => Some(&l.ids),
+                    _ => None,
+                })
+                .flatten();
+            for id in layout_ids {
+                if let ast::LayoutQualifierSpecData::Identifier(n, None) = &**id {
+                    match n.0.as_str() {
+                        "origin_upper_left" => window.origin_upper_left = true,
+                        "pixel_center_integer" => window.pixel_center_integer = true,
+                        _ => {}
+                    }
+                }
+            }
+        }
+        false
+    });
+    window
+}
+
 struct Lowering {
     stage: Stage,
     /// Whether `gl_FragCoord` counts from the bottom-left corner (OpenGL's GLSL).
     window_origin_bottom_left: bool,
+    /// Whether `gl_FragCoord` puts pixel centres on integers (`pixel_center_integer`).
+    pixel_center_integer: bool,
     /// Name → its declaration, in name order (stable output).
     declarations: BTreeMap<String, String>,
     implicit: BTreeMap<String, Implicit>,
@@ -297,13 +355,28 @@ impl Lowering {
         } else if let Some((ty, global)) = fragment_input(name) {
             self.varying(global, ty, false);
             return Some(var(global, span));
-        } else if name == "gl_FragCoord" && self.window_origin_bottom_left {
+        } else if name == "gl_FragCoord"
+            && (self.window_origin_bottom_left || self.pixel_center_integer)
+        {
             // GL's window origin is its bottom-left corner, WebGPU's framebuffer origin the
-            // top-left one (the picture is the same): y counts rows from the bottom again.
-            self.uniform("effectc_Viewport", "vec2", None, UniformSemantic::Viewport);
+            // top-left one (the picture is the same): y counts rows from the bottom again. With
+            // `pixel_center_integer`, centres are at whole numbers instead of halves.
+            let centre = if self.pixel_center_integer {
+                " - 0.5"
+            } else {
+                ""
+            };
+            let y = if self.window_origin_bottom_left {
+                self.uniform("effectc_Viewport", "vec2", None, UniformSemantic::Viewport);
+                format!("effectc_Viewport.y - gl_FragCoord.y{centre}")
+            } else {
+                format!("gl_FragCoord.y{centre}")
+            };
             self.declarations.insert(
                 "effectc_fragCoord".into(),
-                "vec4 effectc_fragCoord() { return vec4(gl_FragCoord.x, effectc_Viewport.y - gl_FragCoord.y, gl_FragCoord.zw); }".into(),
+                format!(
+                    "vec4 effectc_fragCoord() {{ return vec4(gl_FragCoord.x{centre}, {y}, gl_FragCoord.zw); }}"
+                ),
             );
             return Some(call("effectc_fragCoord", Vec::new(), span));
         }

@@ -86,3 +86,13 @@ pub fn vertex_streams(mesh: &Mesh) -> Result<(Vec<Stream>, Vec<u32>)> {
     streams.push((AttributeSemantic::FogCoord, vec![Vec4::ZERO; n]));
     Ok((streams, mesh.indices))
 }
+
+/// Turns each triangle's indices `(a, b, c)` into `(c, a, b)`: the same triangle, wound the same
+/// way, whose first vertex is the one OpenGL takes a `flat` varying from (its provoking vertex
+/// is a triangle's last, WebGPU's its first). The WebGPU draws use it, so a flat varying that
+/// differs per vertex has OpenGL's value; OpenGL itself draws the mesh's own order.
+pub fn last_vertex_provokes(indices: &mut [u32]) {
+    for t in indices.chunks_exact_mut(3) {
+        t.rotate_right(1);
+    }
+}

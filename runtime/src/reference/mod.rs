@@ -44,7 +44,7 @@ use std::collections::HashMap;
 use std::path::Path;
 
 use effectc_compiler::confine::{Access, Folder};
-use effectc_compiler::effect::{SamplerState, Value, WrapMode};
+use effectc_compiler::effect::{FramebufferSrgb, SamplerState, Value, WrapMode};
 use glam::{DMat3, DMat4, DVec2, DVec3, DVec4, Vec4};
 use rayon::prelude::*;
 
@@ -169,6 +169,8 @@ struct Prepared {
     /// The mesh's triangles, which rays meet instead of the ideal shape (always, unless the
     /// reference renders the ideal shapes; OBJ meshes always).
     triangles: Option<triangles::Triangles>,
+    /// The effect's `GL_FRAMEBUFFER_SRGB`.
+    framebuffer_srgb: FramebufferSrgb,
 }
 
 impl Prepared {
@@ -274,6 +276,17 @@ fn render_within(
     for o in &file.objects {
         objects.push(
             prepare(o, dir, eye, options.ideal_shapes, &access, &mut image_for)
+                .and_then(|p| {
+                    if p.switches_srgb(file.output.srgb) {
+                        return Err(Error::Invalid {
+                            message: "its effect switches GL_FRAMEBUFFER_SRGB for its draws \
+                                      (`render: (framebuffer_srgb: …)`); the reference encodes \
+                                      the whole frame one way, as the scene's output says"
+                                .into(),
+                        });
+                    }
+                    Ok(p)
+                })
                 .map_err(|e| e.in_object(&o.name))?,
         );
     }
@@ -599,7 +612,16 @@ fn prepare(
         image,
         wrap: (sampler.wrap.s, sampler.wrap.t),
         triangles,
+        framebuffer_srgb: effect.bundle.render.framebuffer_srgb,
     })
+}
+
+impl Prepared {
+    /// Whether its effect encodes otherwise than the frame, where the frame encodes when
+    /// `frame`.
+    fn switches_srgb(&self, frame: bool) -> bool {
+        self.framebuffer_srgb.encodes(frame) != frame
+    }
 }
 
 /// The nearest object a ray from `origin` along `d` hits, leaving out the sky box and `skip`.

@@ -15,7 +15,7 @@ use super::samplers::Samplers;
 use crate::Gpu;
 use crate::effect::Effect;
 use crate::error::{Error, Result};
-use crate::mesh::{Mesh, vertex_streams};
+use crate::mesh::{Mesh, last_vertex_provokes, vertex_streams};
 use crate::uniforms::Uniforms;
 use crate::units::Units;
 
@@ -34,7 +34,8 @@ impl GpuMesh {
     /// other lengths), or wgpu rejected a buffer (out of memory).
     pub fn upload(gpu: &Gpu, mesh: &Mesh, label: &str) -> Result<GpuMesh> {
         use wgpu::util::DeviceExt as _;
-        let (streams, indices) = vertex_streams(mesh)?;
+        let (streams, mut indices) = vertex_streams(mesh)?;
+        last_vertex_provokes(&mut indices);
         gpu.scoped(label, "the mesh buffers", || {
             let streams = streams
                 .into_iter()

@@ -36,25 +36,32 @@ pub fn render(
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("effectc frame"),
             });
-        {
-            let timestamps =
-                attachments
-                    .timestamps
-                    .as_ref()
-                    .map(|t| wgpu::RenderPassTimestampWrites {
-                        query_set: &t.queries,
-                        beginning_of_pass_write_index: Some(0),
-                        end_of_pass_write_index: Some(1),
-                    });
+        // Draws that switch the frame's sRGB encoding (GL_FRAMEBUFFER_SRGB per draw) go
+        // through the other view of the same texture, each run of them a pass of its own;
+        // the last pass resolves (an MSAA frame) with the frame's own view.
+        let runs = runs(draws, target.srgb);
+        let count = runs.len();
+        for (i, (encodes, run)) in runs.into_iter().enumerate() {
+            let (first, last) = (i == 0, i + 1 == count);
+            let timestamps = attachments
+                .timestamps
+                .as_ref()
+                .filter(|_| first || last)
+                .map(|t| wgpu::RenderPassTimestampWrites {
+                    query_set: &t.queries,
+                    beginning_of_pass_write_index: first.then_some(0),
+                    end_of_pass_write_index: last.then_some(1),
+                });
+            let (color, resolve) = views.colour(&target, encodes);
             let mut pass = begin(
                 &mut encoder,
                 "effectc frame",
-                (&views.color, views.resolve.as_ref()),
+                (color, resolve.filter(|_| last)),
                 &views.depth,
-                clear,
+                (first.then_some(clear), last),
                 timestamps,
             );
-            record(&mut pass, draws);
+            record(&mut pass, &draws[run]);
         }
         let source = attachments.resolve.as_ref().unwrap_or(&attachments.color);
         encoder.copy_texture_to_buffer(
@@ -101,14 +108,33 @@ pub(crate) fn upload_uniforms(gpu: &Gpu, draws: &mut [Draw], frame_state: &unifo
     }
 }
 
-/// A render pass into `color` (resolved into the second view, for MSAA) and `depth`, both
-/// cleared (colour to `clear`, linear RGBA; depth to 1), the depth discarded at the end.
+/// The draws in runs of one encoding (their ranges), the whole frame one run when no effect
+/// switches it; at least one run, so that an empty frame is cleared. A frame's last run has
+/// its own encoding (`frame`), so that an MSAA frame resolves as the frame is viewed: when the
+/// last draws switch it, an empty run follows them.
+fn runs(draws: &[Draw], frame: bool) -> Vec<(bool, std::ops::Range<usize>)> {
+    let mut runs: Vec<(bool, std::ops::Range<usize>)> = Vec::new();
+    for (i, d) in draws.iter().enumerate() {
+        match runs.last_mut() {
+            Some((encodes, range)) if *encodes == d.pipeline.encodes => range.end = i + 1,
+            _ => runs.push((d.pipeline.encodes, i..i + 1)),
+        }
+    }
+    if runs.last().is_none_or(|(encodes, _)| *encodes != frame) {
+        runs.push((frame, draws.len()..draws.len()));
+    }
+    runs
+}
+
+/// A render pass into `color` (resolved into the second view, for MSAA) and `depth`. With
+/// `Some(clear)` both are cleared first (colour to `clear`, linear RGBA; depth to 1), else
+/// what an earlier pass drew is kept; the depth is kept for a later pass unless `last`.
 fn begin<'e>(
     encoder: &'e mut wgpu::CommandEncoder,
     label: &str,
     (color, resolve): (&wgpu::TextureView, Option<&wgpu::TextureView>),
     depth: &wgpu::TextureView,
-    clear: [f64; 4],
+    (clear, last): (Option<[f64; 4]>, bool),
     timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
 ) -> wgpu::RenderPass<'e> {
     encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -118,20 +144,30 @@ fn begin<'e>(
             depth_slice: None,
             resolve_target: resolve,
             ops: wgpu::Operations {
-                load: wgpu::LoadOp::Clear(wgpu::Color {
-                    r: clear[0],
-                    g: clear[1],
-                    b: clear[2],
-                    a: clear[3],
-                }),
+                load: match clear {
+                    Some(c) => wgpu::LoadOp::Clear(wgpu::Color {
+                        r: c[0],
+                        g: c[1],
+                        b: c[2],
+                        a: c[3],
+                    }),
+                    None => wgpu::LoadOp::Load,
+                },
                 store: wgpu::StoreOp::Store,
             },
         })],
         depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
             view: depth,
             depth_ops: Some(wgpu::Operations {
-                load: wgpu::LoadOp::Clear(1.0),
-                store: wgpu::StoreOp::Discard,
+                load: match clear {
+                    Some(_) => wgpu::LoadOp::Clear(1.0),
+                    None => wgpu::LoadOp::Load,
+                },
+                store: if last {
+                    wgpu::StoreOp::Discard
+                } else {
+                    wgpu::StoreOp::Store
+                },
             }),
             stencil_ops: None,
         }),
@@ -197,7 +233,7 @@ pub fn render_into(
                 "effectc rendered texture",
                 (color, None),
                 depth,
-                clear,
+                (Some(clear), true),
                 None,
             );
             record(&mut pass, draws);

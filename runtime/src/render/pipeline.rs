@@ -28,6 +28,9 @@ pub struct Pipeline {
     pub(super) layouts: Vec<wgpu::BindGroupLayout>,
     /// Semantic of each vertex buffer slot, in slot order.
     pub(super) inputs: Vec<AttributeSemantic>,
+    /// Whether its draws sRGB-encode their output (the target's setting, or the effect's
+    /// `framebuffer_srgb` where the target lets effects switch it).
+    pub(super) encodes: bool,
 }
 
 impl Pipeline {
@@ -56,7 +59,15 @@ impl Pipeline {
     ) -> Result<Pipeline> {
         target.check()?;
         let b = &effect.bundle;
+        let encodes = target.encodes(b.render.framebuffer_srgb);
         let name = b.name.clone();
+        if encodes != target.srgb && !gpu.switches_srgb_views() {
+            return Err(Error::Invalid {
+                message: format!(
+                    "effect `{name}` switches the frame's sRGB encoding (`framebuffer_srgb`), and this adapter cannot view the frame both ways (no view formats)"
+                ),
+            });
+        }
         let device = &gpu.device;
 
         let visibility = wgpu::ShaderStages::VERTEX_FRAGMENT;
@@ -267,7 +278,7 @@ impl Pipeline {
                     entry_point: Some(fs_entry),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
-                        format: target.format.wgpu(target.srgb),
+                        format: target.view_format(encodes),
                         blend,
                         write_mask: wgpu::ColorWrites::ALL,
                     })],
@@ -280,6 +291,7 @@ impl Pipeline {
                 pipeline,
                 layouts,
                 inputs,
+                encodes,
             })
         })?
     }

@@ -5,6 +5,8 @@
 //!
 //! Consumes a [`Target`]; produces [`Attachments`] that the render pass draws into.
 
+use effectc_compiler::effect::FramebufferSrgb;
+
 use crate::Gpu;
 use crate::error::{Error, Result};
 
@@ -40,6 +42,11 @@ pub struct Target {
     /// Whether the shaders' output is sRGB-encoded when stored (GL's `GL_FRAMEBUFFER_SRGB` on
     /// an sRGB framebuffer); off, it is stored as written, OpenGL's default.
     pub srgb: bool,
+    /// Whether an effect may switch the encoding for its own draws (its
+    /// `render: (framebuffer_srgb: …)`), as `GL_FRAMEBUFFER_SRGB` does on an sRGB-capable
+    /// framebuffer such as GL's default one: a scene's frame. Off for rendered textures (RGBA8
+    /// textures, where GL's switch does nothing).
+    pub srgb_switchable: bool,
 }
 
 impl Target {
@@ -50,7 +57,22 @@ impl Target {
             format: ColorFormat::Rgba8,
             msaa: 1,
             srgb: false,
+            srgb_switchable: false,
         }
+    }
+
+    /// Whether a draw of an effect whose `framebuffer_srgb` is `mode` encodes its output.
+    pub fn encodes(&self, mode: FramebufferSrgb) -> bool {
+        if self.srgb_switchable && self.format == ColorFormat::Rgba8 {
+            mode.encodes(self.srgb)
+        } else {
+            self.srgb
+        }
+    }
+
+    /// The colour format a draw that `encodes` (or not) writes through.
+    pub(super) fn view_format(&self, encodes: bool) -> wgpu::TextureFormat {
+        self.format.wgpu(encodes)
     }
 
     pub(super) fn check(&self) -> Result<()> {
@@ -93,7 +115,24 @@ pub struct Attachments {
 pub(super) struct Views {
     pub(super) color: wgpu::TextureView,
     pub(super) resolve: Option<wgpu::TextureView>,
+    /// Colour and resolve viewed with the other encoding, for the draws of effects that switch
+    /// it (a target that is `srgb_switchable`).
+    pub(super) switched: Option<(wgpu::TextureView, Option<wgpu::TextureView>)>,
     pub(super) depth: wgpu::TextureView,
+}
+
+impl Views {
+    /// Colour and resolve views for draws that `encode` (or not) on `target`.
+    pub(super) fn colour(
+        &self,
+        target: &Target,
+        encode: bool,
+    ) -> (&wgpu::TextureView, Option<&wgpu::TextureView>) {
+        match &self.switched {
+            Some((color, resolve)) if encode != target.srgb => (color, resolve.as_ref()),
+            _ => (&self.color, self.resolve.as_ref()),
+        }
+    }
 }
 
 /// Two timestamps around the render pass, resolved and read back with the frame.
@@ -114,7 +153,13 @@ impl Attachments {
             height: target.height,
             depth_or_array_layers: 1,
         };
-        let texture = |format, samples, usage| {
+        // Both views need view formats, which WebGPU always has and some native backends
+        // (wgpu's GLES) lack: there an effect that switches the encoding is refused.
+        let switchable = target.srgb_switchable
+            && target.format == ColorFormat::Rgba8
+            && gpu.switches_srgb_views();
+        let other = [target.view_format(!target.srgb)];
+        let texture = |format, samples, usage, views: bool| {
             gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("effectc frame"),
                 size,
@@ -123,7 +168,7 @@ impl Attachments {
                 dimension: wgpu::TextureDimension::D2,
                 format,
                 usage,
-                view_formats: &[],
+                view_formats: if views { &other } else { &[] },
             })
         };
         let bytes_per_pixel = match target.format {
@@ -136,29 +181,40 @@ impl Attachments {
             * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         gpu.scoped("(frame)", "the frame attachments", || {
             let copy = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+            let format = target.view_format(target.srgb);
             let (color, resolve) = if target.msaa > 1 {
                 (
                     texture(
-                        target.format.wgpu(target.srgb),
+                        format,
                         target.msaa,
                         wgpu::TextureUsages::RENDER_ATTACHMENT,
+                        switchable,
                     ),
-                    Some(texture(target.format.wgpu(target.srgb), 1, copy)),
+                    Some(texture(format, 1, copy, switchable)),
                 )
             } else {
-                (texture(target.format.wgpu(target.srgb), 1, copy), None)
+                (texture(format, 1, copy, switchable), None)
             };
             let depth = texture(
                 DEPTH_FORMAT,
                 target.msaa,
                 wgpu::TextureUsages::RENDER_ATTACHMENT,
+                false,
             );
             let view = |t: &wgpu::Texture| t.create_view(&Default::default());
+            let switched_view = |t: &wgpu::Texture| {
+                t.create_view(&wgpu::TextureViewDescriptor {
+                    format: Some(other[0]),
+                    ..Default::default()
+                })
+            };
             Attachments {
                 target,
                 views: Views {
                     color: view(&color),
                     resolve: resolve.as_ref().map(view),
+                    switched: switchable
+                        .then(|| (switched_view(&color), resolve.as_ref().map(switched_view))),
                     depth: view(&depth),
                 },
                 color,

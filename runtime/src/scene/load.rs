@@ -137,6 +137,7 @@ impl Scene {
             format: options.format,
             msaa: options.msaa.unwrap_or(file.output.msaa),
             srgb: options.srgb.unwrap_or(file.output.srgb),
+            srgb_switchable: true,
         };
         let attachments = Attachments::new(gpu, target)?;
         let objects = objects_of(&file);

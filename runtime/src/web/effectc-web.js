@@ -13,6 +13,8 @@
 
 const FORMAT = 'effectc-web 2';
 const DEPTH_FORMAT = 'depth32float';
+// The frame's two views: stored as written, or sRGB-encoded.
+const FRAME_FORMATS = ['rgba8unorm', 'rgba8unorm-srgb'];
 
 // ---- small column-major matrix arithmetic ----
 
@@ -167,7 +169,9 @@ class Player {
       this.context2d = canvas.getContext('2d');
     } else {
       this.context = canvas.getContext('webgpu');
-      this.context.configure({ device, format: 'rgba8unorm', viewFormats: [plan.colorFormat], alphaMode: 'opaque' });
+      // Both views of the canvas: an effect may switch the frame's sRGB encoding for its draws
+      // (GL_FRAMEBUFFER_SRGB), and draws through the other view.
+      this.context.configure({ device, format: 'rgba8unorm', viewFormats: FRAME_FORMATS, alphaMode: 'opaque' });
     }
     const bytes = (chunk) => new Uint8Array(data, chunk.offset, chunk.size);
 
@@ -183,7 +187,7 @@ class Player {
         depthStencil: p.depthStencil,
         multisample: p.multisample,
       });
-      return { pipeline, layouts };
+      return { pipeline, layouts, format: p.fragment.targets[0].format };
     });
 
     this.textures = plan.textures.map((t) => {
@@ -218,7 +222,7 @@ class Player {
       return buffers.get(key);
     };
     this.draws = plan.draws.map((d) => {
-      const { pipeline, layouts } = this.pipelines[d.pipeline];
+      const { pipeline, layouts, format } = this.pipelines[d.pipeline];
       let uniformBuffer = null;
       let uniformBytes = null;
       if (d.uniforms) {
@@ -237,6 +241,7 @@ class Player {
       return {
         plan: d,
         pipeline,
+        format,
         groups,
         vertexBuffers: d.vertexBuffers.map((c) => buffer(c, GPUBufferUsage.VERTEX)),
         index: buffer(d.index, GPUBufferUsage.INDEX),
@@ -246,9 +251,9 @@ class Player {
     });
 
     const samples = plan.msaa;
-    const attachment = (format, usage, sampleCount) => device.createTexture({ size: [plan.width, plan.height], format, usage, sampleCount });
+    const attachment = (format, usage, sampleCount, viewFormats = []) => device.createTexture({ size: [plan.width, plan.height], format, usage, sampleCount, viewFormats });
     this.depth = attachment(DEPTH_FORMAT, GPUTextureUsage.RENDER_ATTACHMENT, samples).createView();
-    this.multisampled = samples > 1 ? attachment(this.colorFormat, GPUTextureUsage.RENDER_ATTACHMENT, samples).createView() : null;
+    this.multisampled = samples > 1 ? attachment(this.colorFormat, GPUTextureUsage.RENDER_ATTACHMENT, samples, FRAME_FORMATS) : null;
     this.camera = { ...plan.camera };
     this.render();
     this.installOrbit();
@@ -298,28 +303,42 @@ class Player {
     }
   }
 
+  // Records the frame into `target` (a texture of the frame's size with both views). Draws
+  // whose effect switches the sRGB encoding go through the other view, each run of them a
+  // pass of its own; the last pass has the frame's own view and resolves an MSAA frame.
   encode(target) {
     this.fillView();
     const c = this.plan.clear;
-    const encoder = this.device.createCommandEncoder();
-    const pass = encoder.beginRenderPass({
-      colorAttachments: [{
-        view: this.multisampled ?? target,
-        resolveTarget: this.multisampled ? target : undefined,
-        clearValue: { r: c[0], g: c[1], b: c[2], a: c[3] },
-        loadOp: 'clear',
-        storeOp: this.multisampled ? 'discard' : 'store',
-      }],
-      depthStencilAttachment: { view: this.depth, depthClearValue: 1, depthLoadOp: 'clear', depthStoreOp: 'discard' },
-    });
+    const runs = [];
     for (const d of this.draws) {
-      pass.setPipeline(d.pipeline);
-      d.groups.forEach((g, i) => pass.setBindGroup(i, g));
-      d.vertexBuffers.forEach((b, i) => pass.setVertexBuffer(i, b));
-      pass.setIndexBuffer(d.index, 'uint32');
-      pass.drawIndexed(d.plan.indexCount);
+      const last = runs[runs.length - 1];
+      if (last && last.format === d.format) last.draws.push(d);
+      else runs.push({ format: d.format, draws: [d] });
     }
-    pass.end();
+    if (runs.length === 0 || runs[runs.length - 1].format !== this.colorFormat) runs.push({ format: this.colorFormat, draws: [] });
+    const encoder = this.device.createCommandEncoder();
+    runs.forEach((run, i) => {
+      const [first, last] = [i === 0, i === runs.length - 1];
+      const view = (texture) => texture.createView({ format: run.format });
+      const pass = encoder.beginRenderPass({
+        colorAttachments: [{
+          view: view(this.multisampled ?? target),
+          resolveTarget: this.multisampled && last ? view(target) : undefined,
+          clearValue: { r: c[0], g: c[1], b: c[2], a: c[3] },
+          loadOp: first ? 'clear' : 'load',
+          storeOp: this.multisampled && last ? 'discard' : 'store',
+        }],
+        depthStencilAttachment: { view: this.depth, depthClearValue: 1, depthLoadOp: first ? 'clear' : 'load', depthStoreOp: last ? 'discard' : 'store' },
+      });
+      for (const d of run.draws) {
+        pass.setPipeline(d.pipeline);
+        d.groups.forEach((g, i) => pass.setBindGroup(i, g));
+        d.vertexBuffers.forEach((b, i) => pass.setVertexBuffer(i, b));
+        pass.setIndexBuffer(d.index, 'uint32');
+        pass.drawIndexed(d.plan.indexCount);
+      }
+      pass.end();
+    });
     return encoder;
   }
 
@@ -334,8 +353,7 @@ class Player {
       }).catch((e) => this.errors.push(e.message));
       return this.shown;
     }
-    const target = this.context.getCurrentTexture().createView({ format: this.colorFormat });
-    this.device.queue.submit([this.encode(target).finish()]);
+    this.device.queue.submit([this.encode(this.context.getCurrentTexture()).finish()]);
     return Promise.resolve();
   }
 
@@ -392,8 +410,9 @@ class Player {
       size: [width, height],
       format: this.colorFormat,
       usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC,
+      viewFormats: FRAME_FORMATS,
     });
-    const encoder = this.encode(texture.createView());
+    const encoder = this.encode(texture);
     const row = Math.ceil((width * 4) / 256) * 256;
     const buffer = this.device.createBuffer({ size: row * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
     encoder.copyTextureToBuffer({ texture }, { buffer, bytesPerRow: row }, [width, height]);

@@ -378,7 +378,9 @@ impl Plan<'_> {
                 .map(|s| format!("shaders/{stem}.{}.wgsl", s.stage.short()))
                 .unwrap_or_default()
         };
-        let p = spell::pipeline(&variant, &compiled.bundle, self.samples, self.srgb, module)
+        // The effect's GL_FRAMEBUFFER_SRGB, else the frame's encoding.
+        let srgb = compiled.bundle.render.framebuffer_srgb.encodes(self.srgb);
+        let p = spell::pipeline(&variant, &compiled.bundle, self.samples, srgb, module)
             .map_err(|message| Error::Invalid { message })?;
         self.pipelines.push(p);
         let made = (index, std::sync::Arc::new(compiled));
@@ -470,7 +472,8 @@ impl Plan<'_> {
             return Ok(m.clone());
         }
         let mesh = o.build_mesh(&self.folder.dir)?;
-        let (streams, indices) = crate::mesh::vertex_streams(&mesh)?;
+        let (streams, mut indices) = crate::mesh::vertex_streams(&mesh)?;
+        crate::mesh::last_vertex_provokes(&mut indices);
         let streams = streams
             .into_iter()
             .map(|(s, data)| (s, self.chunk(bytemuck::cast_slice(&data))))

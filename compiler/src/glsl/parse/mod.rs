@@ -64,6 +64,47 @@ pub struct Parsed {
 }
 
 impl Parsed {
+    /// Whether the stage is Vulkan GLSL (GL_KHR_vulkan_glsl) rather than OpenGL's: GLSL 4.50 or
+    /// later that uses what only Vulkan has (descriptor sets, push constants, specialization
+    /// constants, `gl_VertexIndex`/`gl_InstanceIndex`, separate textures and samplers, subpass
+    /// inputs). Its window origin is the top-left corner, as WebGPU's is; OpenGL's GLSL of any
+    /// version counts `gl_FragCoord.y` and `dFdy` from the bottom.
+    pub fn vulkan_flavoured(&self) -> bool {
+        if self.version.es || self.version.number < 450 {
+            return false;
+        }
+        // Words only Vulkan GLSL has, and the separate texture and sampler types as declared
+        // (`uniform texture2D t;`: `texture2D` alone is also a compatibility-profile function).
+        const VULKAN_ONLY: &[&str] = &[
+            "push_constant",
+            "constant_id",
+            "gl_VertexIndex",
+            "gl_InstanceIndex",
+            "subpassInput",
+            "subpassInputMS",
+        ];
+        const SEPARATE: &[&str] = &[
+            "texture2D",
+            "texture2DArray",
+            "textureCube",
+            "texture3D",
+            "sampler",
+            "samplerShadow",
+        ];
+        self.inputs.iter().any(|(_, text)| {
+            let words: Vec<&str> = text
+                .split(|c: char| !(c.is_alphanumeric() || c == '_' || c == '='))
+                .filter(|w| !w.is_empty())
+                .collect();
+            words.iter().enumerate().any(|(i, w)| {
+                VULKAN_ONLY.contains(w)
+                    || w.starts_with("set=")
+                    || (*w == "set" && words.get(i + 1).is_some_and(|n| n.starts_with('=')))
+                    || (*w == "uniform" && words.get(i + 1).is_some_and(|n| SEPARATE.contains(n)))
+            })
+        })
+    }
+
     /// The diagnostics span of a glsl-lang node span.
     pub fn span(&self, span: Option<lang_util::position::NodeSpan>) -> Option<Span> {
         let s = span?;
@@ -136,10 +177,57 @@ pub fn parse(
     sources: &mut Sources,
     root: Option<&Root>,
 ) -> Result<Parsed, Diagnostic> {
-    match direct::parse(&input, defines, sources, root) {
-        Some(parsed) => Ok(parsed),
-        None => preprocess_and_parse(input, defines, sources, root),
+    let mut parsed = match direct::parse(&input, defines, sources, root) {
+        Some(parsed) => parsed,
+        None => preprocess_and_parse(input, defines, sources, root)?,
+    };
+    fold_layout_constants(&mut parsed);
+    Ok(parsed)
+}
+
+/// Layout qualifiers take integer constant expressions (`layout(location = BASE + 1)`, a
+/// `const int` or arithmetic) from GLSL 4.40 and ESSL 3.10, and a name given twice takes its
+/// last value (4.20): each becomes its one literal, which is what the rest of effectc and naga
+/// read.
+fn fold_layout_constants(parsed: &mut Parsed) {
+    struct Fold<'a>(&'a HashMap<String, i64>);
+    impl glsl_lang::visitor::VisitorMut for Fold<'_> {
+        fn visit_layout_qualifier(
+            &mut self,
+            l: &mut ast::LayoutQualifier,
+        ) -> glsl_lang::visitor::Visit {
+            for id in &mut l.ids {
+                if let ast::LayoutQualifierSpecData::Identifier(_, Some(value)) = &mut **id
+                    && !matches!(
+                        ***value,
+                        ast::ExprData::IntConst(_) | ast::ExprData::UIntConst(_)
+                    )
+                    && let Some(v) = const_int(value, self.0, 0)
+                    && let Ok(v) = i32::try_from(v)
+                {
+                    let span = value.span;
+                    **value = ast::Expr::new(ast::ExprData::IntConst(v), span);
+                }
+            }
+            // Each name's last occurrence only.
+            let name = |id: &ast::LayoutQualifierSpec| match &**id {
+                ast::LayoutQualifierSpecData::Identifier(n, Some(_)) => Some(n.0.to_string()),
+                _ => None,
+            };
+            let names: Vec<Option<String>> = l.ids.iter().map(name).collect();
+            let mut at = 0;
+            l.ids.retain(|_| {
+                let keep = names[at]
+                    .as_ref()
+                    .is_none_or(|n| !names[at + 1..].contains(&Some(n.clone())));
+                at += 1;
+                keep
+            });
+            glsl_lang::visitor::Visit::Parent
+        }
     }
+    let constants = parsed.int_constants.clone();
+    glsl_lang::visitor::HostMut::visit_mut(&mut parsed.unit, &mut Fold(&constants));
 }
 
 /// The full path: glsl-lang's preprocessor, then its parser.
@@ -168,6 +256,7 @@ fn preprocess_and_parse(
     let mut pass1_error: Option<Early> = None;
     let keywords: Vec<&'static str>;
     let vulkan: bool;
+    let es: bool;
     {
         let file = match &input {
             Input::File(p) => processor.parse(p).map_err(|e| read_error(&display, &e))?,
@@ -199,13 +288,14 @@ fn preprocess_and_parse(
         // GLSL 4.40+ is what Vulkan GLSL is written in (and all naga reads): its separate
         // `texture2D`/`sampler` types are types there, not the 1.x function names.
         vulkan = version.is_some_and(|(n, es)| !es && n >= 440);
+        es = version.is_some_and(|(_, es)| es);
         let simple = main_text
             .as_deref()
             .is_some_and(|t| !has_directive(t, &["define", "include", "if", "ifdef", "ifndef"]))
             && defines.is_empty();
         let found = match (&main_text, simple) {
             (Some(text), true) => nesting_in_text(text),
-            _ => prepass(file.process(state(defines, &keywords))),
+            _ => prepass(file.process(state(defines, &keywords, es))),
         };
         if let Some(mut e) = found {
             if let Some(v) = fs.refused.borrow().as_ref() {
@@ -231,7 +321,7 @@ fn preprocess_and_parse(
         None
     } else {
         Some(
-            file.with_state(state(defines, &keywords))
+            file.with_state(state(defines, &keywords, es))
                 .builder::<ast::TranslationUnit>()
                 .opts(&opts)
                 .parse(),
@@ -475,11 +565,22 @@ fn restore_keyword_names(unit: &mut ast::TranslationUnit, keywords: &[&str]) {
     }
 }
 
-fn state(defines: &[String], keywords: &[&str]) -> ProcessorState {
+/// The preprocessor's state: the feature defines, later keywords renamed, and for ESSL the
+/// macros its specification predefines (`GL_ES`, and `GL_FRAGMENT_PRECISION_HIGH`, since every
+/// WebGPU device has highp floats in both stages).
+fn state(defines: &[String], keywords: &[&str], es: bool) -> ProcessorState {
     let mut builder = ProcessorState::builder().extension(
         ExtensionName::new("GL_GOOGLE_include_directive".into()),
         ExtensionBehavior::Enable,
     );
+    let predefined: &[&str] = if es {
+        &["GL_ES", "GL_FRAGMENT_PRECISION_HIGH"]
+    } else {
+        &[]
+    };
+    for p in predefined {
+        builder = builder.definition(Define::object((*p).into(), DefineObject::one(), true));
+    }
     for d in defines {
         builder = builder.definition(Define::object(
             d.as_str().into(),

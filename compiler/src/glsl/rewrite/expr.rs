@@ -243,6 +243,33 @@ impl<'a> Rewriter<'a> {
         }
     }
 
+    /// Whether evaluating `e` may change anything: an assignment, an increment or a call of a
+    /// user function (which may write globals or `out` parameters).
+    fn has_side_effects(&self, e: &ast::Expr) -> bool {
+        match &**e {
+            ast::ExprData::Assignment(..)
+            | ast::ExprData::PostInc(_)
+            | ast::ExprData::PostDec(_) => true,
+            ast::ExprData::Unary(op, a) => {
+                matches!(op.content, ast::UnaryOpData::Inc | ast::UnaryOpData::Dec)
+                    || self.has_side_effects(a)
+            }
+            ast::ExprData::FunCall(fid, args) => {
+                fid.as_ident()
+                    .is_some_and(|i| self.user_functions.contains(i.0.as_str()))
+                    || args.iter().any(|a| self.has_side_effects(a))
+            }
+            ast::ExprData::Binary(_, a, b)
+            | ast::ExprData::Comma(a, b)
+            | ast::ExprData::Bracket(a, b) => self.has_side_effects(a) || self.has_side_effects(b),
+            ast::ExprData::Ternary(a, b, c) => {
+                self.has_side_effects(a) || self.has_side_effects(b) || self.has_side_effects(c)
+            }
+            ast::ExprData::Dot(a, _) => self.has_side_effects(a),
+            _ => false,
+        }
+    }
+
     /// The (texture, sampler, type) of an expression that names a combined sampler.
     fn sampler_of(&self, e: &ast::Expr) -> Option<(String, String, SamplerType)> {
         match &**e {
@@ -393,9 +420,11 @@ impl<'a> Rewriter<'a> {
                 }
                 // GL's window y runs up and WebGPU's framebuffer y down, so the rate of change
                 // along y turns over: GLSL's dFdy is WGSL's -dpdy (the picture is the same).
+                // Vulkan GLSL's y runs down already.
                 if let Some(name) = &name
                     && !self.user_functions.contains(name)
                     && matches!(name.as_str(), "dFdy" | "dFdyFine" | "dFdyCoarse")
+                    && !self.parsed.vulkan_flavoured()
                 {
                     let mut args = std::mem::take(args);
                     for a in &mut args {
@@ -406,6 +435,36 @@ impl<'a> Rewriter<'a> {
                         ast::ExprData::Unary(ast::UnaryOpData::Minus.into(), Box::new(derivative)),
                         span,
                     );
+                    return;
+                }
+                // naga reads texelFetchOffset as texelFetch, dropping the offset: add it to the
+                // coordinates, as the specification defines it (a layer coordinate gets none).
+                if name.as_deref() == Some("texelFetchOffset")
+                    && !self.user_functions.contains("texelFetchOffset")
+                    && let [_, _, _, _] = args.as_slice()
+                    && let Some((_, _, ty)) = args.first().and_then(|a| self.sampler_of(a))
+                {
+                    let zero = || ast::Expr::new(ast::ExprData::IntConst(0), span);
+                    let mut args = std::mem::take(args);
+                    let offset = args.pop().unwrap_or_else(zero);
+                    let lod = args.pop().unwrap_or_else(zero);
+                    let coords = args.pop().unwrap_or_else(zero);
+                    let offset = if matches!(ty, SamplerType::Sampler2DArray) {
+                        call("ivec3", vec![offset, zero()], span, false)
+                    } else {
+                        offset
+                    };
+                    let moved = ast::Expr::new(
+                        ast::ExprData::Binary(
+                            ast::BinaryOpData::Add.into(),
+                            Box::new(coords),
+                            Box::new(offset),
+                        ),
+                        span,
+                    );
+                    args.extend([moved, lod]);
+                    *e = call("texelFetch", args, span, false);
+                    self.expr(e);
                     return;
                 }
                 if let Some(name) = &name {
@@ -502,6 +561,25 @@ impl<'a> Rewriter<'a> {
             ast::ExprData::Unary(_, a) | ast::ExprData::PostInc(a) | ast::ExprData::PostDec(a) => {
                 self.expr(a);
                 None
+            }
+            // `a && b` and `a || b` evaluate `b` only when `a` does not decide; naga evaluates
+            // both sides (a call on the right runs first), so a right side with side effects
+            // becomes the conditional that GLSL means: `a ? b : false`, `a ? true : b`.
+            ast::ExprData::Binary(op, a, b)
+                if matches!(op.content, ast::BinaryOpData::And | ast::BinaryOpData::Or)
+                    && self.has_side_effects(b) =>
+            {
+                let and = matches!(op.content, ast::BinaryOpData::And);
+                let decided = || Box::new(ast::Expr::new(ast::ExprData::BoolConst(!and), span));
+                let (a, b) = (
+                    std::mem::replace(a, decided()),
+                    std::mem::replace(b, decided()),
+                );
+                let (then, otherwise) = if and { (b, decided()) } else { (decided(), b) };
+                let mut conditional =
+                    ast::Expr::new(ast::ExprData::Ternary(a, then, otherwise), span);
+                self.expr(&mut conditional);
+                Some(conditional)
             }
             ast::ExprData::Binary(_, a, b)
             | ast::ExprData::Assignment(a, _, b)

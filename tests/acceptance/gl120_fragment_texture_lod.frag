@@ -1,0 +1,21 @@
+// exercises: GLSL 1.20 GL_ARB_shader_texture_lod in a fragment shader: texture2DLod and textureCubeLod with explicit levels (safe inside a branch on a varying) and a bias-free second level-0 lookup
+#version 120
+#extension GL_ARB_shader_texture_lod : require
+
+uniform sampler2D tex;
+uniform samplerCube env;
+uniform float roughness;
+
+varying vec2 uv;
+varying vec3 dir;
+
+void main()
+{
+    vec3 c;
+    if (uv.x > 0.5)                                        // divergent, but no implicit LOD
+        c = texture2DLod(tex, uv, roughness * 2.0).rgb;
+    else
+        c = textureCubeLod(env, dir * 2.0 - 1.0 + vec3(0.0, 0.0, 0.5), roughness * 2.0).rgb;
+    vec3 g = texture2DLod(tex, uv * 2.0, 0.0).rgb;
+    gl_FragColor = vec4(mix(c, g, 0.3), 1.0);
+}

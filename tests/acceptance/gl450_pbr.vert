@@ -1,0 +1,22 @@
+// exercises: #version 450 core LearnOpenGL PBR vertex stage: layout(location = 0/1/2) in, layout(location) outs, model/view/projection and a normalMatrix uniform, world-space position
+#version 450 core
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec2 aTexCoords;
+layout(location = 2) in vec3 aNormal;
+
+layout(location = 0) out vec2 TexCoords;
+layout(location = 1) out vec3 WorldPos;
+layout(location = 2) out vec3 Normal;
+
+uniform mat4 projection;
+uniform mat4 view;
+uniform mat4 model;
+uniform mat3 normalMatrix;
+
+void main()
+{
+    TexCoords = aTexCoords;
+    WorldPos = vec3(model * vec4(aPos, 1.0));
+    Normal = normalMatrix * aNormal;
+    gl_Position = projection * view * vec4(WorldPos, 1.0);
+}
