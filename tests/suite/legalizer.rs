@@ -487,3 +487,33 @@ fn a_narrow_fragment_output_is_written_as_a_vec4() {
         ],
     );
 }
+
+#[test]
+fn a_compound_assignment_evaluates_its_index_once() {
+    let f = legalize(
+        "a.frag",
+        "#version 130\nuniform int k;\nout vec4 c;\nvoid main() { float a[4] = float[](1.0, 2.0, 3.0, 4.0); int j = k; a[j++] *= 2.0; a[j++]++; c = vec4(a[0], a[1], a[2], float(j)); }\n",
+        &[],
+    );
+    has(
+        &f,
+        &[
+            "int effectc_index0 = int(j++);",
+            "a[effectc_index0] *= 2.",
+            "(a[effectc_index0])++",
+        ],
+    );
+}
+
+#[test]
+fn a_uniform_block_binding_of_opengls_glsl_is_a_binding_point_the_effect_replaces() {
+    // GLSL 4.20's `layout(binding = 3)` on a block names a UBO binding point: its members join
+    // the shared block, beside the loose uniforms, at the binding model's slot.
+    let f = legalize(
+        "a.frag",
+        "#version 420 core\nlayout(std140, binding = 3) uniform Material { vec4 tint; };\nuniform float gain;\nout vec4 c;\nvoid main() { c = tint * gain; }\n",
+        &[],
+    );
+    assert!(!f.contains("binding = 3"), "{f}");
+    has(&f, &["vec4 tint;", "float gain;"]);
+}

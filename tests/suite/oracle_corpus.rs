@@ -547,7 +547,8 @@ fn bound(shader: &str) -> f64 {
         "es100_smooth_layout_identifiers.frag" => 0.02,
         // Film grain from `fract(sin(x) * 43758.5453)`: a last-bit difference in x gives another
         // grain value, so every pixel may differ by up to the grain's amplitude (0.05, 13
-        // levels), which it reaches; measured 24.9 % of channels, largest 13.
+        // levels), which it reaches; measured 26.7 % of channels, largest 12 (24.9 % before
+        // triangles were drawn from GL's provoking vertex: the interpolation's last bits moved).
         "gl330_uniform_initialisers.frag" => 0.3,
         // SSAO: it counts 16 threshold comparisons of depths sampled at computed positions, so a
         // last-bit difference flips a step of 16 levels; and its TBN normalises `randomVec -
@@ -562,7 +563,7 @@ fn bound(shader: &str) -> f64 {
 /// Shaders not driven, by reason, as measured: a change in these counts fails the test.
 const NOT_DRIVEN: &[(NotDriven, usize)] = &[
     (NotDriven::VulkanGlsl, 13),
-    (NotDriven::CompatibilityVaryings, 5),
+    (NotDriven::CompatibilityVaryings, 3),
     (NotDriven::BlockOrIntegerVarying, 3),
     (NotDriven::IntegerAttribute, 4),
     (NotDriven::InterfaceBlock, 7),
@@ -593,12 +594,6 @@ const FINDINGS: &[(&str, &str)] = &[
     ),
     // effectc draws another picture than OpenGL.
     (
-        "es300_side_effect_order.frag",
-        "a compound assignment evaluates its left side twice: `a[f()] += x` calls `f` twice and `a[j++] += x` steps `j` twice, reading one element and writing another (naga's GLSL frontend evaluates the index for the load and again for the store)",
-    ),
-    ("gl130_conf_compound_index_once.frag", "as above"),
-    ("gl410_compound_index_side_effect.frag", "as above"),
-    (
         "gl130_clip_distance.vert+gl130_clip_distance.frag",
         "`gl_ClipDistance` (and `gl_CullDistance`) are written as plain varyings, so nothing is clipped (WebGPU's clip-distances feature: issue 27)",
     ),
@@ -612,33 +607,8 @@ const FINDINGS: &[(&str, &str)] = &[
     ),
     // effectc cannot draw what OpenGL draws.
     (
-        "gl120_skinned_tbn_attributes.vert",
-        "9 vertex inputs: the runtime gives each attribute a vertex buffer, and WebGPU's default limit is 8 buffers (OpenGL guarantees 16 attributes); the streams would have to share buffers",
-    ),
-    (
-        "gl110_multitexcoord_sets.vert+gl110_multitexcoord_sets.frag",
-        "as above (gl_Vertex and 8 gl_MultiTexCoordN)",
-    ),
-    (
-        "es310_binding_uniforms.vert",
-        "a uniform block with `layout(binding = N)` next to loose uniforms keeps binding N of group 0, which the runtime's binding model does not bind: wgpu refuses the pipeline",
-    ),
-    ("gl420_block_binding_with_loose.frag", "as above"),
-    (
-        "es310_binding_uniforms.vert+es310_binding_uniforms.frag",
-        "as above, and the bundle reflects the block's members as loose uniforms, which OpenGL does not have (`gloss`)",
-    ),
-    (
-        "gl420_block_instance_array.frag",
-        "an array of uniform block instances (`uniform Light { … } lights[2];`) compiles but is not reflected, so wgpu refuses the pipeline (E0210 should refuse it)",
-    ),
-    (
         "gl330_instance_matrix_attribute.vert",
         "a `mat4` attribute is reflected as four columns `aInstanceMatrix[0]`…`[3]`, which an effect file cannot name (E0130)",
-    ),
-    (
-        "es310_binding_blocks.vert+es310_binding_blocks.frag",
-        "two different uniform blocks in the two stages are put into one buffer and refused as overlapping (E0141)",
     ),
     (
         "es310_binding_locations.vert+es310_binding_locations.frag",

@@ -696,8 +696,10 @@ fn analyze_block(
         }
         // `uniform Matrices { mat4 projection; mat4 view; };` (LearnOpenGL): without an instance
         // name its members are globals, so they join the shared block like loose uniforms.
-        // A block with its own `layout(binding = N)` (Vulkan GLSL) keeps it, as written.
-        SQ::Uniform if layout_int(&q, "binding").is_some() => Ok(()),
+        // A block with its own `layout(binding = N)` in Vulkan GLSL keeps it, as written; in
+        // OpenGL's GLSL (4.20, ESSL 3.10) the binding is a UBO binding point, which the effect's
+        // binding model replaces, as it does a sampler's.
+        SQ::Uniform if layout_int(&q, "binding").is_some() && parsed.vulkan_flavoured() => Ok(()),
         // With an instance name (`uniform Material { … } material;`), each member joins it as
         // `Material.member`, GL's name for it, so the stages match by block name as GL does.
         SQ::Uniform

@@ -18,7 +18,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 
-pub use streams::{ATTRIBUTE_STRIDE, input_semantic, last_vertex_provokes, vertex_streams};
+pub use streams::{
+    ATTRIBUTE_STRIDE, MAX_VERTEX_BUFFERS, input_semantic, interleaved, last_vertex_provokes,
+    vertex_streams,
+};
 pub use texgen::{TexGen, texgen_uv};
 
 /// Largest vertex (and index) count of one mesh.

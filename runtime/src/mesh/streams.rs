@@ -13,6 +13,40 @@ use crate::error::Result;
 /// reads as many components as the shader declares.
 pub const ATTRIBUTE_STRIDE: u64 = 16;
 
+/// WebGPU's default limit of vertex buffers, which the runtime and the page keep to (a frame
+/// that renders here renders in a browser). OpenGL guarantees 16 attributes: an effect with
+/// more inputs than this reads them all from one interleaved buffer ([`interleaved`]).
+pub const MAX_VERTEX_BUFFERS: usize = 8;
+
+/// The streams `order` names, interleaved: per vertex, each stream's four floats in turn (a
+/// stride of `ATTRIBUTE_STRIDE` × their number). `None` names the first stream the mesh lacks.
+///
+/// # Errors
+/// A stream of `order` that `streams` lacks.
+pub fn interleaved(
+    streams: &[Stream],
+    order: &[AttributeSemantic],
+) -> std::result::Result<Vec<Vec4>, AttributeSemantic> {
+    let picked: Vec<&Vec<Vec4>> = order
+        .iter()
+        .map(|s| {
+            streams
+                .iter()
+                .find(|(m, _)| m == s)
+                .map(|(_, d)| d)
+                .ok_or(*s)
+        })
+        .collect::<std::result::Result<_, _>>()?;
+    let n = picked.first().map_or(0, |d| d.len());
+    let mut out = Vec::with_capacity(n * picked.len());
+    for v in 0..n {
+        for d in &picked {
+            out.push(d.get(v).copied().unwrap_or(Vec4::ZERO));
+        }
+    }
+    Ok(out)
+}
+
 /// The vertex semantic a bundle input is fed from: its declared semantic, else its name if it
 /// is one of the standard names.
 pub fn input_semantic(

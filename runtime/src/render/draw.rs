@@ -15,13 +15,15 @@ use super::samplers::Samplers;
 use crate::Gpu;
 use crate::effect::Effect;
 use crate::error::{Error, Result};
-use crate::mesh::{Mesh, last_vertex_provokes, vertex_streams};
+use crate::mesh::{MAX_VERTEX_BUFFERS, Mesh, interleaved, last_vertex_provokes, vertex_streams};
 use crate::uniforms::Uniforms;
 use crate::units::Units;
 
-/// A mesh on the GPU: one buffer of four floats per vertex per attribute.
+/// A mesh on the GPU: one buffer of four floats per vertex per attribute, and for a pipeline
+/// with more inputs than WebGPU has vertex buffers, its inputs interleaved in one buffer.
 pub struct GpuMesh {
     pub(super) streams: HashMap<AttributeSemantic, wgpu::Buffer>,
+    pub(super) packed: Option<wgpu::Buffer>,
     pub(super) index: wgpu::Buffer,
     pub(super) index_count: u32,
 }
@@ -33,8 +35,32 @@ impl GpuMesh {
     /// The mesh is inconsistent ([`Mesh::validate`]: an index past its vertices, attributes of
     /// other lengths), or wgpu rejected a buffer (out of memory).
     pub fn upload(gpu: &Gpu, mesh: &Mesh, label: &str) -> Result<GpuMesh> {
+        GpuMesh::upload_for(gpu, mesh, None, label)
+    }
+
+    /// As [`GpuMesh::upload`], with the streams `packed` names also interleaved in one buffer
+    /// (a pipeline with more inputs than WebGPU has vertex buffers reads them from it).
+    ///
+    /// # Errors
+    /// As [`GpuMesh::upload`]; also a stream of `packed` that the mesh lacks.
+    pub fn upload_for(
+        gpu: &Gpu,
+        mesh: &Mesh,
+        packed: Option<&[AttributeSemantic]>,
+        label: &str,
+    ) -> Result<GpuMesh> {
         use wgpu::util::DeviceExt as _;
         let (streams, mut indices) = vertex_streams(mesh)?;
+        let packed = match packed {
+            Some(order) => Some(interleaved(&streams, order).map_err(|missing| {
+                Error::Invalid {
+                    message: format!(
+                        "the mesh of `{label}` has no {missing:?} stream (generate texture coordinates with `texgen`)"
+                    ),
+                }
+            })?),
+            None => None,
+        };
         last_vertex_provokes(&mut indices);
         gpu.scoped(label, "the mesh buffers", || {
             let streams = streams
@@ -57,8 +83,17 @@ impl GpuMesh {
                     contents: bytemuck::cast_slice(&indices),
                     usage: wgpu::BufferUsages::INDEX,
                 });
+            let packed = packed.map(|data| {
+                gpu.device
+                    .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some(label),
+                        contents: bytemuck::cast_slice(&data),
+                        usage: wgpu::BufferUsages::VERTEX,
+                    })
+            });
             GpuMesh {
                 streams,
+                packed,
                 index,
                 index_count: indices.len() as u32,
             }
@@ -108,6 +143,14 @@ impl Draw {
                     ),
                 });
             }
+        }
+        if pipeline.packed && mesh.packed.is_none() {
+            return Err(Error::Invalid {
+                message: format!(
+                    "effect `{name}` has {} vertex inputs, more than WebGPU's {MAX_VERTEX_BUFFERS} vertex buffers: upload its mesh with GpuMesh::upload_for(…, Some(&pipeline.inputs), …), which interleaves them",
+                    pipeline.inputs.len()
+                ),
+            });
         }
         let bound = units.resolve(name, &b.textures)?;
         let sampler_list: Vec<Arc<wgpu::Sampler>> = b

@@ -193,9 +193,15 @@ fn record(pass: &mut wgpu::RenderPass<'_>, draws: &[Draw]) {
         }
         // The vertex buffers follow the pipeline's inputs and the mesh's streams.
         if !(same_pipeline && same_mesh) {
-            for (slot, semantic) in d.pipeline.inputs.iter().enumerate() {
-                if let Some(buf) = d.mesh.streams.get(semantic) {
-                    pass.set_vertex_buffer(slot as u32, buf.slice(..));
+            if d.pipeline.packed {
+                if let Some(buf) = &d.mesh.packed {
+                    pass.set_vertex_buffer(0, buf.slice(..));
+                }
+            } else {
+                for (slot, semantic) in d.pipeline.inputs.iter().enumerate() {
+                    if let Some(buf) = d.mesh.streams.get(semantic) {
+                        pass.set_vertex_buffer(slot as u32, buf.slice(..));
+                    }
                 }
             }
         }

@@ -16,7 +16,7 @@ use super::target::{ColorFormat, DEPTH_FORMAT, Target};
 use crate::Gpu;
 use crate::effect::Effect;
 use crate::error::{Error, Result};
-use crate::mesh::{ATTRIBUTE_STRIDE, input_semantic};
+use crate::mesh::{ATTRIBUTE_STRIDE, MAX_VERTEX_BUFFERS, input_semantic};
 
 /// A render pipeline for one effect and one target format.
 pub struct Pipeline {
@@ -26,8 +26,12 @@ pub struct Pipeline {
     /// uniform block, group 1 a texture and a sampler per unit; an effect that keeps a WGSL or
     /// SPIR-V stage's own bindings has whatever groups its bundle lists).
     pub(super) layouts: Vec<wgpu::BindGroupLayout>,
-    /// Semantic of each vertex buffer slot, in slot order.
-    pub(super) inputs: Vec<AttributeSemantic>,
+    /// Semantic of each vertex buffer slot, in slot order (of each interleaved stream, when
+    /// `packed`).
+    pub inputs: Vec<AttributeSemantic>,
+    /// Whether its inputs are more than WebGPU's vertex buffers, read from one interleaved
+    /// buffer ([`GpuMesh::upload_for`](super::GpuMesh::upload_for)).
+    pub packed: bool,
     /// Whether its draws sRGB-encode their output (the target's setting, or the effect's
     /// `framebuffer_srgb` where the target lets effects switch it).
     pub(super) encodes: bool,
@@ -156,16 +160,33 @@ impl Pipeline {
                 shader_location: input.location,
             }]);
         }
-        let buffers: Vec<Option<wgpu::VertexBufferLayout>> = attributes
-            .iter()
-            .map(|a| {
-                Some(wgpu::VertexBufferLayout {
-                    array_stride: ATTRIBUTE_STRIDE,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: a,
-                })
+        // More inputs than WebGPU has vertex buffers: all of them from one interleaved buffer.
+        let packed = attributes.len() > MAX_VERTEX_BUFFERS;
+        let interleaved: Vec<wgpu::VertexAttribute> = (0u64..)
+            .zip(&attributes)
+            .map(|(i, [a])| wgpu::VertexAttribute {
+                offset: i * ATTRIBUTE_STRIDE,
+                ..*a
             })
             .collect();
+        let buffers: Vec<Option<wgpu::VertexBufferLayout>> = if packed {
+            vec![Some(wgpu::VertexBufferLayout {
+                array_stride: ATTRIBUTE_STRIDE * interleaved.len() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &interleaved,
+            })]
+        } else {
+            attributes
+                .iter()
+                .map(|a| {
+                    Some(wgpu::VertexBufferLayout {
+                        array_stride: ATTRIBUTE_STRIDE,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: a,
+                    })
+                })
+                .collect()
+        };
 
         let blend = match b.render.blend {
             BlendMode::Opaque => None,
@@ -291,6 +312,7 @@ impl Pipeline {
                 pipeline,
                 layouts,
                 inputs,
+                packed,
                 encodes,
             })
         })?

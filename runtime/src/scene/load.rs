@@ -326,7 +326,11 @@ impl Loader<'_> {
             uniforms.set(uniform, value)?;
         }
         let model = o.model_at(0.0);
-        let (mesh, _) = self.mesh(o)?;
+        let mesh = if pipeline.packed {
+            self.packed_mesh(o, &pipeline.inputs)?
+        } else {
+            self.mesh(o)?.0
+        };
         let mut draw = Draw::new(
             self.gpu,
             &self.samplers,
@@ -463,6 +467,23 @@ impl Loader<'_> {
         let m = Arc::new(GpuMesh::upload(self.gpu, &mesh, &o.name)?);
         self.meshes.insert(key, (m.clone(), radius));
         Ok((m, radius))
+    }
+
+    /// The object's mesh with the streams `inputs` names interleaved (a pipeline with more
+    /// inputs than WebGPU has vertex buffers), made once per mesh and input order.
+    fn packed_mesh(
+        &mut self,
+        o: &Object,
+        inputs: &[effectc_compiler::effect::AttributeSemantic],
+    ) -> Result<Arc<GpuMesh>> {
+        let key = format!("{}|{inputs:?}", o.mesh_key());
+        if let Some((m, _)) = self.meshes.get(&key) {
+            return Ok(m.clone());
+        }
+        let mesh = o.build_mesh(&self.folder.dir)?;
+        let m = Arc::new(GpuMesh::upload_for(self.gpu, &mesh, Some(inputs), &o.name)?);
+        self.meshes.insert(key, (m.clone(), 0.0));
+        Ok(m)
     }
 
     fn mip_generator(&mut self) -> Result<Arc<MipGenerator>> {

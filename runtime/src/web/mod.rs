@@ -306,7 +306,18 @@ impl Plan<'_> {
 
         let mesh = self.mesh(o)?;
         let mut vertex_buffers = Vec::new();
-        for input in &b.vertex_inputs {
+        let semantics: Vec<_> = b
+            .vertex_inputs
+            .iter()
+            .filter_map(|i| crate::mesh::input_semantic(&i.name, i.semantic))
+            .collect();
+        // More inputs than WebGPU has vertex buffers: one interleaved buffer (as the runtime).
+        let packed = b.vertex_inputs.len() > crate::mesh::MAX_VERTEX_BUFFERS
+            && semantics.len() == b.vertex_inputs.len();
+        if packed {
+            vertex_buffers.push(self.interleaved(o, &semantics)?);
+        }
+        for input in b.vertex_inputs.iter().filter(|_| !packed) {
             let semantic = crate::mesh::input_semantic(&input.name, input.semantic);
             let stream = semantic.and_then(|s| mesh.streams.iter().find(|(m, _)| *m == s));
             let Some((_, chunk)) = stream else {
@@ -463,6 +474,23 @@ impl Plan<'_> {
             "mipLevelCount": texels.mip_levels().max(1),
             "levels": levels,
         })
+    }
+
+    /// An object's streams `order` names, interleaved in one chunk of `data.bin`.
+    fn interleaved(
+        &mut self,
+        o: &Object,
+        order: &[effectc_compiler::effect::AttributeSemantic],
+    ) -> Result<Value> {
+        let mesh = o.build_mesh(&self.folder.dir)?;
+        let (streams, _) = crate::mesh::vertex_streams(&mesh)?;
+        let data = crate::mesh::interleaved(&streams, order).map_err(|missing| Error::Invalid {
+            message: format!(
+                "the mesh of `{}` has no {missing:?} stream (generate texture coordinates with `texgen`)",
+                o.name
+            ),
+        })?;
+        Ok(self.chunk(bytemuck::cast_slice(&data)))
     }
 
     /// An object's mesh streams in `data.bin`, made once per (mesh, texgen, seam fix, reduce).

@@ -14,6 +14,7 @@ use serde_json::{Value, json};
 
 /// The runtime's stride for every vertex buffer: one stream of four floats per attribute.
 pub const ATTRIBUTE_STRIDE: u64 = crate::mesh::ATTRIBUTE_STRIDE;
+use crate::mesh::MAX_VERTEX_BUFFERS;
 
 /// The render pipeline the runtime builds for `bundle` ([`Pipeline::new`](crate::render::Pipeline)),
 /// drawing into an RGBA8 target (`rgba8unorm-srgb` where `srgb`) with `samples` samples per
@@ -94,22 +95,37 @@ pub fn pipeline(
             json!({ "entries": group })
         })
         .collect();
-    let buffers: Vec<Value> = bundle
-        .vertex_inputs
-        .iter()
-        .map(|input| {
-            json!({
-                "arrayStride": ATTRIBUTE_STRIDE,
-                "stepMode": "vertex",
-                "attributes": [{
-                    // wgpu's `Float32x3` is WebGPU's `float32x3`.
-                    "format": input.format.name().to_lowercase(),
-                    "offset": 0,
-                    "shaderLocation": input.location,
-                }],
-            })
+    // wgpu's `Float32x3` is WebGPU's `float32x3`.
+    let attribute = |input: &effectc_compiler::bundle::VertexInput, offset: u64| {
+        json!({
+            "format": input.format.name().to_lowercase(),
+            "offset": offset,
+            "shaderLocation": input.location,
         })
-        .collect();
+    };
+    let inputs = &bundle.vertex_inputs;
+    // More inputs than WebGPU has vertex buffers: one interleaved buffer (as the runtime).
+    let buffers: Vec<Value> = if inputs.len() > MAX_VERTEX_BUFFERS {
+        vec![json!({
+            "arrayStride": ATTRIBUTE_STRIDE * inputs.len() as u64,
+            "stepMode": "vertex",
+            "attributes": (0u64..)
+                .zip(inputs)
+                .map(|(i, input)| attribute(input, i * ATTRIBUTE_STRIDE))
+                .collect::<Vec<_>>(),
+        })]
+    } else {
+        inputs
+            .iter()
+            .map(|input| {
+                json!({
+                    "arrayStride": ATTRIBUTE_STRIDE,
+                    "stepMode": "vertex",
+                    "attributes": [attribute(input, 0)],
+                })
+            })
+            .collect()
+    };
     let render = &bundle.render;
     // As in the runtime: GL disables depth writes together with the depth test.
     let (depth_compare, depth_write) = if render.depth_test {

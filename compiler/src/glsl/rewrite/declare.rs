@@ -538,8 +538,10 @@ pub(super) fn global_block(
             Ok(Some(out))
         }
         // Its members are in the shared block (see `analyze`).
-        // A block with its own binding (Vulkan GLSL) stays as written.
-        Some(SQ::Uniform) if analyze::layout_int(&q, "binding").is_some() => {
+        // A block with its own binding in Vulkan GLSL stays as written (see `analyze`).
+        Some(SQ::Uniform)
+            if analyze::layout_int(&q, "binding").is_some() && parsed.vulkan_flavoured() =>
+        {
             let mut text = String::new();
             let decl = ast::Declaration::new(ast::DeclarationData::Block(block.clone()), None);
             let _ = glsl_lang::transpiler::glsl::show_declaration(

@@ -106,6 +106,9 @@ impl<'a> Rewriter<'a> {
         s: &mut ast::Statement,
         main_finals: Option<&[ast::Statement]>,
     ) {
+        if let Some(hoisted) = self.hoisted_indices(s) {
+            *s = hoisted;
+        }
         match &mut **s {
             ast::StatementData::Declaration(d) => self.declaration(d),
             ast::StatementData::Expression(e) => {
@@ -240,6 +243,92 @@ impl<'a> Rewriter<'a> {
                     self.initializer(i);
                 }
             }
+        }
+    }
+
+    /// `a[f()] += x;`, `a[j++] *= 2.0;`, `a[j++]++;`: GLSL evaluates the left side once, naga
+    /// twice (for the load and for the store). Each index with side effects is evaluated once,
+    /// into an `int` local declared just before: `{ int effectc_index0 = int(j++); a[effectc_index0]
+    /// *= 2.0; }`, in the order GLSL evaluates them. `None` where the statement has none.
+    fn hoisted_indices(&mut self, s: &ast::Statement) -> Option<ast::Statement> {
+        let ast::StatementData::Expression(es) = &**s else {
+            return None;
+        };
+        let e = es.0.as_ref()?;
+        let lvalue = match &**e {
+            ast::ExprData::Assignment(l, op, _)
+                if !matches!(op.content, ast::AssignmentOpData::Equal) =>
+            {
+                l
+            }
+            ast::ExprData::PostInc(l) | ast::ExprData::PostDec(l) => l,
+            ast::ExprData::Unary(op, l)
+                if matches!(op.content, ast::UnaryOpData::Inc | ast::UnaryOpData::Dec) =>
+            {
+                l
+            }
+            _ => return None,
+        };
+        if !self.has_side_effects(lvalue) {
+            return None;
+        }
+        let mut e = e.clone();
+        let mut declarations = Vec::new();
+        {
+            let lvalue = match &mut *e {
+                ast::ExprData::Assignment(l, _, _)
+                | ast::ExprData::PostInc(l)
+                | ast::ExprData::PostDec(l)
+                | ast::ExprData::Unary(_, l) => l,
+                _ => return None,
+            };
+            self.hoist_from(lvalue, &mut declarations)?;
+        }
+        let span = s.span;
+        let mut list = declarations;
+        list.push(ast::Statement::new(
+            ast::StatementData::Expression(ast::ExprStatement::new(
+                ast::ExprStatementData(Some(e)),
+                span,
+            )),
+            span,
+        ));
+        Some(ast::Statement::new(
+            ast::StatementData::Compound(ast::CompoundStatement::new(
+                ast::CompoundStatementData {
+                    statement_list: list,
+                },
+                span,
+            )),
+            span,
+        ))
+    }
+
+    /// Moves each index with side effects of the l-value `e` (outermost last, as GLSL evaluates
+    /// `a[i++][j++]` left to right) into a declaration pushed to `out`.
+    fn hoist_from(&self, e: &mut ast::Expr, out: &mut Vec<ast::Statement>) -> Option<()> {
+        match &mut **e {
+            ast::ExprData::Bracket(base, index) => {
+                self.hoist_from(base, out)?;
+                if self.has_side_effects(index) {
+                    use glsl_lang::parse::Parsable;
+                    let name = format!("effectc_index{}", out.len());
+                    let mut decl = ast::Statement::parse(&format!("int {name} = 0;")).ok()?;
+                    if let ast::StatementData::Declaration(d) = &mut *decl
+                        && let ast::DeclarationData::InitDeclaratorList(l) = &mut **d
+                        && let Some(init) = &mut l.head.initializer
+                        && let ast::InitializerData::Simple(value) = &mut **init
+                    {
+                        let span = index.span;
+                        let moved = std::mem::replace(&mut **index, var(&name, span));
+                        **value = call("int", vec![moved], span, false);
+                    }
+                    out.push(decl);
+                }
+                Some(())
+            }
+            ast::ExprData::Dot(base, _) => self.hoist_from(base, out),
+            _ => Some(()),
         }
     }
 

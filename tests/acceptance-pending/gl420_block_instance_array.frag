@@ -1,4 +1,5 @@
 // exercises: #version 420 core an array of uniform block instances (uniform LightBlock { ... } lights[2];), each element its own buffer binding starting at layout(binding = 1), indexed with constants
+// pending: E0210 arrays of uniform blocks are not supported (uniform LightBlock { … } lights[2]; each element could be a buffer of its own)
 #version 420 core
 layout(std140, binding = 1) uniform LightBlock {
     vec4 position;
