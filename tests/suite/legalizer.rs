@@ -517,3 +517,39 @@ fn a_uniform_block_binding_of_opengls_glsl_is_a_binding_point_the_effect_replace
     assert!(!f.contains("binding = 3"), "{f}");
     has(&f, &["vec4 tint;", "float gain;"]);
 }
+
+#[test]
+fn varyings_with_locations_of_their_own_link_by_location() {
+    // GLSL 4.10 and ESSL 3.10 link an input with a location to the output at that location,
+    // whatever their names; without one, by name (E0120 where no output has the name).
+    at_root();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let effect = |fragment_location: u32| {
+        format!(
+            r##"Effect(
+    name: "linked",
+    vertex: Glsl("#version 310 es
+layout(location = 0) in vec3 position;
+layout(location = 1) out vec2 out_uv;
+void main() {{ out_uv = position.xy; gl_Position = vec4(position, 1.0); }}
+"),
+    fragment: Glsl("#version 310 es
+precision highp float;
+layout(location = {fragment_location}) in vec2 in_uv;
+layout(location = 0) out vec4 colour;
+void main() {{ colour = vec4(in_uv, 0.0, 1.0); }}
+"),
+    attributes: {{ "position": Position }},
+)"##
+        )
+    };
+    let path = dir.path().join("linked.ron");
+    std::fs::write(&path, effect(1)).expect("write");
+    let out = effectc_compiler::compile_effect(&path, &Options::default())
+        .unwrap_or_else(|f| panic!("{}", f.sources.render(&f.diagnostics, false)));
+    validate_outputs(&out.files, "linked.ron");
+    std::fs::write(&path, effect(2)).expect("write");
+    let refused = effectc_compiler::compile_effect(&path, &Options::default())
+        .expect_err("no output at location 2");
+    assert_eq!(refused.diagnostics[0].code, "E0120");
+}

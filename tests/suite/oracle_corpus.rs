@@ -610,10 +610,6 @@ const FINDINGS: &[(&str, &str)] = &[
         "gl330_instance_matrix_attribute.vert",
         "a `mat4` attribute is reflected as four columns `aInstanceMatrix[0]`…`[3]`, which an effect file cannot name (E0130)",
     ),
-    (
-        "es310_binding_locations.vert+es310_binding_locations.frag",
-        "varyings are matched by name, not by `layout(location)` (E0120)",
-    ),
 ];
 
 #[test]

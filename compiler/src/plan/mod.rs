@@ -12,6 +12,9 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
+mod interface;
+use interface::{attributes, interface};
+
 use crate::Stage;
 use crate::binding::location_count;
 use crate::diag::{Code, Diagnostic};
@@ -652,108 +655,6 @@ fn separate_rules<'s>(
             _ => {
                 sampler_units.insert(smp, t.unit);
             }
-        }
-    }
-}
-
-fn interface(v: &StageInfo, f: &StageInfo, diags: &mut Vec<Diagnostic>) {
-    // GLSL links varyings by name; WGSL and SPIR-V by location, as WebGPU does, so a pair
-    // with one of them is checked by location (a GLSL stage's varyings are where `link` put
-    // them).
-    let by_location = v.links_by_location || f.links_by_location;
-    for input in &f.inputs {
-        let out = v.outputs.iter().find(|o| {
-            if by_location {
-                o.location == input.location
-            } else {
-                o.name == input.name
-            }
-        });
-        match out {
-            None => diags.push(
-                Diagnostic::error(
-                    Code::VaryingNotWritten,
-                    match (by_location, input.location) {
-                        (true, Some(l)) => format!(
-                            "the fragment input `{}` (location {l}) is not written by the vertex stage",
-                            input.name
-                        ),
-                        _ => format!(
-                            "the fragment input `{}` is not written by the vertex stage",
-                            input.name
-                        ),
-                    },
-                )
-                .with_primary(input.span.clone(), "read here")
-                .with_note(if by_location {
-                    "varyings are matched by location"
-                } else {
-                    "varyings are matched by name"
-                }),
-            ),
-            Some(out) => {
-                if out.ty != input.ty || out.array != input.array {
-                    diags.push(
-                        Diagnostic::error(
-                            Code::VaryingType,
-                            format!(
-                                "the varying `{}` is `{}` in the vertex stage but `{}` in the fragment stage",
-                                input.name,
-                                type_text(&out.ty, out.array),
-                                type_text(&input.ty, input.array)
-                            ),
-                        )
-                        .with_primary(input.span.clone(), "fragment input")
-                        .with_secondary(out.span.clone(), "vertex output"),
-                    );
-                }
-                let norm = |i: &Option<String>| i.clone().unwrap_or_else(|| "smooth".into());
-                if norm(&out.interpolation) != norm(&input.interpolation) {
-                    diags.push(
-                        Diagnostic::error(
-                            Code::VaryingInterpolation,
-                            format!(
-                                "the varying `{}` is interpolated `{}` by the vertex stage but `{}` by the fragment stage",
-                                input.name,
-                                norm(&out.interpolation),
-                                norm(&input.interpolation)
-                            ),
-                        )
-                        .with_primary(input.span.clone(), "fragment input")
-                        .with_secondary(out.span.clone(), "vertex output"),
-                    );
-                }
-            }
-        }
-    }
-}
-
-fn attributes(e: &Effect, loc: &Locator, vertex: Option<&StageInfo>, diags: &mut Vec<Diagnostic>) {
-    let Some(v) = vertex else { return };
-    for input in &v.inputs {
-        if !e.attributes.contains_key(&input.name) && !v.implicit.contains_key(&input.name) {
-            diags.push(
-                Diagnostic::error(
-                    Code::AttributeWithoutSemantic,
-                    format!("the vertex input `{}` has no semantic in the effect file", input.name),
-                )
-                .with_primary(input.span.clone(), "declared here")
-                .with_note(format!(
-                    "add `\"{}\": Position,` (or Normal, TexCoord, TexCoord1, Tangent, Color) to `attributes`",
-                    input.name
-                )),
-            );
-        }
-    }
-    for name in e.attributes.keys() {
-        if !v.inputs.iter().any(|i| &i.name == name) {
-            diags.push(
-                Diagnostic::warning(
-                    Code::AttributeNotInput,
-                    format!("the attribute `{name}` is not an input of the vertex stage"),
-                )
-                .with_primary(loc.key(&format!("attributes/{name}")), "declared here"),
-            );
         }
     }
 }
