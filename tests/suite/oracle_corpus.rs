@@ -64,6 +64,8 @@ struct Dialect {
     modern: bool,
     /// ESSL: the fragment stage needs a default float precision.
     es: bool,
+    /// The version number (110 without a `#version`).
+    number: u32,
 }
 
 fn dialect(text: &str) -> Dialect {
@@ -83,6 +85,7 @@ fn dialect(text: &str) -> Dialect {
         modern: number >= 130 && number != 100,
         es,
         version,
+        number,
     }
 }
 
@@ -287,6 +290,7 @@ struct Shader {
     /// The text without comments.
     code: String,
     stage: Stage,
+    dialect: Dialect,
     bundle: Bundle,
     /// W0030: a derivative in non-uniform control flow.
     divergent: bool,
@@ -303,6 +307,7 @@ fn load(shader: &Path) -> Shader {
     Shader {
         stage: effectc_compiler::stage_from_path(shader).expect("a stage"),
         code: without_comments(&text),
+        dialect: dialect(&text),
         divergent: out.warnings.iter().any(|w| w.code == "W0030"),
         bundle: out.bundle,
         name,
@@ -324,7 +329,7 @@ fn obstacle(s: &Shader) -> Option<NotDriven> {
     if s.divergent {
         return Some(NotDriven::DivergentDerivatives);
     }
-    if dialect(&s.text).version.split_whitespace().nth(1) == Some("460") {
+    if s.dialect.number == 460 {
         return Some(NotDriven::Glsl460);
     }
     None
@@ -368,20 +373,14 @@ fn drive(shader: &Shader, dir: &Path) -> Result<std::path::PathBuf, NotDriven> {
     if qualified_varyings(&shader.code) {
         return Err(NotDriven::QualifiedVaryings);
     }
-    let d = dialect(&shader.text);
-    let number: u32 = d
-        .version
-        .split_whitespace()
-        .nth(1)
-        .and_then(|n| n.parse().ok())
-        .unwrap_or(110);
+    let d = &shader.dialect;
     let stage = shader.stage;
     let partner = partner(
         stage,
-        &d,
+        d,
         &shader.bundle,
         // Varyings take locations from GLSL 4.10 and ESSL 3.10.
-        (number >= 410 || (d.es && number >= 310)) && places_varyings(&shader.code, stage),
+        (d.number >= 410 || (d.es && d.number >= 310)) && places_varyings(&shader.code, stage),
     )?;
     let (vertex, fragment) = match stage {
         Stage::Vertex => (shader.name.as_str(), "partner.frag"),

@@ -125,6 +125,7 @@ pub fn export_scene(file: SceneFile, path: &Path, options: &Options) -> Result<E
         texture_keys: HashMap::new(),
         samplers: Vec::new(),
         meshes: HashMap::new(),
+        interleaved: HashMap::new(),
         shader_files: Vec::new(),
         lights: file.lights.len(),
         samples: file.output.msaa,
@@ -221,6 +222,9 @@ struct Plan<'a> {
     samplers: Vec<Value>,
     /// Mesh key → (vertex streams by semantic, index chunk, index count).
     meshes: HashMap<String, MeshChunks>,
+    /// (mesh key, input order) → the interleaved streams' chunk, for pipelines with more
+    /// inputs than WebGPU has vertex buffers.
+    interleaved: HashMap<String, Value>,
     shader_files: Vec<(String, Vec<u8>)>,
     /// How many lights the scene has.
     lights: usize,
@@ -476,12 +480,17 @@ impl Plan<'_> {
         })
     }
 
-    /// An object's streams `order` names, interleaved in one chunk of `data.bin`.
+    /// An object's streams `order` names, interleaved in one chunk of `data.bin`, made once per
+    /// (mesh, input order).
     fn interleaved(
         &mut self,
         o: &Object,
         order: &[effectc_compiler::effect::AttributeSemantic],
     ) -> Result<Value> {
+        let key = format!("{}|{order:?}", o.mesh_key());
+        if let Some(chunk) = self.interleaved.get(&key) {
+            return Ok(chunk.clone());
+        }
         let mesh = o.build_mesh(&self.folder.dir)?;
         let (streams, _) = crate::mesh::vertex_streams(&mesh)?;
         let data = crate::mesh::interleaved(&streams, order).map_err(|missing| Error::Invalid {
@@ -490,7 +499,9 @@ impl Plan<'_> {
                 o.name
             ),
         })?;
-        Ok(self.chunk(bytemuck::cast_slice(&data)))
+        let chunk = self.chunk(bytemuck::cast_slice(&data));
+        self.interleaved.insert(key, chunk.clone());
+        Ok(chunk)
     }
 
     /// An object's mesh streams in `data.bin`, made once per (mesh, texgen, seam fix, reduce).

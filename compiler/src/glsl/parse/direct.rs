@@ -98,6 +98,7 @@ pub(super) fn parse(
     Some(Parsed {
         int_constants: int_constants(&unit),
         struct_pads: Default::default(),
+        vulkan_flavoured: false,
         unit,
         version: Version {
             number: u16::try_from(number).ok()?,

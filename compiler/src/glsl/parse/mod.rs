@@ -61,48 +61,15 @@ pub struct Parsed {
     pub int_constants: HashMap<String, i64>,
     /// Struct name → positions of the std140 padding fields [`super::layout`] added.
     pub struct_pads: std::collections::BTreeMap<String, Vec<usize>>,
+    /// See [`Parsed::vulkan_flavoured`].
+    vulkan_flavoured: bool,
 }
 
 impl Parsed {
-    /// Whether the stage is Vulkan GLSL (GL_KHR_vulkan_glsl) rather than OpenGL's: GLSL 4.50 or
-    /// later that uses what only Vulkan has (descriptor sets, push constants, specialization
-    /// constants, `gl_VertexIndex`/`gl_InstanceIndex`, separate textures and samplers, subpass
-    /// inputs). Its window origin is the top-left corner, as WebGPU's is; OpenGL's GLSL of any
-    /// version counts `gl_FragCoord.y` and `dFdy` from the bottom.
+    /// Whether the stage is Vulkan GLSL (GL_KHR_vulkan_glsl) rather than OpenGL's (decided once,
+    /// by [`vulkan_flavoured`], when the stage is parsed).
     pub fn vulkan_flavoured(&self) -> bool {
-        if self.version.es || self.version.number < 450 {
-            return false;
-        }
-        // Words only Vulkan GLSL has, and the separate texture and sampler types as declared
-        // (`uniform texture2D t;`: `texture2D` alone is also a compatibility-profile function).
-        const VULKAN_ONLY: &[&str] = &[
-            "push_constant",
-            "constant_id",
-            "gl_VertexIndex",
-            "gl_InstanceIndex",
-            "subpassInput",
-            "subpassInputMS",
-        ];
-        const SEPARATE: &[&str] = &[
-            "texture2D",
-            "texture2DArray",
-            "textureCube",
-            "texture3D",
-            "sampler",
-            "samplerShadow",
-        ];
-        self.inputs.iter().any(|(_, text)| {
-            let words: Vec<&str> = text
-                .split(|c: char| !(c.is_alphanumeric() || c == '_' || c == '='))
-                .filter(|w| !w.is_empty())
-                .collect();
-            words.iter().enumerate().any(|(i, w)| {
-                VULKAN_ONLY.contains(w)
-                    || w.starts_with("set=")
-                    || (*w == "set" && words.get(i + 1).is_some_and(|n| n.starts_with('=')))
-                    || (*w == "uniform" && words.get(i + 1).is_some_and(|n| SEPARATE.contains(n)))
-            })
-        })
+        self.vulkan_flavoured
     }
 
     /// The diagnostics span of a glsl-lang node span.
@@ -182,7 +149,49 @@ pub fn parse(
         None => preprocess_and_parse(input, defines, sources, root)?,
     };
     fold_layout_constants(&mut parsed);
+    parsed.vulkan_flavoured = vulkan_flavoured(parsed.version, &parsed.inputs);
     Ok(parsed)
+}
+
+/// Whether the stage is Vulkan GLSL (GL_KHR_vulkan_glsl) rather than OpenGL's: GLSL 4.50 or
+/// later that uses what only Vulkan has (descriptor sets, push constants, specialization
+/// constants, `gl_VertexIndex`/`gl_InstanceIndex`, separate textures and samplers, subpass
+/// inputs). Its window origin is the top-left corner, as WebGPU's is; OpenGL's GLSL of any
+/// version counts `gl_FragCoord.y` and `dFdy` from the bottom.
+fn vulkan_flavoured(version: Version, inputs: &[(PathBuf, String)]) -> bool {
+    if version.es || version.number < 450 {
+        return false;
+    }
+    // Words only Vulkan GLSL has, and the separate texture and sampler types as declared
+    // (`uniform texture2D t;`: `texture2D` alone is also a compatibility-profile function).
+    const VULKAN_ONLY: &[&str] = &[
+        "push_constant",
+        "constant_id",
+        "gl_VertexIndex",
+        "gl_InstanceIndex",
+        "subpassInput",
+        "subpassInputMS",
+    ];
+    const SEPARATE: &[&str] = &[
+        "texture2D",
+        "texture2DArray",
+        "textureCube",
+        "texture3D",
+        "sampler",
+        "samplerShadow",
+    ];
+    inputs.iter().any(|(_, text)| {
+        let words: Vec<&str> = text
+            .split(|c: char| !(c.is_alphanumeric() || c == '_' || c == '='))
+            .filter(|w| !w.is_empty())
+            .collect();
+        words.iter().enumerate().any(|(i, w)| {
+            VULKAN_ONLY.contains(w)
+                || w.starts_with("set=")
+                || (*w == "set" && words.get(i + 1).is_some_and(|n| n.starts_with('=')))
+                || (*w == "uniform" && words.get(i + 1).is_some_and(|n| SEPARATE.contains(n)))
+        })
+    })
 }
 
 /// Layout qualifiers take integer constant expressions (`layout(location = BASE + 1)`, a
@@ -417,6 +426,7 @@ fn preprocess_and_parse(
             Ok(Parsed {
                 int_constants: int_constants(&unit),
                 struct_pads: Default::default(),
+                vulkan_flavoured: false,
                 unit,
                 version,
                 files,

@@ -106,9 +106,7 @@ impl<'a> Rewriter<'a> {
         s: &mut ast::Statement,
         main_finals: Option<&[ast::Statement]>,
     ) {
-        if let Some(hoisted) = self.hoisted_indices(s) {
-            *s = hoisted;
-        }
+        self.hoist_indices(s);
         match &mut **s {
             ast::StatementData::Declaration(d) => self.declaration(d),
             ast::StatementData::Expression(e) => {
@@ -249,13 +247,15 @@ impl<'a> Rewriter<'a> {
     /// `a[f()] += x;`, `a[j++] *= 2.0;`, `a[j++]++;`: GLSL evaluates the left side once, naga
     /// twice (for the load and for the store). Each index with side effects is evaluated once,
     /// into an `int` local declared just before: `{ int effectc_index0 = int(j++); a[effectc_index0]
-    /// *= 2.0; }`, in the order GLSL evaluates them. `None` where the statement has none.
-    fn hoisted_indices(&mut self, s: &ast::Statement) -> Option<ast::Statement> {
-        let ast::StatementData::Expression(es) = &**s else {
-            return None;
+    /// *= 2.0; }`, in the order GLSL evaluates them. A statement without one is left alone.
+    fn hoist_indices(&mut self, s: &mut ast::Statement) {
+        let ast::StatementData::Expression(es) = &mut **s else {
+            return;
         };
-        let e = es.0.as_ref()?;
-        let lvalue = match &**e {
+        let Some(e) = es.0.as_mut() else {
+            return;
+        };
+        let lvalue = match &mut **e {
             ast::ExprData::Assignment(l, op, _)
                 if !matches!(op.content, ast::AssignmentOpData::Equal) =>
             {
@@ -267,41 +267,27 @@ impl<'a> Rewriter<'a> {
             {
                 l
             }
-            _ => return None,
+            _ => return,
         };
         if !self.has_side_effects(lvalue) {
-            return None;
+            return;
         }
-        let mut e = e.clone();
-        let mut declarations = Vec::new();
-        {
-            let lvalue = match &mut *e {
-                ast::ExprData::Assignment(l, _, _)
-                | ast::ExprData::PostInc(l)
-                | ast::ExprData::PostDec(l)
-                | ast::ExprData::Unary(_, l) => l,
-                _ => return None,
-            };
-            self.hoist_from(lvalue, &mut declarations)?;
+        let mut list = Vec::new();
+        if self.hoist_from(lvalue, &mut list).is_none() {
+            return;
         }
         let span = s.span;
-        let mut list = declarations;
-        list.push(ast::Statement::new(
-            ast::StatementData::Expression(ast::ExprStatement::new(
-                ast::ExprStatementData(Some(e)),
+        let compound = |statement_list| {
+            ast::Statement::new(
+                ast::StatementData::Compound(ast::CompoundStatement::new(
+                    ast::CompoundStatementData { statement_list },
+                    span,
+                )),
                 span,
-            )),
-            span,
-        ));
-        Some(ast::Statement::new(
-            ast::StatementData::Compound(ast::CompoundStatement::new(
-                ast::CompoundStatementData {
-                    statement_list: list,
-                },
-                span,
-            )),
-            span,
-        ))
+            )
+        };
+        list.push(std::mem::replace(s, compound(Vec::new())));
+        *s = compound(list);
     }
 
     /// Moves each index with side effects of the l-value `e` (outermost last, as GLSL evaluates
